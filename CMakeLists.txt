@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.18)
+# C is enabled because VTK, which PCL's io component pulls in on Debian 12, needs it.
+project(tstn VERSION 0.1.0 DESCRIPTION "Temporal Shape Transfer Network" LANGUAGES C CXX)
+
+option(TSTN_NETWORK_ONLY
+  "Build only the geometry core and the network, with nothing but Eigen and libtorch (for a CUDA libtorch on a GPU machine)"
+  OFF)
+option(TSTN_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TstnCompiler)
+include(TstnDependencies)
+
+add_subdirectory(geometry)
+add_subdirectory(network)
+if(NOT TSTN_NETWORK_ONLY)
+  add_subdirectory(evaluation)
+  add_subdirectory(plugin)
+endif()
+
+if(TSTN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

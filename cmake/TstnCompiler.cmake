@@ -1,0 +1,36 @@
+# Compiler settings shared by every tstn target, as interface targets rather than global flags.
+
+# ccache, when present, makes rebuilds of the heavy CGAL, PCL and torch translation units cheap.
+find_program(TSTN_CCACHE ccache)
+if(TSTN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${TSTN_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${TSTN_CCACHE}")
+  message(STATUS "tstn: using ccache at ${TSTN_CCACHE}")
+endif()
+
+# Warnings for tstn's own code; linked PRIVATE so that consumers never inherit them.
+add_library(tstn_warnings INTERFACE)
+add_library(tstn::warnings ALIAS tstn_warnings)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(tstn_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+    -Woverloaded-virtual -Wimplicit-fallthrough)
+elseif(MSVC)
+  target_compile_options(tstn_warnings INTERFACE /W4 /permissive-)
+endif()
+
+# The C++ standard, applied to every target through this interface target.
+add_library(tstn_cxx INTERFACE)
+target_compile_features(tstn_cxx INTERFACE cxx_std_17)
+
+# tstn_module(<name> SOURCES ...): a module library with its public include folder.
+function(tstn_module name)
+  cmake_parse_arguments(ARG "" "ALIAS" "SOURCES" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  add_library(${ARG_ALIAS} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${name} PUBLIC tstn_cxx PRIVATE tstn_warnings)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()

@@ -1,0 +1,25 @@
+# Every third-party dependency of tstn, found once, all from Debian 12 packages
+# (scripts/setup.sh installs them). TSTN_NETWORK_ONLY needs just Eigen and libtorch.
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# Debian's libtorch is CPU-only; a CUDA libtorch (e.g. from a PyTorch wheel) is found the same way
+# through CMAKE_PREFIX_PATH.
+find_package(Torch REQUIRED)
+message(STATUS "tstn: libtorch ${Torch_VERSION} at ${Torch_DIR}")
+
+if(NOT TSTN_NETWORK_ONLY)
+  find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+  find_package(CGAL REQUIRED)
+  find_package(flann REQUIRED CONFIG)
+  # Only the components tstn uses: `common` holds pcl::PolygonMesh and needs no VTK.
+  find_package(PCL 1.12 REQUIRED COMPONENTS common)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(ZLIB REQUIRED)
+  message(STATUS "tstn: CGAL ${CGAL_VERSION}, PCL ${PCL_VERSION}, Boost ${Boost_VERSION}")
+endif()
+
+if(TSTN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

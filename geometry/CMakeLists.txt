@@ -1,0 +1,23 @@
+# Core types, mesh and sequence I/O and topology. This core needs only Eigen, so that the network
+# can be built with nothing but Eigen and libtorch (TSTN_NETWORK_ONLY).
+tstn_module(tstn_geometry ALIAS tstn::geometry SOURCES
+  src/atomic_file.cpp
+  src/bounding_box.cpp
+  src/centroid.cpp
+  src/edges.cpp
+  src/error.cpp
+  src/log.cpp
+  src/mesh_io.cpp
+  src/mesh_sequence.cpp
+  src/normals.cpp
+  src/obj_format.cpp
+  src/off_format.cpp
+  src/ply_format.cpp
+  src/primitives.cpp
+  src/read_file.cpp
+  src/sequence_io.cpp
+  src/topology_report.cpp
+  src/validate_mesh.cpp
+  src/vertex_adjacency.cpp
+)
+target_link_libraries(tstn_geometry PUBLIC Eigen3::Eigen Threads::Threads)

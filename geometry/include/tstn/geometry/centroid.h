@@ -1,0 +1,18 @@
+// Centroids of a mesh: the mean of its vertices, and the area-weighted centroid of its surface, which
+// does not depend on how densely a region is sampled.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tstn/geometry/mesh.h"
+
+namespace tstn::geometry {
+
+// V  #V by 3 positions. Throws tstn::InvalidInput when V is empty.
+Eigen::RowVector3d centroid(const Vertices& V);
+
+// The centroid of the surface as a uniform area density. Throws tstn::InvalidInput when the total
+// area is zero.
+Eigen::RowVector3d surface_centroid(const Vertices& V, const Faces& F);
+
+}  // namespace tstn::geometry

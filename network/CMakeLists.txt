@@ -1,0 +1,7 @@
+# libtorch modules and everything that runs them. Uses the geometry core types only: no CGAL or PCL
+# headers, so that this module builds with nothing but Eigen and libtorch.
+tstn_module(tstn_network ALIAS tstn::network SOURCES
+  src/device.cpp
+  src/tensor_convert.cpp
+)
+target_link_libraries(tstn_network PUBLIC tstn::geometry torch)

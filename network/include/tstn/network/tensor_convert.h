@@ -1,0 +1,31 @@
+// The one place where Eigen meshes become torch tensors and back (STYLE.md, "Conversions happen
+// once"). Every conversion checks shape, dtype and device, and names what it expected.
+#pragma once
+
+#include <torch/types.h>
+
+#include "tstn/geometry/mesh.h"
+#include "tstn/geometry/mesh_sequence.h"
+
+namespace tstn::network {
+
+// V  #V by 3 -> a [#V, 3] tensor of `dtype` on `device`.
+torch::Tensor to_tensor(const geometry::Vertices& V, torch::Dtype dtype = torch::kFloat32,
+                        const torch::Device& device = torch::kCPU);
+
+// The frames of a sequence -> a [T, #V, 3] tensor.
+torch::Tensor to_tensor(const geometry::MeshSequence& sequence,
+                        torch::Dtype dtype = torch::kFloat32,
+                        const torch::Device& device = torch::kCPU);
+
+// A [#V, 3] floating tensor on any device -> #V by 3 doubles. Throws tstn::InvalidInput for another
+// shape or a non-floating dtype.
+geometry::Vertices to_vertices(const torch::Tensor& tensor);
+
+// A [T, #V, 3] floating tensor -> T frames of #V by 3.
+std::vector<geometry::Vertices> to_frames(const torch::Tensor& tensor);
+
+// Faces as a [#F, 3] int64 tensor, for index_select-based edge and normal computations.
+torch::Tensor to_tensor(const geometry::Faces& F, const torch::Device& device = torch::kCPU);
+
+}  // namespace tstn::network

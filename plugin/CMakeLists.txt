@@ -1,0 +1,23 @@
+# The plugin: what other projects link and call, and the tstn command line.
+tstn_module(tstn_plugin ALIAS tstn::plugin SOURCES
+  src/version.cpp
+)
+target_compile_definitions(tstn_plugin PRIVATE TSTN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval)
+
+# The commands live in a library so that tests drive the CLI in-process.
+add_library(tstn_cli STATIC
+  cli/cli.cpp
+  cli/command_convert.cpp
+  cli/command_demo.cpp
+  cli/command_info.cpp
+  cli/input.cpp
+)
+add_library(tstn::cli ALIAS tstn_cli)
+target_include_directories(tstn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(tstn_cli
+  PUBLIC tstn::plugin
+  PRIVATE Boost::program_options nlohmann_json::nlohmann_json tstn_warnings)
+
+add_executable(tstn cli/main.cpp)
+target_link_libraries(tstn PRIVATE tstn_cli tstn_warnings)

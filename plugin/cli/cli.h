@@ -1,0 +1,17 @@
+// The `tstn` command line: parses options, builds the library's option structs, calls the library
+// and maps errors to exit codes (0 success, 1 failure, 2 bad arguments). main() only forwards here,
+// so tests drive the whole CLI in-process.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace tstn::cli {
+
+enum ExitCode { kSuccess = 0, kFailure = 1, kBadArguments = 2 };
+
+// args excludes the program name. Normal output goes to `out`; log messages and errors to `err`.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace tstn::cli

@@ -1,0 +1,36 @@
+// What every subcommand shares: its options description with -h/-v/-q, parsing into a variables
+// map, and the signature of its body.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+namespace tstn::cli {
+
+namespace po = boost::program_options;
+
+struct CommandContext {
+  std::ostream& out;
+  std::ostream& err;
+};
+
+struct Command {
+  const char* name;
+  const char* summary;
+  // Adds the command's own options and positionals.
+  void (*describe)(po::options_description& options, po::positional_options_description& positional);
+  int (*run)(const po::variables_map& vm, CommandContext& context);
+  const char* usage;  // argument synopsis after "tstn <name>"
+};
+
+const std::vector<Command>& commands();
+
+// The individual commands (one file each).
+Command info_command();
+Command convert_command();
+Command demo_command();
+
+}  // namespace tstn::cli

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Sets up tstn on a Debian 12 machine and runs it:
+#   scripts/setup.sh demo   install the Debian packages, build Release in build/, run `tstn demo`
+#   scripts/setup.sh test   the same setup, then the whole test suite with ctest
+#   scripts/setup.sh build  the setup alone
+# Idempotent: installed packages are skipped and the build is incremental.
+set -euo pipefail
+
+mode="${1:-demo}"
+case "$mode" in demo|test|build) ;; *) echo "usage: $0 demo|test|build" >&2; exit 2 ;; esac
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${TSTN_BUILD_DIR:-$root/build}"
+
+# Every dependency comes from Debian 12. libopenblas0-pthread matters: without it libtorch runs on
+# the reference netlib BLAS, about ten times slower (DESIGN.md).
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev libtorch-dev libopenblas0-pthread
+  libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
+  nlohmann-json3-dev zlib1g-dev
+  libgtest-dev libgmock-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup: run as root or install sudo" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} Debian packages are installed"
+fi
+
+jobs="$(nproc)"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$jobs"
+
+case "$mode" in
+  demo) "$build/plugin/tstn" demo --out "$root/tstn-demo" ;;
+  test) ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
+  build) ;;
+esac

@@ -1,0 +1,51 @@
+# The GoogleTest suite mirrors the module tree. Tests that read ../shared/data skip with a message
+# when it is absent; TSTN_SHARED_DATA overrides where they look.
+include(GoogleTest)
+
+set(TSTN_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(tstn_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tstn_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}")
+  set(labels unit ${ARG_LABELS})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tstn_test(test_geometry
+  SOURCES
+    geometry/test_atomic_file.cpp
+    geometry/test_error_log.cpp
+    geometry/test_mesh_io.cpp
+    geometry/test_mesh_io_errors.cpp
+    geometry/test_sequence_io.cpp
+    geometry/test_topology.cpp
+    geometry/test_makehuman_base.cpp
+  LIBS tstn::geometry)
+
+tstn_test(test_network
+  SOURCES network/test_tensor_convert.cpp
+  LIBS tstn::network)
+
+if(NOT TSTN_NETWORK_ONLY)
+  tstn_test(test_evaluation
+    SOURCES evaluation/test_rmsd.cpp
+    LIBS tstn::eval)
+
+  tstn_test(test_plugin
+    SOURCES plugin/test_cli.cpp
+    LIBS tstn::cli)
+
+  # The installed binary's exit codes, as a shell sees them.
+  add_test(NAME cli.version COMMAND tstn --version)
+  set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS unit)
+  add_test(NAME cli.bad_option_exits_2
+    COMMAND sh -c "\"$0\" info --no-such-option x.obj; test $? -eq 2" $<TARGET_FILE:tstn>)
+  add_test(NAME cli.missing_file_exits_1
+    COMMAND sh -c "\"$0\" info no-such-file.obj; test $? -eq 1" $<TARGET_FILE:tstn>)
+  add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --frames 8)
+  set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS unit)
+endif()

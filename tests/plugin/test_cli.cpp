@@ -1,0 +1,169 @@
+// The tstn command line, driven in-process: exit codes, help, info, convert and demo.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli.h"
+#include "tstn/geometry/mesh_io.h"
+#include "tstn/geometry/primitives.h"
+#include "tstn/geometry/sequence_io.h"
+#include "test_support.h"
+
+namespace tstn::cli {
+namespace {
+
+using test::TempDir;
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Result tstn(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+bool contains(const std::string& s, const std::string& needle) {
+  return s.find(needle) != std::string::npos;
+}
+
+TEST(Cli, VersionAndOverview) {
+  const Result v = tstn({"--version"});
+  EXPECT_EQ(v.code, kSuccess);
+  EXPECT_TRUE(contains(v.out, "tstn 0."));
+  const Result h = tstn({"--help"});
+  EXPECT_EQ(h.code, kSuccess);
+  for (const char* c : {"info", "convert", "demo"}) EXPECT_TRUE(contains(h.out, c)) << c;
+  EXPECT_EQ(tstn({}).code, kBadArguments);
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"info", "convert", "demo"}) {
+    const Result r = tstn({c, "--help"});
+    EXPECT_EQ(r.code, kSuccess) << c;
+    EXPECT_TRUE(contains(r.out, "--help")) << c;
+    EXPECT_TRUE(contains(r.out, "--verbose")) << c;
+  }
+}
+
+TEST(Cli, BadArgumentsExitWith2) {
+  EXPECT_EQ(tstn({"frobnicate"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info"}).code, kBadArguments);  // missing input
+  EXPECT_EQ(tstn({"info", "a.obj", "--bogus"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info", "a.obj", "--fps", "fast"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info", "a.obj", "-v", "-q"}).code, kBadArguments);
+  TempDir dir;
+  geometry::write_mesh(dir / "c.obj", geometry::make_cube());
+  const Result r = tstn({"convert", (dir / "c.obj").string(), (dir / "c.ply").string(), "--ply", "utf8"});
+  EXPECT_EQ(r.code, kBadArguments);
+  EXPECT_TRUE(contains(r.err, "--ply")) << r.err;
+}
+
+TEST(Cli, FailuresExitWith1AndNameTheFile) {
+  TempDir dir;
+  const Result r = tstn({"info", (dir / "missing.obj").string()});
+  EXPECT_EQ(r.code, kFailure);
+  EXPECT_TRUE(contains(r.err, "missing.obj")) << r.err;
+  EXPECT_TRUE(contains(r.err, "no such file")) << r.err;
+  test::write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  const Result b = tstn({"info", (dir / "bad.obj").string()});
+  EXPECT_EQ(b.code, kFailure);
+  EXPECT_TRUE(contains(b.err, "bad.obj:4:")) << b.err;
+}
+
+TEST(Cli, InfoOnAMesh) {
+  TempDir dir;
+  geometry::write_mesh(dir / "s.ply", geometry::make_icosphere(2));
+  const Result r = tstn({"info", (dir / "s.ply").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "vertices:    162")) << r.out;
+  EXPECT_TRUE(contains(r.out, "faces:       320")) << r.out;
+  EXPECT_TRUE(contains(r.out, "edges:       480")) << r.out;
+  EXPECT_TRUE(contains(r.out, "watertight:  yes")) << r.out;
+  EXPECT_TRUE(contains(r.out, "manifold:    yes")) << r.out;
+}
+
+TEST(Cli, InfoJsonOnAnOpenMesh) {
+  TempDir dir;
+  geometry::Mesh m = geometry::make_cube();
+  m.F.conservativeResize(11, 3);
+  geometry::write_mesh(dir / "open.obj", m);
+  const Result r = tstn({"info", (dir / "open.obj").string(), "--json"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "mesh");
+  EXPECT_EQ(j["vertices"], 8);
+  EXPECT_EQ(j["faces"], 11);
+  EXPECT_EQ(j["boundary_edges"], 3);
+  EXPECT_EQ(j["watertight"], false);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_DOUBLE_EQ(j["bounding_box"]["max"][0].get<double>(), 0.5);
+}
+
+TEST(Cli, InfoOnASequenceAndAGroup) {
+  TempDir dir;
+  geometry::MeshSequence seq;
+  seq.F = geometry::make_cube().F;
+  for (int t = 0; t < 3; ++t) seq.push_back(geometry::make_cube(1.0 + t).V);
+  geometry::write_sequence((dir / "seq").string(), seq);
+  const Result r = tstn({"info", (dir / "seq").string(), "--json", "--fps", "25"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "sequence");
+  EXPECT_EQ(j["frames"], 3);
+  EXPECT_EQ(j["fps"], 25.0);
+  EXPECT_DOUBLE_EQ(j["bounding_box"]["max"][1].get<double>(), 1.5);
+
+  test::write_text(dir / "g.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\ng a\nf 1 2 3\ng b\nf 2 3 4\n");
+  const Result g = tstn({"info", (dir / "g.obj").string(), "--group", "a"});
+  ASSERT_EQ(g.code, kSuccess) << g.err;
+  EXPECT_TRUE(contains(g.out, "vertices:    3")) << g.out;
+  EXPECT_TRUE(contains(g.out, "4 vertices in the file")) << g.out;
+}
+
+TEST(Cli, ConvertBetweenEveryFormat) {
+  TempDir dir;
+  const geometry::Mesh m = geometry::make_icosphere(1);
+  geometry::write_mesh(dir / "a.obj", m);
+  ASSERT_EQ(tstn({"convert", (dir / "a.obj").string(), (dir / "b.ply").string(), "--ply", "ascii"}).code, kSuccess);
+  ASSERT_EQ(tstn({"convert", (dir / "b.ply").string(), (dir / "c.off").string()}).code, kSuccess);
+  ASSERT_EQ(tstn({"convert", (dir / "c.off").string(), (dir / "d.obj").string()}).code, kSuccess);
+  const geometry::Mesh back = geometry::read_mesh(dir / "d.obj");
+  EXPECT_EQ(back.V, m.V);
+  EXPECT_EQ(back.F, m.F);
+  EXPECT_TRUE(contains(test::read_text(dir / "b.ply"), "format ascii"));
+}
+
+TEST(Cli, ConvertSequences) {
+  TempDir dir;
+  geometry::MeshSequence seq;
+  seq.F = geometry::make_cube().F;
+  for (int t = 0; t < 4; ++t) seq.push_back(geometry::make_cube(1.0 + t).V);
+  geometry::write_sequence((dir / "in").string(), seq);
+  const Result r = tstn({"convert", (dir / "in").string(), (dir / "out" / "f_%03d.obj").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "f_003.obj"));
+  ASSERT_EQ(tstn({"convert", (dir / "out" / "f_%03d.obj").string(), (dir / "l.txt").string()}).code, kSuccess);
+  const geometry::MeshSequence back = geometry::read_sequence((dir / "l.txt").string());
+  ASSERT_EQ(back.num_frames(), 4);
+  EXPECT_EQ(back.frames[3], seq.frames[3]);
+  // A sequence cannot go into one file, nor a mesh into a folder.
+  EXPECT_EQ(tstn({"convert", (dir / "in").string(), (dir / "one.obj").string()}).code, kFailure);
+  EXPECT_EQ(tstn({"convert", (dir / "in" / "frame_0000.ply").string(), (dir / "dir").string()}).code, kFailure);
+}
+
+TEST(Cli, DemoRunsOnBuiltInDefaults) {
+  TempDir dir;
+  const Result r = tstn({"demo", "--out", (dir / "demo").string(), "--frames", "6"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "round trip:  RMSD 0 m")) << r.out;
+  EXPECT_EQ(geometry::read_sequence((dir / "demo" / "bounce").string()).num_frames(), 6);
+  EXPECT_EQ(tstn({"demo", "--frames", "0"}).code, kBadArguments);
+}
+
+}  // namespace
+}  // namespace tstn::cli
