@@ -17,6 +17,7 @@ if(NOT TSTN_NETWORK_ONLY)
   find_package(PCL 1.12 REQUIRED COMPONENTS common)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(ZLIB REQUIRED)
+  find_package(PNG REQUIRED)
   message(STATUS "tstn: CGAL ${CGAL_VERSION}, PCL ${PCL_VERSION}, Boost ${Boost_VERSION}")
 endif()
 

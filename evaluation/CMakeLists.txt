@@ -1,6 +1,8 @@
-# Metrics, error fields and tables over geometry core types.
+# Metrics, error fields, tables and rendering over geometry core types.
 tstn_module(tstn_eval ALIAS tstn::eval SOURCES
   src/per_vertex_error.cpp
+  src/render.cpp
   src/rmsd.cpp
+  src/write_png.cpp
 )
-target_link_libraries(tstn_eval PUBLIC tstn::geometry)
+target_link_libraries(tstn_eval PUBLIC tstn::geometry PRIVATE PNG::PNG)

@@ -21,3 +21,20 @@ tstn_module(tstn_geometry ALIAS tstn::geometry SOURCES
   src/vertex_adjacency.cpp
 )
 target_link_libraries(tstn_geometry PUBLIC Eigen3::Eigen Threads::Threads)
+
+# Skeletons, skinning and the body models. The CGAL parts stay in few translation units
+# (cgal_remesh.cpp) and out of the public headers.
+target_sources(tstn_geometry PRIVATE
+  src/body_model.cpp
+  src/linear_blend_skinning.cpp
+  src/skeleton.cpp
+)
+if(NOT TSTN_NETWORK_ONLY)
+  target_sources(tstn_geometry PRIVATE
+    src/cgal_remesh.cpp
+    src/marching_tetrahedra.cpp
+    src/load_body_model.cpp
+    src/procedural_body.cpp
+  )
+  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL)
+endif()

@@ -18,7 +18,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libtorch-dev libopenblas0-pthread
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
-  nlohmann-json3-dev zlib1g-dev
+  nlohmann-json3-dev zlib1g-dev libpng-dev
   libgtest-dev libgmock-dev
 )
 

@@ -31,6 +31,10 @@ tstn_test(test_network
   LIBS tstn::network)
 
 if(NOT TSTN_NETWORK_ONLY)
+  tstn_test(test_bodies
+    SOURCES geometry/test_procedural_body.cpp
+    LIBS tstn::geometry)
+
   tstn_test(test_evaluation
     SOURCES evaluation/test_rmsd.cpp
     LIBS tstn::eval)

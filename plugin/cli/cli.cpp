@@ -36,7 +36,8 @@ po::options_description full_description(const Command& command,
 }  // namespace
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {info_command(), convert_command(), demo_command()};
+  static const std::vector<Command> all = {
+      info_command(), convert_command(), body_command(), render_command(), demo_command()};
   return all;
 }
 

@@ -32,5 +32,7 @@ const std::vector<Command>& commands();
 Command info_command();
 Command convert_command();
 Command demo_command();
+Command render_command();
+Command body_command();
 
 }  // namespace tstn::cli

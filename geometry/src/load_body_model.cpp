@@ -1,0 +1,47 @@
+#include "tstn/geometry/load_body_model.h"
+
+#include <vector>
+
+#include "tstn/error.h"
+#include "tstn/geometry/internal/text_parse.h"
+#include "tstn/geometry/procedural_body.h"
+
+namespace tstn::geometry {
+
+BodyModel::Ptr load_body_model(const std::string& spec) {
+  const std::size_t colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "procedural") {
+    ProceduralBodyOptions options;
+    if (!arg.empty() && !internal::parse_int(arg, options.target_vertices)) {
+      throw InvalidInput("body '" + spec + "': '" + arg + "' is not a vertex count",
+                         {}, "write procedural or procedural:3000");
+    }
+    return std::make_shared<ProceduralBody>(options);
+  }
+  throw InvalidInput("unknown body model '" + spec + "'", {},
+                     "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");
+}
+
+Eigen::VectorXd parse_beta(const std::string& text) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::vector<std::string_view> tokens;
+    internal::split_tokens(item, tokens);
+    double v = 0;
+    if (tokens.size() != 1 || !internal::parse_double(tokens[0], v) || !std::isfinite(v)) {
+      throw InvalidInput("shape entry " + std::to_string(values.size()) + " ('" + item +
+                         "') is not a number", {}, "write beta as comma-separated numbers, e.g. 1,-0.5,0");
+    }
+    values.push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace tstn::geometry

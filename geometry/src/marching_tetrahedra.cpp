@@ -1,0 +1,152 @@
+#include "tstn/geometry/internal/marching_tetrahedra.h"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "tstn/error.h"
+#include "tstn/geometry/internal/union_find.h"
+
+namespace tstn::geometry::internal {
+namespace {
+
+// Corner c of a cell is at offset (c & 1, (c >> 1) & 1, (c >> 2) & 1). The six tetrahedra share the
+// diagonal 0-7 and walk along the axes, so neighbouring cells split shared faces the same way.
+constexpr int kTets[6][4] = {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7},
+                             {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}};
+
+}  // namespace
+
+Mesh marching_tetrahedra(const std::function<double(const Eigen::Vector3d&)>& f,
+                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double spacing) {
+  if (!(spacing > 0)) throw InvalidInput("marching tetrahedra needs a positive grid spacing");
+  const Eigen::Vector3d extent = hi - lo;
+  const long nx = static_cast<long>(std::ceil(extent.x() / spacing)) + 1;
+  const long ny = static_cast<long>(std::ceil(extent.y() / spacing)) + 1;
+  const long nz = static_cast<long>(std::ceil(extent.z() / spacing)) + 1;
+  auto index = [&](long i, long j, long k) { return (k * ny + j) * nx + i; };
+  auto position = [&](long i, long j, long k) {
+    return Eigen::Vector3d(lo.x() + i * spacing, lo.y() + j * spacing, lo.z() + k * spacing);
+  };
+
+  std::vector<double> values(static_cast<std::size_t>(nx * ny * nz));
+  for (long k = 0; k < nz; ++k) {
+    for (long j = 0; j < ny; ++j) {
+      for (long i = 0; i < nx; ++i) {
+        double v = f(position(i, j, k));
+        if (v == 0.0) v = 1e-12;  // no vertex exactly on the surface: no zero-length edges
+        values[static_cast<std::size_t>(index(i, j, k))] = v;
+      }
+    }
+  }
+
+  std::vector<Eigen::RowVector3d> points;
+  std::vector<Eigen::RowVector3i> triangles;
+  std::unordered_map<uint64_t, int> edge_vertex;
+  auto vertex_on = [&](long a, long b, const Eigen::Vector3d& pa, const Eigen::Vector3d& pb) {
+    const uint64_t key = a < b ? (static_cast<uint64_t>(a) << 32 | static_cast<uint64_t>(b))
+                               : (static_cast<uint64_t>(b) << 32 | static_cast<uint64_t>(a));
+    const auto it = edge_vertex.find(key);
+    if (it != edge_vertex.end()) return it->second;
+    const double fa = values[static_cast<std::size_t>(a)], fb = values[static_cast<std::size_t>(b)];
+    const double t = fa / (fa - fb);
+    points.push_back((pa + t * (pb - pa)).transpose());
+    const int id = static_cast<int>(points.size()) - 1;
+    edge_vertex.emplace(key, id);
+    return id;
+  };
+  auto emit = [&](int a, int b, int c, const Eigen::Vector3d& outward) {
+    const Eigen::Vector3d n = (points[b] - points[a]).cross(points[c] - points[a]).transpose();
+    if (n.dot(outward) < 0) std::swap(b, c);
+    triangles.emplace_back(a, b, c);
+  };
+
+  for (long k = 0; k + 1 < nz; ++k) {
+    for (long j = 0; j + 1 < ny; ++j) {
+      for (long i = 0; i + 1 < nx; ++i) {
+        long id[8];
+        bool any_in = false, any_out = false;
+        for (int c = 0; c < 8; ++c) {
+          id[c] = index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+          (values[static_cast<std::size_t>(id[c])] < 0 ? any_in : any_out) = true;
+        }
+        if (!any_in || !any_out) continue;
+        for (const auto& tet : kTets) {
+          std::array<int, 4> in, out;
+          int n_in = 0, n_out = 0;
+          for (int c : tet) {
+            if (values[static_cast<std::size_t>(id[c])] < 0) in[n_in++] = c;
+            else out[n_out++] = c;
+          }
+          if (n_in == 0 || n_out == 0) continue;
+          auto p = [&](int c) { return position(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)); };
+          auto v = [&](int a, int b) { return vertex_on(id[a], id[b], p(a), p(b)); };
+          Eigen::Vector3d centre_in = Eigen::Vector3d::Zero(), centre_out = Eigen::Vector3d::Zero();
+          for (int q = 0; q < n_in; ++q) centre_in += p(in[q]) / n_in;
+          for (int q = 0; q < n_out; ++q) centre_out += p(out[q]) / n_out;
+          const Eigen::Vector3d outward = centre_out - centre_in;
+          if (n_in == 1) {
+            emit(v(in[0], out[0]), v(in[0], out[1]), v(in[0], out[2]), outward);
+          } else if (n_in == 3) {
+            emit(v(out[0], in[0]), v(out[0], in[1]), v(out[0], in[2]), outward);
+          } else {
+            // A quad through the four crossing edges, in cyclic order.
+            const int a = v(in[0], out[0]), b = v(in[0], out[1]);
+            const int c = v(in[1], out[1]), d = v(in[1], out[0]);
+            emit(a, b, c, outward);
+            emit(a, c, d, outward);
+          }
+        }
+      }
+    }
+  }
+  Mesh mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t q = 0; q < points.size(); ++q) mesh.V.row(static_cast<Eigen::Index>(q)) = points[q];
+  mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t q = 0; q < triangles.size(); ++q) mesh.F.row(static_cast<Eigen::Index>(q)) = triangles[q];
+  return mesh;
+}
+
+Mesh largest_component(const Mesh& mesh) {
+  const Eigen::Index nv = mesh.V.rows();
+  UnionFind sets(static_cast<std::size_t>(nv));
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    sets.unite(mesh.F(f, 0), mesh.F(f, 1));
+    sets.unite(mesh.F(f, 0), mesh.F(f, 2));
+  }
+  std::unordered_map<std::size_t, Eigen::Index> count;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) ++count[sets.find(mesh.F(f, 0))];
+  std::size_t best = 0;
+  Eigen::Index best_count = -1;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const std::size_t root = sets.find(mesh.F(f, 0));
+    if (count[root] > best_count) {
+      best_count = count[root];
+      best = root;
+    }
+  }
+  std::vector<int> remap(static_cast<std::size_t>(nv), -1);
+  int kept = 0;
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    if (sets.find(static_cast<std::size_t>(v)) == best) remap[static_cast<std::size_t>(v)] = kept++;
+  }
+  Mesh out;
+  out.V.resize(kept, 3);
+  for (Eigen::Index v = 0; v < nv; ++v) {
+    if (remap[static_cast<std::size_t>(v)] >= 0) out.V.row(remap[static_cast<std::size_t>(v)]) = mesh.V.row(v);
+  }
+  std::vector<Eigen::RowVector3i> faces;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    if (sets.find(mesh.F(f, 0)) != best) continue;
+    faces.emplace_back(remap[mesh.F(f, 0)], remap[mesh.F(f, 1)], remap[mesh.F(f, 2)]);
+  }
+  out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t q = 0; q < faces.size(); ++q) out.F.row(static_cast<Eigen::Index>(q)) = faces[q];
+  return out;
+}
+
+}  // namespace tstn::geometry::internal

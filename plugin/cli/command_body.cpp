@@ -1,0 +1,50 @@
+// tstn body: writes a body model's mesh for a shape, to look at identities or feed other tools.
+#include "cli.h"
+#include "command.h"
+#include "tstn/geometry/load_body_model.h"
+#include "tstn/geometry/mesh_io.h"
+
+namespace tstn::cli {
+namespace {
+
+void describe(po::options_description& options, po::positional_options_description&) {
+  options.add_options()
+      ("body", po::value<std::string>()->default_value("procedural"),
+       "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("beta", po::value<std::string>()->default_value(""),
+       "comma-separated shape parameters (missing ones are 0, the mean shape)")
+      ("out,o", po::value<std::string>(), "mesh file to write (.obj, .ply, .off)")
+      ("list", "print the skeleton and the shape parameters");
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  const auto body = geometry::load_body_model(vm["body"].as<std::string>());
+  if (vm.count("list")) {
+    context.out << body->name() << " body: " << body->num_vertices() << " vertices, "
+                << body->faces().rows() << " triangles, " << body->skeleton().size() << " joints\n"
+                << "shape parameters:";
+    for (const auto& n : body->shape_parameter_names()) context.out << " " << n;
+    context.out << "\njoints:";
+    for (const auto& n : body->skeleton().names) context.out << " " << n;
+    context.out << "\n";
+  }
+  if (vm.count("out")) {
+    const std::string beta_text = vm["beta"].as<std::string>();
+    const Eigen::VectorXd beta = beta_text.empty() ? Eigen::VectorXd() : geometry::parse_beta(beta_text);
+    const std::string out = vm["out"].as<std::string>();
+    geometry::write_mesh(out, body->rest_mesh(beta));
+    context.out << "wrote " << out << "\n";
+  } else if (!vm.count("list")) {
+    throw po::error("give --out FILE or --list");
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+Command body_command() {
+  return {"body", "write a body model's mesh for given shape parameters", describe, run,
+          "[--body SPEC] [--beta B0,B1,...] --out FILE | --list"};
+}
+
+}  // namespace tstn::cli

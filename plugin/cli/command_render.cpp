@@ -1,0 +1,112 @@
+// tstn render: meshes or sequence frames to a PNG, headless.
+#include <fstream>
+
+#include "cli.h"
+#include "command.h"
+#include "input.h"
+#include "tstn/error.h"
+#include "tstn/eval/render.h"
+#include "tstn/geometry/internal/text_parse.h"
+
+namespace tstn::cli {
+namespace {
+
+void describe(po::options_description& options, po::positional_options_description& positional) {
+  options.add_options()
+      ("inputs", po::value<std::vector<std::string>>()->multitoken()->required(),
+       "meshes or sequences, drawn side by side")
+      ("out,o", po::value<std::string>()->required(), "PNG file to write")
+      ("frame", po::value<int>()->default_value(0), "frame of each sequence to draw")
+      ("values", po::value<std::string>(),
+       "text file of one number per vertex, drawn as a heat map on every input (blue low, red high)")
+      ("max-value", po::value<double>(), "heat-map value drawn red (default: the largest value)")
+      ("yaw", po::value<double>()->default_value(0.0), "turn about +Y in degrees; 0 shows the front")
+      ("pitch", po::value<double>()->default_value(0.0), "tilt in degrees")
+      ("width", po::value<int>()->default_value(800), "image width in pixels")
+      ("height", po::value<int>()->default_value(800), "image height in pixels");
+  positional.add("inputs", -1);
+}
+
+// Blue (0) through green and yellow to red (1).
+Eigen::RowVector3d heat_colour(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double r = std::clamp(1.5 - std::abs(4.0 * t - 3.0), 0.0, 1.0);
+  const double g = std::clamp(1.5 - std::abs(4.0 * t - 2.0), 0.0, 1.0);
+  const double b = std::clamp(1.5 - std::abs(4.0 * t - 1.0), 0.0, 1.0);
+  return {r, g, b};
+}
+
+Eigen::VectorXd read_values(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot open the values file", {path});
+  std::vector<double> values;
+  std::string line;
+  long lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::vector<std::string_view> tokens;
+    geometry::internal::split_tokens(line, tokens);
+    if (tokens.empty() || tokens[0].front() == '#') continue;
+    double v;
+    if (!geometry::internal::parse_double(tokens[0], v) || !std::isfinite(v)) {
+      throw InvalidInput("'" + std::string(tokens[0]) + "' is not a finite number", {path, lineno});
+    }
+    values.push_back(v);
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  eval::RenderOptions options;
+  options.width = vm["width"].as<int>();
+  options.height = vm["height"].as<int>();
+  options.yaw_degrees = vm["yaw"].as<double>();
+  options.pitch_degrees = vm["pitch"].as<double>();
+  const int frame = vm["frame"].as<int>();
+
+  std::vector<eval::RenderItem> items;
+  for (const std::string& source : vm["inputs"].as<std::vector<std::string>>()) {
+    const LoadedInput in = load_input(source, {});
+    eval::RenderItem item;
+    if (in.mesh) {
+      item.mesh = in.mesh->mesh;
+    } else {
+      const auto& seq = in.sequence->sequence;
+      if (frame < 0 || frame >= seq.num_frames()) {
+        throw InvalidInput("the sequence has " + std::to_string(seq.num_frames()) +
+                           " frames; --frame " + std::to_string(frame) + " is out of range", {source});
+      }
+      item.mesh = seq.frame(frame);
+    }
+    items.push_back(std::move(item));
+  }
+  if (vm.count("values")) {
+    const std::string path = vm["values"].as<std::string>();
+    const Eigen::VectorXd values = read_values(path);
+    const double top = vm.count("max-value") ? vm["max-value"].as<double>() : values.maxCoeff();
+    for (auto& item : items) {
+      if (values.size() != item.mesh.V.rows()) {
+        throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
+                           std::to_string(item.mesh.V.rows()) + " vertices", {path});
+      }
+      item.colours.resize(values.size(), 3);
+      for (Eigen::Index v = 0; v < values.size(); ++v) {
+        item.colours.row(v) = heat_colour(top > 0 ? values(v) / top : 0.0);
+      }
+    }
+  }
+  const std::string out = vm["out"].as<std::string>();
+  eval::write_png(out, eval::render(items, options));
+  context.out << "wrote " << out << " (" << options.width << "x" << options.height << ", "
+              << items.size() << " mesh" << (items.size() == 1 ? "" : "es") << ")\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+Command render_command() {
+  return {"render", "draw meshes or sequence frames to a PNG, headless", describe, run,
+          "<mesh-or-sequence>... --out FILE.png [--frame N] [--values FILE]"};
+}
+
+}  // namespace tstn::cli
