@@ -26,7 +26,12 @@ target_link_libraries(tstn_geometry PUBLIC Eigen3::Eigen Threads::Threads)
 # (cgal_remesh.cpp) and out of the public headers.
 target_sources(tstn_geometry PRIVATE
   src/body_model.cpp
+  src/bvh.cpp
   src/linear_blend_skinning.cpp
+  src/motion.cpp
+  src/motion_source.cpp
+  src/procedural_clips.cpp
+  src/retarget.cpp
   src/skeleton.cpp
 )
 if(NOT TSTN_NETWORK_ONLY)

@@ -34,5 +34,6 @@ Command convert_command();
 Command demo_command();
 Command render_command();
 Command body_command();
+Command animate_command();
 
 }  // namespace tstn::cli

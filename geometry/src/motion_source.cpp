@@ -1,0 +1,67 @@
+#include "tstn/geometry/motion_source.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tstn/error.h"
+#include "tstn/geometry/bvh.h"
+#include "tstn/geometry/procedural_clips.h"
+#include "tstn/geometry/retarget.h"
+
+namespace tstn::geometry {
+
+Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options) {
+  Motion m;
+  const auto& clips = procedural_clip_names();
+  if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
+    ClipOptions clip;
+    clip.seconds = options.seconds;
+    clip.fps = options.fps;
+    m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
+  } else {
+    std::string ext = std::filesystem::path(source).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".bvh") {
+      std::string known;
+      for (const auto& c : clips) known += c + ", ";
+      throw InvalidInput("unknown motion source '" + source + "'", {},
+                         "use a procedural clip (" + known + ") or a .bvh file");
+    }
+    BvhReadOptions bvh;
+    bvh.metres_per_unit = options.bvh_unit;
+    m = resample(read_bvh(source, bvh), options.fps);
+  }
+  if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {
+    throw InvalidInput("the motion has " + std::to_string(m.num_frames()) + " frames at " +
+                       std::to_string(options.fps) + " fps; the first frame " +
+                       std::to_string(options.first_frame) + " leaves none", {source});
+  }
+  m.frames.erase(m.frames.begin(), m.frames.begin() + options.first_frame);
+  if (options.max_frames > 0 && m.num_frames() > options.max_frames) m.frames.resize(static_cast<std::size_t>(options.max_frames));
+  return m;
+}
+
+std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta) {
+  if (motion.skeleton.names == body.skeleton().names && motion.skeleton.parents == body.skeleton().parents) {
+    return motion.frames;
+  }
+  RetargetOptions options;
+  options.body_name = body.name();
+  return retarget(motion, body.skeleton(), body.joints(beta), options);
+}
+
+MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const std::vector<Pose>& poses,
+                     double fps) {
+  MeshSequence seq;
+  seq.F = body.faces();
+  seq.fps = fps;
+  const Vertices rest = body.rest_vertices(beta);
+  const JointPositions P = body.joints(beta);
+  seq.frames.reserve(poses.size());
+  for (const Pose& pose : poses) {
+    seq.frames.push_back(linear_blend_skinning(rest, body.skeleton(), P, body.skin_weights(), pose));
+  }
+  return seq;
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,204 @@
+#include "tstn/geometry/retarget.h"
+
+#include <Eigen/Geometry>
+
+#include <functional>
+#include <string>
+
+#include "tstn/error.h"
+
+namespace tstn::geometry {
+namespace {
+
+// 3ds Max release name -> MotionBuilder release name.
+const std::map<std::string, std::string>& max_to_motionbuilder() {
+  static const std::map<std::string, std::string> m = {
+      {"LeftHip", "LeftUpLeg"},      {"LeftKnee", "LeftLeg"},       {"LeftAnkle", "LeftFoot"},
+      {"LeftToe", "LeftToeBase"},    {"RightHip", "RightUpLeg"},    {"RightKnee", "RightLeg"},
+      {"RightAnkle", "RightFoot"},   {"RightToe", "RightToeBase"},  {"lowerback", "LowerBack"},
+      {"Chest", "Spine"},            {"Chest2", "Spine1"},          {"lowerneck", "Neck"},
+      {"Neck", "Neck1"},             {"LeftCollar", "LeftShoulder"}, {"LeftShoulder", "LeftArm"},
+      {"LeftElbow", "LeftForeArm"},  {"LeftWrist", "LeftHand"},     {"lhand", "LeftFingerBase"},
+      {"RightCollar", "RightShoulder"}, {"RightShoulder", "RightArm"},
+      {"RightElbow", "RightForeArm"}, {"RightWrist", "RightHand"},  {"rhand", "RightFingerBase"}};
+  return m;
+}
+
+// The frame spanned by an up direction and a lateral one (Gram-Schmidt), as columns x, y, z.
+Eigen::Matrix3d frame(const Eigen::Vector3d& up, const Eigen::Vector3d& lateral) {
+  const Eigen::Vector3d y = up.normalized();
+  const Eigen::Vector3d x = (lateral - lateral.dot(y) * y).normalized();
+  Eigen::Matrix3d F;
+  F.col(0) = x;
+  F.col(1) = y;
+  F.col(2) = x.cross(y);
+  return F;
+}
+
+}  // namespace
+
+Skeleton canonical_cmu_skeleton(const Skeleton& skeleton) {
+  if (skeleton.find("LeftUpLeg") >= 0 || skeleton.find("LeftHip") < 0) return skeleton;
+  Skeleton out = skeleton;
+  for (auto& name : out.names) {
+    const auto it = max_to_motionbuilder().find(name);
+    if (it != max_to_motionbuilder().end()) name = it->second;
+  }
+  return out;
+}
+
+JointMap cmu_joint_map(const std::string& body_name) {
+  if (body_name == "procedural") {
+    return {{"pelvis", "Hips"},          {"spine", "LowerBack"},      {"chest", "Spine1"},
+            {"neck", "Neck"},            {"head", "Head"},            {"l_clavicle", "LeftShoulder"},
+            {"l_shoulder", "LeftArm"},   {"l_elbow", "LeftForeArm"},  {"l_wrist", "LeftHand"},
+            {"r_clavicle", "RightShoulder"}, {"r_shoulder", "RightArm"},
+            {"r_elbow", "RightForeArm"}, {"r_wrist", "RightHand"},    {"l_hip", "LeftUpLeg"},
+            {"l_knee", "LeftLeg"},       {"l_ankle", "LeftFoot"},     {"l_toe", "LeftToeBase"},
+            {"r_hip", "RightUpLeg"},     {"r_knee", "RightLeg"},      {"r_ankle", "RightFoot"},
+            {"r_toe", "RightToeBase"}};
+  }
+  if (body_name == "makehuman") {
+    // The cmu_mb rig uses the MotionBuilder names themselves.
+    JointMap m;
+    for (const char* n :
+         {"Hips", "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RHipJoint",
+          "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase", "LowerBack", "Spine", "Spine1",
+          "Neck", "Neck1", "Head", "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
+          "LeftFingerBase", "LeftHandIndex1", "LThumb", "RightShoulder", "RightArm",
+          "RightForeArm", "RightHand", "RightFingerBase", "RightHandIndex1", "RThumb"}) {
+      m[n] = n;
+    }
+    return m;
+  }
+  throw InvalidInput("there is no built-in CMU joint map for the body '" + body_name + "'", {},
+                     "pass a joint map");
+}
+
+std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
+                           const JointPositions& body_joints, const RetargetOptions& options) {
+  motion.validate();
+  const Skeleton source = canonical_cmu_skeleton(motion.skeleton);
+  const JointMap map = options.joint_map.empty() ? cmu_joint_map(options.body_name) : options.joint_map;
+  const int J = body.size();
+
+  // Resolve names, collecting every problem for one message.
+  std::vector<int> src(static_cast<std::size_t>(J), -1);
+  std::string missing;
+  for (const auto& [body_name, source_name] : map) {
+    const int b = body.find(body_name);
+    const int m = source.find(source_name);
+    if (b < 0) continue;  // a map may name joints this body lacks (MakeHuman's finger bones)
+    if (m < 0) {
+      missing += (missing.empty() ? "" : ", ") + source_name + " (for " + body_name + ")";
+      continue;
+    }
+    src[static_cast<std::size_t>(b)] = m;
+  }
+  if (src[0] < 0 && missing.empty()) missing = "a joint for the body's root " + body.names[0];
+  if (!missing.empty()) {
+    std::string have;
+    for (const auto& n : motion.skeleton.names) have += (have.empty() ? "" : ", ") + n;
+    throw InvalidInput("cannot map the motion onto the " + options.body_name +
+                           " skeleton: it lacks " + missing,
+                       {motion.source}, "its joints are: " + have + "; pass a joint map");
+  }
+
+  const JointPositions S = motion.rest_joints();
+  // The nearest mapped descendants of a body joint, and its rest-pose correction C_b, which turns
+  // the body's rest bone direction into the source's (C_b d_body = d_source).
+  std::vector<Eigen::Matrix3d> correction(static_cast<std::size_t>(J), Eigen::Matrix3d::Identity());
+  std::function<void(int, std::vector<int>&)> mapped_below = [&](int j, std::vector<int>& out) {
+    for (int c : body.children(j)) {
+      if (src[static_cast<std::size_t>(c)] >= 0) out.push_back(c);
+      else mapped_below(c, out);
+    }
+  };
+  for (int b = 0; b < J; ++b) {
+    const int p = body.parents[static_cast<std::size_t>(b)];
+    if (src[static_cast<std::size_t>(b)] < 0) {
+      correction[static_cast<std::size_t>(b)] = p < 0 ? Eigen::Matrix3d::Identity() : correction[static_cast<std::size_t>(p)];
+      continue;
+    }
+    std::vector<int> below;
+    mapped_below(b, below);
+    const int m = src[static_cast<std::size_t>(b)];
+    if (below.empty()) {
+      correction[static_cast<std::size_t>(b)] = p < 0 ? Eigen::Matrix3d::Identity() : correction[static_cast<std::size_t>(p)];
+      continue;
+    }
+    auto dir_body = [&](int c) { return Eigen::Vector3d((body_joints.row(c) - body_joints.row(b)).transpose()); };
+    auto dir_src = [&](int c) {
+      return Eigen::Vector3d((S.row(src[static_cast<std::size_t>(c)]) - S.row(m)).transpose());
+    };
+    if (p < 0 && below.size() >= 3) {
+      // The root: a full frame from the most upward child and the two others (the hips).
+      std::size_t up = 0;
+      for (std::size_t k = 1; k < below.size(); ++k) {
+        if (dir_body(below[k]).normalized().y() > dir_body(below[up]).normalized().y()) up = k;
+      }
+      std::vector<int> side;
+      for (std::size_t k = 0; k < below.size(); ++k) if (k != up) side.push_back(below[k]);
+      const Eigen::Matrix3d Fb = frame(dir_body(below[up]), dir_body(side[0]) - dir_body(side[1]));
+      const Eigen::Matrix3d Fs = frame(dir_src(below[up]), dir_src(side[0]) - dir_src(side[1]));
+      correction[static_cast<std::size_t>(b)] = Fs * Fb.transpose();
+      continue;
+    }
+    Eigen::Vector3d db = Eigen::Vector3d::Zero(), ds = Eigen::Vector3d::Zero();
+    for (int c : below) {
+      db += dir_body(c).normalized();
+      ds += dir_src(c).normalized();
+    }
+    correction[static_cast<std::size_t>(b)] =
+        Eigen::Quaterniond::FromTwoVectors(db, ds).toRotationMatrix();
+  }
+
+  // Hip heights above the lowest rest joint scale the root translation.
+  auto hip_height = [](const JointPositions& P, int root) {
+    return P(root, 1) - P.col(1).minCoeff();
+  };
+  const double source_height = hip_height(S, src[0]);
+  const double scale = source_height > 1e-9 ? hip_height(body_joints, 0) / source_height : 1.0;
+
+  std::vector<Pose> out;
+  out.reserve(motion.frames.size());
+  const int JS = source.size();
+  std::vector<Eigen::Matrix3d> Gs(static_cast<std::size_t>(JS)), Gb(static_cast<std::size_t>(J));
+  std::vector<Eigen::Vector3d> position(static_cast<std::size_t>(JS));
+  for (const Pose& frame_pose : motion.frames) {
+    for (int m = 0; m < JS; ++m) {
+      const std::size_t mi = static_cast<std::size_t>(m);
+      const int p = source.parents[mi];
+      const Eigen::Matrix3d R = frame_pose.rotations[mi].normalized().toRotationMatrix();
+      const Eigen::Vector3d offset = motion.offsets.row(m).transpose();
+      if (p < 0) {
+        Gs[mi] = R;
+        position[mi] = offset + frame_pose.translation;
+      } else {
+        const std::size_t pi = static_cast<std::size_t>(p);
+        Gs[mi] = Gs[pi] * R;
+        position[mi] = position[pi] + Gs[pi] * offset;
+      }
+    }
+    Pose pose = Pose::identity(J);
+    for (int b = 0; b < J; ++b) {
+      const int p = body.parents[static_cast<std::size_t>(b)];
+      const int m = src[static_cast<std::size_t>(b)];
+      if (m >= 0) {
+        // G_b = G_m C_b: the body's bone points where the source's bone points (G_b d_b = G_m d_s).
+        Gb[static_cast<std::size_t>(b)] = Gs[static_cast<std::size_t>(m)] * correction[static_cast<std::size_t>(b)];
+      } else {
+        Gb[static_cast<std::size_t>(b)] = p < 0 ? Eigen::Matrix3d::Identity() : Gb[static_cast<std::size_t>(p)];
+      }
+      const Eigen::Matrix3d local = p < 0 ? Gb[static_cast<std::size_t>(b)]
+                                          : Eigen::Matrix3d(Gb[static_cast<std::size_t>(p)].transpose() * Gb[static_cast<std::size_t>(b)]);
+      pose.rotations[static_cast<std::size_t>(b)] = Eigen::Quaterniond(local);
+    }
+    // The source root's position, scaled to the body, less the body's rest root.
+    pose.translation = scale * position[static_cast<std::size_t>(src[0])] - body_joints.row(0).transpose();
+    out.push_back(std::move(pose));
+  }
+  return out;
+}
+
+}  // namespace tstn::geometry

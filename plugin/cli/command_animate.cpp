@@ -1,0 +1,55 @@
+// tstn animate: a body performing a motion (a procedural clip or a BVH file), as a mesh sequence.
+#include "cli.h"
+#include "command.h"
+#include "tstn/geometry/load_body_model.h"
+#include "tstn/geometry/motion_source.h"
+#include "tstn/geometry/sequence_io.h"
+
+namespace tstn::cli {
+namespace {
+
+void describe(po::options_description& options, po::positional_options_description&) {
+  options.add_options()
+      ("body", po::value<std::string>()->default_value("procedural"),
+       "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("beta", po::value<std::string>()->default_value(""), "comma-separated shape parameters")
+      ("motion", po::value<std::string>()->default_value("walk"),
+       "walk, run, jump, squat, wave, kick, turn, or a .bvh file")
+      ("fps", po::value<double>()->default_value(30.0), "output frame rate")
+      ("seconds", po::value<double>()->default_value(2.0), "length of a procedural clip")
+      ("frames", po::value<int>()->default_value(0), "keep at most this many frames (0: all)")
+      ("first-frame", po::value<int>()->default_value(0), "skip the frames before this one")
+      ("out,o", po::value<std::string>()->required(), "output folder, frame pattern or .txt list")
+      ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"),
+       "frame file names inside a folder or beside a list");
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  const auto body = geometry::load_body_model(vm["body"].as<std::string>());
+  const std::string beta_text = vm["beta"].as<std::string>();
+  const Eigen::VectorXd beta = beta_text.empty() ? Eigen::VectorXd() : geometry::parse_beta(beta_text);
+  geometry::MotionSourceOptions options;
+  options.fps = vm["fps"].as<double>();
+  options.seconds = vm["seconds"].as<double>();
+  options.max_frames = vm["frames"].as<int>();
+  options.first_frame = vm["first-frame"].as<int>();
+  const geometry::Motion motion = geometry::load_motion(vm["motion"].as<std::string>(), *body, options);
+  const geometry::MeshSequence seq =
+      geometry::animate(*body, beta, geometry::body_poses(motion, *body, beta), options.fps);
+  geometry::SequenceWriteOptions write;
+  write.frame_pattern = vm["frame-pattern"].as<std::string>();
+  const std::string out = vm["out"].as<std::string>();
+  geometry::write_sequence(out, seq, write);
+  context.out << "wrote " << seq.num_frames() << " frames of " << motion.source << " on the "
+              << body->name() << " body to " << out << "\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+Command animate_command() {
+  return {"animate", "pose a body with a procedural clip or a BVH file, as a mesh sequence", describe, run,
+          "[--body SPEC] [--beta ...] [--motion walk|FILE.bvh] --out DIR"};
+}
+
+}  // namespace tstn::cli
