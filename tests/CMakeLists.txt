@@ -32,7 +32,7 @@ tstn_test(test_network
 
 if(NOT TSTN_NETWORK_ONLY)
   tstn_test(test_bodies
-    SOURCES geometry/test_procedural_body.cpp
+    SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp
     LIBS tstn::geometry)
 
   tstn_test(test_evaluation

@@ -105,7 +105,7 @@ Angles run(double t, double speed) {
 
 Angles jump(double t, double speed) {
   const double u = std::fmod(t * speed / 1.6, 1.0);
-  const double crouch = bump(u, 0.22, 0.07) + 0.8 * bump(u, 0.86, 0.05);
+  const double crouch = bump(u, 0.22, 0.08) + 0.8 * bump(u, 0.86, 0.07);
   const double flight = bump(u, 0.56, 0.08);
   Angles a;
   a.hip_l = a.hip_r = 70 * crouch + 5 * flight;
@@ -150,7 +150,7 @@ Angles wave(double t, double speed) {
 
 Angles kick(double t, double speed) {
   const double u = std::fmod(t * speed / 1.8, 1.0);
-  const double chamber = bump(u, 0.35, 0.06), strike = bump(u, 0.48, 0.05);
+  const double chamber = bump(u, 0.35, 0.07), strike = bump(u, 0.5, 0.065);
   Angles a;
   a.hip_r = 50 * chamber + 85 * strike;
   a.knee_r = 90 * chamber + 5 * strike;
