@@ -39,7 +39,9 @@ if(NOT TSTN_NETWORK_ONLY)
     src/cgal_remesh.cpp
     src/marching_tetrahedra.cpp
     src/load_body_model.cpp
+    src/makehuman_body.cpp
+    src/read_gzip.cpp
     src/procedural_body.cpp
   )
-  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL)
+  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ZLIB::ZLIB)
 endif()

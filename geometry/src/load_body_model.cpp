@@ -4,6 +4,7 @@
 
 #include "tstn/error.h"
 #include "tstn/geometry/internal/text_parse.h"
+#include "tstn/geometry/makehuman_body.h"
 #include "tstn/geometry/procedural_body.h"
 
 namespace tstn::geometry {
@@ -19,6 +20,10 @@ BodyModel::Ptr load_body_model(const std::string& spec) {
                          {}, "write procedural or procedural:3000");
     }
     return std::make_shared<ProceduralBody>(options);
+  }
+  if (kind == "makehuman") {
+    if (arg.empty()) throw InvalidInput("body '" + spec + "' names no folder", {}, "write makehuman:FOLDER");
+    return std::make_shared<MakeHumanBody>(arg);
   }
   throw InvalidInput("unknown body model '" + spec + "'", {},
                      "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");

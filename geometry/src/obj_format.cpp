@@ -145,8 +145,12 @@ MeshFile parse_obj(std::string_view text, const std::string& file,
   out.polygons_split = std::count_if(triangles.begin(), triangles.end(),
                                      [](const Triangle& t) { return t.splits_polygon; });
   out.mesh.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  out.face_groups.resize(triangles.size());
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     const Triangle& t = triangles[f];
+    out.face_groups[f] = t.group < 0 || statements[static_cast<std::size_t>(t.group)].empty()
+                             ? -1
+                             : statements[static_cast<std::size_t>(t.group)].front();
     out.mesh.F.row(static_cast<Eigen::Index>(f)) << new_index[t.a], new_index[t.b], new_index[t.c];
   }
   return out;

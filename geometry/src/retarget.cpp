@@ -65,10 +65,12 @@ JointMap cmu_joint_map(const std::string& body_name) {
          {"Hips", "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RHipJoint",
           "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase", "LowerBack", "Spine", "Spine1",
           "Neck", "Neck1", "Head", "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
-          "LeftFingerBase", "LeftHandIndex1", "LThumb", "RightShoulder", "RightArm",
-          "RightForeArm", "RightHand", "RightFingerBase", "RightHandIndex1", "RThumb"}) {
+          "LeftFingerBase", "LThumb", "RightShoulder", "RightArm", "RightForeArm", "RightHand",
+          "RightFingerBase", "RThumb"}) {
       m[n] = n;
     }
+    m["LeftHandFinger1"] = "LFingers";
+    m["RightHandFinger1"] = "RFingers";
     return m;
   }
   throw InvalidInput("there is no built-in CMU joint map for the body '" + body_name + "'", {},
@@ -108,10 +110,15 @@ std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
   // The nearest mapped descendants of a body joint, and its rest-pose correction C_b, which turns
   // the body's rest bone direction into the source's (C_b d_body = d_source).
   std::vector<Eigen::Matrix3d> correction(static_cast<std::size_t>(J), Eigen::Matrix3d::Identity());
-  std::function<void(int, std::vector<int>&)> mapped_below = [&](int j, std::vector<int>& out) {
+  // A joint's reference descendants: the nearest mapped ones that sit apart from it in both rest
+  // poses (MakeHuman's LHipJoint starts where Hips does, CMU's too), so each gives a direction.
+  std::function<void(int, int, std::vector<int>&)> mapped_below = [&](int b, int j, std::vector<int>& out) {
     for (int c : body.children(j)) {
-      if (src[static_cast<std::size_t>(c)] >= 0) out.push_back(c);
-      else mapped_below(c, out);
+      const int m = src[static_cast<std::size_t>(c)];
+      const bool apart = m >= 0 && (body_joints.row(c) - body_joints.row(b)).norm() > 1e-6 &&
+                         (S.row(m) - S.row(src[static_cast<std::size_t>(b)])).norm() > 1e-6;
+      if (apart) out.push_back(c);
+      else mapped_below(b, c, out);
     }
   };
   for (int b = 0; b < J; ++b) {
@@ -121,7 +128,7 @@ std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
       continue;
     }
     std::vector<int> below;
-    mapped_below(b, below);
+    mapped_below(b, b, below);
     const int m = src[static_cast<std::size_t>(b)];
     if (below.empty()) {
       correction[static_cast<std::size_t>(b)] = p < 0 ? Eigen::Matrix3d::Identity() : correction[static_cast<std::size_t>(p)];

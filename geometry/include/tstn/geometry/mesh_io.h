@@ -31,6 +31,8 @@ struct MeshReadOptions {
 struct MeshFile {
   Mesh mesh;
   std::vector<std::string> groups;     // OBJ group names in order of first appearance
+  std::vector<int> face_groups;        // OBJ: per triangle, the index in `groups` of the first name
+                                       // of its `g` statement, or -1 before any; empty otherwise
   Eigen::Index polygons_split = 0;     // faces with more than three corners that were triangulated
   Eigen::Index degenerate_faces = 0;   // see validate_mesh
   Eigen::Index file_vertices = 0;      // vertices in the file, before any group selection
