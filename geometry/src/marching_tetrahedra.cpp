@@ -58,10 +58,15 @@ Mesh marching_tetrahedra(const std::function<double(const Eigen::Vector3d&)>& f,
     edge_vertex.emplace(key, id);
     return id;
   };
-  auto emit = [&](int a, int b, int c, const Eigen::Vector3d& outward) {
-    const Eigen::Vector3d n = (points[b] - points[a]).cross(points[c] - points[a]).transpose();
-    if (n.dot(outward) < 0) std::swap(b, c);
+  // Orientation is decided combinatorially from the sign of the tetrahedron's volume (never zero
+  // on the grid), not from the triangle's normal, which is noise for a near-degenerate triangle.
+  auto emit = [&](int a, int b, int c, bool flip) {
+    if (flip) std::swap(b, c);
     triangles.emplace_back(a, b, c);
+  };
+  auto volume_sign = [](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                        const Eigen::Vector3d& p3) {
+    return (p1 - p0).dot((p2 - p0).cross(p3 - p0)) > 0;
   };
 
   for (long k = 0; k + 1 < nz; ++k) {
@@ -84,20 +89,20 @@ Mesh marching_tetrahedra(const std::function<double(const Eigen::Vector3d&)>& f,
           if (n_in == 0 || n_out == 0) continue;
           auto p = [&](int c) { return position(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)); };
           auto v = [&](int a, int b) { return vertex_on(id[a], id[b], p(a), p(b)); };
-          Eigen::Vector3d centre_in = Eigen::Vector3d::Zero(), centre_out = Eigen::Vector3d::Zero();
-          for (int q = 0; q < n_in; ++q) centre_in += p(in[q]) / n_in;
-          for (int q = 0; q < n_out; ++q) centre_out += p(out[q]) / n_out;
-          const Eigen::Vector3d outward = centre_out - centre_in;
+          // A triangle (p_ij, p_ik, p_il) around corner i faces away from i when (i, j, k, l) is
+          // positively oriented; a quad likewise for (i0, i1, o0, o1).
           if (n_in == 1) {
-            emit(v(in[0], out[0]), v(in[0], out[1]), v(in[0], out[2]), outward);
+            const bool positive = volume_sign(p(in[0]), p(out[0]), p(out[1]), p(out[2]));
+            emit(v(in[0], out[0]), v(in[0], out[1]), v(in[0], out[2]), !positive);
           } else if (n_in == 3) {
-            emit(v(out[0], in[0]), v(out[0], in[1]), v(out[0], in[2]), outward);
+            const bool positive = volume_sign(p(out[0]), p(in[0]), p(in[1]), p(in[2]));
+            emit(v(out[0], in[0]), v(out[0], in[1]), v(out[0], in[2]), positive);
           } else {
-            // A quad through the four crossing edges, in cyclic order.
+            const bool positive = volume_sign(p(in[0]), p(in[1]), p(out[0]), p(out[1]));
             const int a = v(in[0], out[0]), b = v(in[0], out[1]);
             const int c = v(in[1], out[1]), d = v(in[1], out[0]);
-            emit(a, b, c, outward);
-            emit(a, c, d, outward);
+            emit(a, b, c, !positive);
+            emit(a, c, d, !positive);
           }
         }
       }

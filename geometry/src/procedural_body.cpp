@@ -191,16 +191,23 @@ ProceduralBody::ProceduralBody(const ProceduralBodyOptions& options) : data_(std
   const std::vector<Primitive> prims = primitives(d.joints);
   const auto field = [&prims](const Vec3& p) { return body_field(prims, p); };
 
-  // Edge length of an equilateral mesh with the target vertex count over the body's ~1.9 m^2
-  // (F = 2V, area per triangle sqrt(3)/4 L^2), corrected once from the first result.
-  const double area_guess = 1.9;
-  double edge = std::sqrt(2.0 * area_guess / (std::sqrt(3.0) * options.target_vertices));
-  const double spacing = std::clamp(edge / 2.5, 0.005, 0.012);
+  // The grid follows the edge length the target count needs over a typical body's ~1.9 m^2; the
+  // remeshing then uses the polygonised surface's own area: an equilateral mesh of V vertices has
+  // F = 2V triangles of area sqrt(3)/4 L^2 each.
+  const double typical_edge = std::sqrt(2.0 * 1.9 / (std::sqrt(3.0) * options.target_vertices));
+  const double spacing = std::clamp(typical_edge / 2.5, 0.005, 0.012);
   const Mesh raw = internal::largest_component(internal::marching_tetrahedra(
       field, Vec3(-1.0, -0.03, -0.22), Vec3(1.0, 1.80, 0.27), spacing));
+  // CGAL's isotropic remeshing gives about 17% more vertices than that ideal; a count still more
+  // than 4% off is corrected by one more pass.
+  const double area = face_areas(raw.V, raw.F).sum();
+  double edge = std::sqrt(2.0 * area * 1.17 / (std::sqrt(3.0) * options.target_vertices));
   Mesh mesh = internal::isotropic_remesh(raw, edge, 3);
-  edge *= std::sqrt(static_cast<double>(mesh.V.rows()) / options.target_vertices);
-  mesh = internal::isotropic_remesh(raw, edge, 3);
+  const double ratio = static_cast<double>(mesh.V.rows()) / options.target_vertices;
+  if (std::abs(ratio - 1.0) > 0.04) {
+    edge *= std::sqrt(ratio);
+    mesh = internal::isotropic_remesh(raw, edge, 3);
+  }
   project_to_surface(prims, mesh.V);
   d.rest = std::move(mesh);
   d.rest_normals = vertex_normals(d.rest.V, d.rest.F);
