@@ -32,8 +32,8 @@ tstn_test(test_network
 
 if(NOT TSTN_NETWORK_ONLY)
   tstn_test(test_bodies
-    SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp
-    LIBS tstn::geometry)
+    SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp geometry/test_makehuman_body.cpp
+    LIBS tstn::geometry ZLIB::ZLIB)
 
   tstn_test(test_evaluation
     SOURCES evaluation/test_rmsd.cpp
