@@ -36,11 +36,13 @@ target_sources(tstn_geometry PRIVATE
 )
 if(NOT TSTN_NETWORK_ONLY)
   target_sources(tstn_geometry PRIVATE
+    src/cgal_decimate.cpp
     src/cgal_remesh.cpp
     src/marching_tetrahedra.cpp
     src/load_body_model.cpp
     src/makehuman_body.cpp
     src/read_gzip.cpp
+    src/template_decimation.cpp
     src/procedural_body.cpp
   )
   target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -6,10 +6,22 @@
 #include "tstn/geometry/internal/text_parse.h"
 #include "tstn/geometry/makehuman_body.h"
 #include "tstn/geometry/procedural_body.h"
+#include "tstn/geometry/template_decimation.h"
 
 namespace tstn::geometry {
 
-BodyModel::Ptr load_body_model(const std::string& spec) {
+namespace {
+BodyModel::Ptr load_full_body_model(const std::string& spec);
+}  // namespace
+
+BodyModel::Ptr load_body_model(const std::string& spec, int decimate_to) {
+  BodyModel::Ptr body = load_full_body_model(spec);
+  if (decimate_to <= 0) return body;
+  return std::make_shared<DecimatedBody>(body, decimate_to);
+}
+
+namespace {
+BodyModel::Ptr load_full_body_model(const std::string& spec) {
   const std::size_t colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
@@ -28,6 +40,7 @@ BodyModel::Ptr load_body_model(const std::string& spec) {
   throw InvalidInput("unknown body model '" + spec + "'", {},
                      "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");
 }
+}  // namespace
 
 Eigen::VectorXd parse_beta(const std::string& text) {
   std::vector<double> values;

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "tstn/error.h"
@@ -166,6 +167,10 @@ std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
   };
   const double source_height = hip_height(S, src[0]);
   const double scale = source_height > 1e-9 ? hip_height(body_joints, 0) / source_height : 1.0;
+  // Floors: the lowest joint the source reaches over the whole motion, and the body's lowest rest
+  // joint. The body's root keeps the source root's scaled height above the floor.
+  double source_floor = std::numeric_limits<double>::infinity();
+  const double body_floor = body_joints.col(1).minCoeff();
 
   std::vector<Pose> out;
   out.reserve(motion.frames.size());
@@ -201,10 +206,11 @@ std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
                                           : Eigen::Matrix3d(Gb[static_cast<std::size_t>(p)].transpose() * Gb[static_cast<std::size_t>(b)]);
       pose.rotations[static_cast<std::size_t>(b)] = Eigen::Quaterniond(local);
     }
-    // The source root's position, scaled to the body, less the body's rest root.
+    for (const auto& p : position) source_floor = std::min(source_floor, p.y());
     pose.translation = scale * position[static_cast<std::size_t>(src[0])] - body_joints.row(0).transpose();
     out.push_back(std::move(pose));
   }
+  for (Pose& pose : out) pose.translation.y() += body_floor - scale * source_floor;
   return out;
 }
 

@@ -12,6 +12,8 @@ void describe(po::options_description& options, po::positional_options_descripti
   options.add_options()
       ("body", po::value<std::string>()->default_value("procedural"),
        "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("decimate", po::value<int>()->default_value(0),
+       "decimate the body's template to this many vertices, with exact correspondence (0: no)")
       ("beta", po::value<std::string>()->default_value(""), "comma-separated shape parameters")
       ("motion", po::value<std::string>()->default_value("walk"),
        "walk, run, jump, squat, wave, kick, turn, or a .bvh file")
@@ -25,7 +27,7 @@ void describe(po::options_description& options, po::positional_options_descripti
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
-  const auto body = geometry::load_body_model(vm["body"].as<std::string>());
+  const auto body = geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
   const std::string beta_text = vm["beta"].as<std::string>();
   const Eigen::VectorXd beta = beta_text.empty() ? Eigen::VectorXd() : geometry::parse_beta(beta_text);
   geometry::MotionSourceOptions options;

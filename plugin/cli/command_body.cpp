@@ -11,6 +11,8 @@ void describe(po::options_description& options, po::positional_options_descripti
   options.add_options()
       ("body", po::value<std::string>()->default_value("procedural"),
        "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("decimate", po::value<int>()->default_value(0),
+       "decimate the body's template to this many vertices, with exact correspondence (0: no)")
       ("beta", po::value<std::string>()->default_value(""),
        "comma-separated shape parameters (missing ones are 0, the mean shape)")
       ("out,o", po::value<std::string>(), "mesh file to write (.obj, .ply, .off)")
@@ -18,7 +20,7 @@ void describe(po::options_description& options, po::positional_options_descripti
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
-  const auto body = geometry::load_body_model(vm["body"].as<std::string>());
+  const auto body = geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
   if (vm.count("list")) {
     context.out << body->name() << " body: " << body->num_vertices() << " vertices, "
                 << body->faces().rows() << " triangles, " << body->skeleton().size() << " joints\n"

@@ -154,9 +154,13 @@ TEST(Retarget, MappingASkeletonOntoItselfReproducesThePoses) {
   const JointPositions P = body().joints(Eigen::VectorXd());
   const std::vector<Pose> poses = retarget(renamed, body().skeleton(), P, {});
   ASSERT_EQ(poses.size(), clip.frames.size());
+  // Equal up to one vertical shift for the whole clip (the floors are found differently).
+  const double shift = poses[0].translation.y() - clip.frames[0].translation.y();
+  EXPECT_LT(std::abs(shift), 0.05);
   for (std::size_t t = 0; t < poses.size(); ++t) {
     const JointPositions a = posed_joints(body().skeleton(), P, clip.frames[t]);
-    const JointPositions b = posed_joints(body().skeleton(), P, poses[t]);
+    JointPositions b = posed_joints(body().skeleton(), P, poses[t]);
+    b.col(1).array() -= shift;
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9) << t;
   }
 }

@@ -10,9 +10,10 @@
 
 namespace tstn::geometry {
 
+// decimate_to > 0 wraps the body in a DecimatedBody of that many vertices (at most).
 // Throws tstn::InvalidInput for an unknown kind (listing the known ones) and whatever the backend
 // throws for its data.
-BodyModel::Ptr load_body_model(const std::string& spec);
+BodyModel::Ptr load_body_model(const std::string& spec, int decimate_to = 0);
 
 // Parses "0.5,-1,2" into beta. Throws tstn::InvalidInput naming the bad entry.
 Eigen::VectorXd parse_beta(const std::string& text);

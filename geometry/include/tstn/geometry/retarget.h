@@ -2,7 +2,9 @@
 // joint names (DESIGN.md, Motion). Each mapped body joint takes the global rotation of its source
 // joint, corrected once for the difference between the two rest poses (bone directions, and a full
 // frame at the root); unmapped body joints follow their parent. The root translation is scaled by
-// the ratio of the two skeletons' hip heights.
+// the ratio of the two skeletons' hip heights, and heights are measured from each one's floor (the
+// lowest joint the source reaches in the motion; the body's lowest rest joint), so the body stands
+// on the floor whatever the origin of either.
 #pragma once
 
 #include <map>

@@ -1,0 +1,103 @@
+// Edge-collapse simplification and closest-point queries; the only translation unit that includes
+// CGAL's simplification and AABB-tree headers.
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
+#include <Eigen/Geometry>
+
+#include <array>
+
+#include "tstn/error.h"
+#include "tstn/geometry/internal/cgal_mesh_ops.h"
+
+namespace tstn::geometry::internal {
+namespace {
+
+namespace pmp = CGAL::Polygon_mesh_processing;
+namespace sms = CGAL::Surface_mesh_simplification;
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<Point>;
+
+SurfaceMesh to_surface_mesh(const Mesh& mesh) {
+  std::vector<Point> points;
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) points.emplace_back(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2));
+  std::vector<std::array<std::size_t, 3>> polygons;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    polygons.push_back({static_cast<std::size_t>(mesh.F(f, 0)), static_cast<std::size_t>(mesh.F(f, 1)),
+                        static_cast<std::size_t>(mesh.F(f, 2))});
+  }
+  if (!pmp::is_polygon_soup_a_polygon_mesh(polygons)) {
+    throw InvalidInput("the triangles do not form a manifold polygon mesh");
+  }
+  SurfaceMesh sm;
+  pmp::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  return sm;
+}
+
+}  // namespace
+
+Mesh decimate_edge_collapse(const Mesh& mesh, int target_vertices) {
+  SurfaceMesh sm = to_surface_mesh(mesh);
+  // A closed triangle mesh of V vertices has 3V - 6 edges.
+  const std::size_t target_edges = static_cast<std::size_t>(std::max(12, 3 * target_vertices - 6));
+  sms::Count_stop_predicate<SurfaceMesh> stop(target_edges);
+  sms::edge_collapse(sm, stop,
+                     CGAL::parameters::get_cost(sms::LindstromTurk_cost<SurfaceMesh>())
+                         .get_placement(sms::LindstromTurk_placement<SurfaceMesh>()));
+  sm.collect_garbage();
+  Mesh out;
+  out.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
+  for (auto v : sm.vertices()) {
+    const Point& p = sm.point(v);
+    out.V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
+  }
+  out.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
+  Eigen::Index row = 0;
+  for (auto f : sm.faces()) {
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) out.F(row, k++) = static_cast<int>(v.idx());
+    ++row;
+  }
+  return out;
+}
+
+SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points) {
+  SurfaceMesh sm = to_surface_mesh(surface);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Tree tree(faces(sm).first, faces(sm).second, sm);
+  tree.accelerate_distance_queries();
+  SurfacePoints out;
+  out.faces.resize(static_cast<std::size_t>(points.rows()));
+  out.weights.resize(points.rows(), 3);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const auto [p, face] = tree.closest_point_and_primitive(Point(points(i, 0), points(i, 1), points(i, 2)));
+    // Face indices are preserved by polygon_soup_to_polygon_mesh on a fresh mesh.
+    const int f = static_cast<int>(face.idx());
+    out.faces[static_cast<std::size_t>(i)] = f;
+    const Eigen::Vector3d a = surface.V.row(surface.F(f, 0)).transpose();
+    const Eigen::Vector3d b = surface.V.row(surface.F(f, 1)).transpose();
+    const Eigen::Vector3d c = surface.V.row(surface.F(f, 2)).transpose();
+    const Eigen::Vector3d q(p.x(), p.y(), p.z());
+    // Barycentric coordinates of q in (a, b, c) by areas of the sub-triangles.
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double area = n.squaredNorm();
+    double wb = area > 0 ? (q - a).cross(c - a).dot(n) / area : 0.0;
+    double wc = area > 0 ? (b - a).cross(q - a).dot(n) / area : 0.0;
+    wb = std::clamp(wb, 0.0, 1.0);
+    wc = std::clamp(wc, 0.0, 1.0 - wb);
+    out.weights.row(i) << 1.0 - wb - wc, wb, wc;
+  }
+  return out;
+}
+
+}  // namespace tstn::geometry::internal
