@@ -42,6 +42,7 @@ if(NOT TSTN_NETWORK_ONLY)
     src/load_body_model.cpp
     src/makehuman_body.cpp
     src/read_gzip.cpp
+    src/soft_tissue.cpp
     src/template_decimation.cpp
     src/procedural_body.cpp
   )

@@ -4,6 +4,7 @@
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/motion_source.h"
 #include "tstn/geometry/sequence_io.h"
+#include "tstn/geometry/soft_tissue.h"
 
 namespace tstn::cli {
 namespace {
@@ -21,6 +22,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("seconds", po::value<double>()->default_value(2.0), "length of a procedural clip")
       ("frames", po::value<int>()->default_value(0), "keep at most this many frames (0: all)")
       ("first-frame", po::value<int>()->default_value(0), "skip the frames before this one")
+      ("dynamics", "add soft-tissue secondary motion")
+      ("dynamics-seed", po::value<std::uint64_t>()->default_value(1), "seed of the soft-tissue variation")
       ("out,o", po::value<std::string>()->required(), "output folder, frame pattern or .txt list")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"),
        "frame file names inside a folder or beside a list");
@@ -36,8 +39,13 @@ int run(const po::variables_map& vm, CommandContext& context) {
   options.max_frames = vm["frames"].as<int>();
   options.first_frame = vm["first-frame"].as<int>();
   const geometry::Motion motion = geometry::load_motion(vm["motion"].as<std::string>(), *body, options);
-  const geometry::MeshSequence seq =
+  geometry::MeshSequence seq =
       geometry::animate(*body, beta, geometry::body_poses(motion, *body, beta), options.fps);
+  if (vm.count("dynamics")) {
+    geometry::SoftTissueOptions soft;
+    soft.seed = vm["dynamics-seed"].as<std::uint64_t>();
+    seq = geometry::simulate_soft_tissue(geometry::soft_tissue_model(*body, beta, soft), seq);
+  }
   geometry::SequenceWriteOptions write;
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
   const std::string out = vm["out"].as<std::string>();
