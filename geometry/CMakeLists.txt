@@ -39,6 +39,8 @@ if(NOT TSTN_NETWORK_ONLY)
     src/cgal_decimate.cpp
     src/cgal_remesh.cpp
     src/marching_tetrahedra.cpp
+    src/dataset.cpp
+    src/dataset_reader.cpp
     src/load_body_model.cpp
     src/makehuman_body.cpp
     src/read_gzip.cpp

@@ -13,8 +13,11 @@ add_library(tstn_cli STATIC
   cli/command_render.cpp
   cli/command_convert.cpp
   cli/command_demo.cpp
+  cli/command_export.cpp
+  cli/command_generate.cpp
   cli/command_info.cpp
   cli/input.cpp
+  cli/progress.cpp
 )
 add_library(tstn::cli ALIAS tstn_cli)
 target_include_directories(tstn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

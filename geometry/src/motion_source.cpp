@@ -17,6 +17,7 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
     ClipOptions clip;
     clip.seconds = options.seconds;
     clip.fps = options.fps;
+    clip.speed = options.speed;
     m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
   } else {
     std::string ext = std::filesystem::path(source).extension().string();
@@ -55,12 +56,9 @@ MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const s
   MeshSequence seq;
   seq.F = body.faces();
   seq.fps = fps;
-  const Vertices rest = body.rest_vertices(beta);
-  const JointPositions P = body.joints(beta);
   seq.frames.reserve(poses.size());
-  for (const Pose& pose : poses) {
-    seq.frames.push_back(linear_blend_skinning(rest, body.skeleton(), P, body.skin_weights(), pose));
-  }
+  // Through the model's own posing, so that pose blend shapes and decimation maps apply.
+  for (const Pose& pose : poses) seq.frames.push_back(body.posed_vertices(beta, pose));
   return seq;
 }
 

@@ -35,5 +35,7 @@ Command demo_command();
 Command render_command();
 Command body_command();
 Command animate_command();
+Command generate_command();
+Command export_command();
 
 }  // namespace tstn::cli

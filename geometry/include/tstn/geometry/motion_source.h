@@ -16,6 +16,7 @@ namespace tstn::geometry {
 struct MotionSourceOptions {
   double fps = 30.0;          // output frame rate; sources are resampled to it
   double seconds = 2.0;       // length of a procedural clip
+  double speed = 1.0;         // tempo of a procedural clip
   int max_frames = 0;         // keep at most this many frames after resampling (0: all)
   int first_frame = 0;        // drop the frames before this one (after resampling)
   double bvh_unit = 1.0;      // metres per BVH unit (retargeting itself does not depend on it)

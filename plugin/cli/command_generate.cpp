@@ -1,0 +1,76 @@
+// tstn generate: a dataset of identities x motions for training and evaluation.
+#include "cli.h"
+#include "command.h"
+#include "progress.h"
+#include "tstn/geometry/dataset.h"
+#include "tstn/geometry/dataset_reader.h"
+#include "tstn/log.h"
+
+namespace tstn::cli {
+namespace {
+
+void describe(po::options_description& options, po::positional_options_description&) {
+  options.add_options()
+      ("out,o", po::value<std::string>()->required(), "dataset folder to create")
+      ("body", po::value<std::string>()->default_value("procedural"),
+       "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("decimate", po::value<int>()->default_value(0), "decimate the template to this many vertices (0: no)")
+      ("identities", po::value<std::string>()->default_value("18+9"), "training+validation identities")
+      ("motions", po::value<std::vector<std::string>>()->multitoken(),
+       "procedural clip names, .bvh files or folders of them (default: the seven procedural clips)")
+      ("frames", po::value<int>()->default_value(60), "frames kept of each motion")
+      ("fps", po::value<double>()->default_value(30.0), "frame rate")
+      ("skip", po::value<double>()->default_value(0.0), "mocap: seconds skipped at the start of each file")
+      ("no-dynamics", "leave out the soft-tissue secondary motion")
+      ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the identities and dynamics")
+      ("manifest", po::value<std::string>(), "regenerate from this manifest.json (other options are ignored)")
+      ("force", "replace an existing dataset folder (once the new one is complete)");
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  geometry::DatasetSpec spec;
+  if (vm.count("manifest")) {
+    spec = geometry::read_dataset_spec(vm["manifest"].as<std::string>());
+  } else {
+    geometry::DatasetPlanOptions plan;
+    plan.body = vm["body"].as<std::string>();
+    plan.decimate = vm["decimate"].as<int>();
+    const std::string ids = vm["identities"].as<std::string>();
+    const std::size_t plus = ids.find('+');
+    try {
+      plan.train_identities = std::stoi(ids.substr(0, plus));
+      plan.validation_identities = plus == std::string::npos ? 0 : std::stoi(ids.substr(plus + 1));
+    } catch (const std::exception&) {
+      throw po::invalid_option_value("--identities " + ids + " (write TRAIN+VALIDATION, e.g. 18+9)");
+    }
+    if (vm.count("motions")) plan.motions = vm["motions"].as<std::vector<std::string>>();
+    plan.frames_per_motion = vm["frames"].as<int>();
+    plan.fps = vm["fps"].as<double>();
+    plan.skip_seconds = vm["skip"].as<double>();
+    plan.dynamics = !vm.count("no-dynamics");
+    plan.seed = vm["seed"].as<std::uint64_t>();
+    spec = geometry::plan_dataset(plan);
+  }
+  const std::string out = vm["out"].as<std::string>();
+  Progress progress(context.err, "generate", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
+  geometry::generate_dataset(spec, out, [&progress](const geometry::DatasetProgress& p) {
+    progress.update(p.done, p.total, p.current);
+  }, vm.count("force") > 0);
+  progress.finish();
+  const geometry::DatasetReader reader(out);
+  std::size_t train = reader.identities(geometry::Split::kTrain).size();
+  std::size_t val = reader.identities(geometry::Split::kValidation).size();
+  context.out << "wrote " << out << ": " << reader.num_identities() << " identities (" << train << " training, "
+              << val << " validation), " << reader.num_motions() << " motions, " << reader.num_vertices()
+              << " vertices\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+Command generate_command() {
+  return {"generate", "build a dataset of identities x motions", describe, run,
+          "--out DIR [--body SPEC] [--identities 18+9] [--motions ...] [--frames N]"};
+}
+
+}  // namespace tstn::cli

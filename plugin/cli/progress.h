@@ -1,0 +1,33 @@
+// Progress for long commands: a bar with rate and ETA when stderr is a terminal, plain periodic
+// lines (at most one every few seconds) when it is not, as in logs and CI.
+#pragma once
+
+#include <chrono>
+#include <ostream>
+#include <string>
+
+namespace tstn::cli {
+
+class Progress {
+ public:
+  // `terminal` picks the bar; `quiet` prints nothing.
+  Progress(std::ostream& err, std::string what, bool terminal, bool quiet = false);
+  // Reports `done` of `total` items, with an optional note (the current item).
+  void update(std::size_t done, std::size_t total, const std::string& note = "");
+  // Ends the bar's line.
+  void finish();
+
+  // Whether stderr is a terminal.
+  static bool stderr_is_terminal();
+
+ private:
+  std::ostream& err_;
+  std::string what_;
+  bool terminal_;
+  bool quiet_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_print_;
+  bool printed_ = false;
+};
+
+}  // namespace tstn::cli
