@@ -36,6 +36,7 @@ target_sources(tstn_geometry PRIVATE
 )
 if(NOT TSTN_NETWORK_ONLY)
   target_sources(tstn_geometry PRIVATE
+    src/amass.cpp
     src/cgal_decimate.cpp
     src/cgal_remesh.cpp
     src/marching_tetrahedra.cpp
@@ -43,7 +44,9 @@ if(NOT TSTN_NETWORK_ONLY)
     src/dataset_reader.cpp
     src/load_body_model.cpp
     src/makehuman_body.cpp
+    src/npz.cpp
     src/read_gzip.cpp
+    src/smpl_body.cpp
     src/soft_tissue.cpp
     src/template_decimation.cpp
     src/procedural_body.cpp

@@ -32,7 +32,7 @@ tstn_test(test_network
 
 if(NOT TSTN_NETWORK_ONLY)
   tstn_test(test_bodies
-    SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp geometry/test_makehuman_body.cpp geometry/test_template_decimation.cpp geometry/test_soft_tissue.cpp geometry/test_dataset.cpp
+    SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp geometry/test_makehuman_body.cpp geometry/test_template_decimation.cpp geometry/test_soft_tissue.cpp geometry/test_dataset.cpp geometry/test_npz_smpl.cpp
     LIBS tstn::geometry ZLIB::ZLIB)
 
   tstn_test(test_evaluation

@@ -6,6 +6,7 @@
 #include "tstn/geometry/internal/text_parse.h"
 #include "tstn/geometry/makehuman_body.h"
 #include "tstn/geometry/procedural_body.h"
+#include "tstn/geometry/smpl_body.h"
 #include "tstn/geometry/template_decimation.h"
 
 namespace tstn::geometry {
@@ -36,6 +37,10 @@ BodyModel::Ptr load_full_body_model(const std::string& spec) {
   if (kind == "makehuman") {
     if (arg.empty()) throw InvalidInput("body '" + spec + "' names no folder", {}, "write makehuman:FOLDER");
     return std::make_shared<MakeHumanBody>(arg);
+  }
+  if (kind == "smpl") {
+    if (arg.empty()) throw InvalidInput("body '" + spec + "' names no file", {}, "write smpl:FILE.npz");
+    return std::make_shared<SmplBody>(arg);
   }
   throw InvalidInput("unknown body model '" + spec + "'", {},
                      "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");

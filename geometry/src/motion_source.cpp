@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "tstn/error.h"
+#include "tstn/geometry/amass.h"
 #include "tstn/geometry/bvh.h"
 #include "tstn/geometry/procedural_clips.h"
 #include "tstn/geometry/retarget.h"
@@ -22,15 +23,21 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
   } else {
     std::string ext = std::filesystem::path(source).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".bvh") {
+    if (ext == ".npz") {
+      AmassReadOptions amass;
+      // A SMPL-family body is the skeleton the motion was captured on.
+      if (body.name() == "smpl") amass.body = &body;
+      m = resample(read_amass(source, amass), options.fps);
+    } else if (ext != ".bvh") {
       std::string known;
       for (const auto& c : clips) known += c + ", ";
       throw InvalidInput("unknown motion source '" + source + "'", {},
-                         "use a procedural clip (" + known + ") or a .bvh file");
+                         "use a procedural clip (" + known + "), a .bvh file or an AMASS .npz");
+    } else {
+      BvhReadOptions bvh;
+      bvh.metres_per_unit = options.bvh_unit;
+      m = resample(read_bvh(source, bvh), options.fps);
     }
-    BvhReadOptions bvh;
-    bvh.metres_per_unit = options.bvh_unit;
-    m = resample(read_bvh(source, bvh), options.fps);
   }
   if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {
     throw InvalidInput("the motion has " + std::to_string(m.num_frames()) + " frames at " +

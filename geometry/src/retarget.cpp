@@ -78,11 +78,53 @@ JointMap cmu_joint_map(const std::string& body_name) {
                      "pass a joint map");
 }
 
+JointMap smpl_joint_map(const std::string& body_name) {
+  JointMap m;
+  const char* sides[2][2] = {{"left", "l"}, {"right", "r"}};
+  if (body_name == "procedural") {
+    m = {{"pelvis", "pelvis"}, {"spine", "spine1"}, {"chest", "spine3"}, {"neck", "neck"}, {"head", "head"}};
+    for (const auto& s : sides) {
+      const std::string a = s[0], b = s[1];
+      m[b + "_clavicle"] = a + "_collar";
+      m[b + "_shoulder"] = a + "_shoulder";
+      m[b + "_elbow"] = a + "_elbow";
+      m[b + "_wrist"] = a + "_wrist";
+      m[b + "_hip"] = a + "_hip";
+      m[b + "_knee"] = a + "_knee";
+      m[b + "_ankle"] = a + "_ankle";
+      m[b + "_toe"] = a + "_foot";
+    }
+    return m;
+  }
+  if (body_name == "makehuman") {
+    m = {{"Hips", "pelvis"}, {"LowerBack", "spine1"}, {"Spine", "spine2"}, {"Spine1", "spine3"},
+         {"Neck", "neck"}, {"Head", "head"}};
+    for (const auto& [side, cmu] : {std::pair<std::string, std::string>{"left", "Left"}, {"right", "Right"}}) {
+      m[cmu + "Shoulder"] = side + "_collar";
+      m[cmu + "Arm"] = side + "_shoulder";
+      m[cmu + "ForeArm"] = side + "_elbow";
+      m[cmu + "Hand"] = side + "_wrist";
+      m[cmu + "UpLeg"] = side + "_hip";
+      m[cmu + "Leg"] = side + "_knee";
+      m[cmu + "Foot"] = side + "_ankle";
+      m[cmu + "ToeBase"] = side + "_foot";
+    }
+    return m;
+  }
+  throw InvalidInput("there is no built-in SMPL joint map for the body '" + body_name + "'", {}, "pass a joint map");
+}
+
 std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
                            const JointPositions& body_joints, const RetargetOptions& options) {
   motion.validate();
+  if (motion.offsets.cwiseAbs().maxCoeff() == 0.0) {
+    throw InvalidInput("the motion has no rest skeleton (all offsets are zero)", {motion.source},
+                       "for AMASS, pass the SMPL-family model it was captured with, or use that body");
+  }
   const Skeleton source = canonical_cmu_skeleton(motion.skeleton);
-  const JointMap map = options.joint_map.empty() ? cmu_joint_map(options.body_name) : options.joint_map;
+  const bool smpl = source.find("pelvis") >= 0 && source.find("left_hip") >= 0;
+  const JointMap map = !options.joint_map.empty() ? options.joint_map
+                       : smpl ? smpl_joint_map(options.body_name) : cmu_joint_map(options.body_name);
   const int J = body.size();
 
   // Resolve names, collecting every problem for one message.

@@ -27,13 +27,19 @@ Skeleton canonical_cmu_skeleton(const Skeleton& skeleton);
 // rig. Throws tstn::InvalidInput for another body name.
 JointMap cmu_joint_map(const std::string& body_name);
 
+// The built-in maps from SMPL-family joint names (AMASS) onto the procedural and MakeHuman bodies.
+JointMap smpl_joint_map(const std::string& body_name);
+
 struct RetargetOptions {
-  JointMap joint_map;   // empty: cmu_joint_map(body name), after canonical_cmu_skeleton
+  // Empty: smpl_joint_map for a source with SMPL names, else cmu_joint_map after
+  // canonical_cmu_skeleton.
+  JointMap joint_map;
   std::string body_name = "procedural";
 };
 
 // Returns one pose per motion frame for a body with skeleton `body` and rest joints `body_joints`.
-// Throws tstn::InvalidInput listing every mapped name the motion lacks (and the names it has).
+// Throws tstn::InvalidInput listing every mapped name the motion lacks (and the names it has), and
+// for a motion without a rest skeleton.
 std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
                            const JointPositions& body_joints, const RetargetOptions& options);
 

@@ -1,0 +1,54 @@
+// NumPy .npy arrays and .npz archives, read for real: the zip container (stored or deflated
+// entries, zip64 sizes), .npy headers of versions 1 to 3, bool/int/uint/float dtypes of either byte
+// order, and C or Fortran order. SMPL-family models and AMASS motions come in this format.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tstn::geometry {
+
+struct NpyArray {
+  std::vector<std::int64_t> shape;
+  std::vector<double> values;  // C (row-major) order, converted to double
+  std::string dtype;           // as the header states it, e.g. "<f8"
+
+  std::int64_t size() const;
+  std::string shape_string() const;  // "(6890, 3)"
+};
+
+// Parses one .npy file's bytes; `where` names it in errors. Throws tstn::InvalidInput for a bad
+// magic, header, unsupported dtype (strings and objects are refused by name) or a short payload.
+NpyArray parse_npy(const std::string& bytes, const std::string& where);
+
+class NpzFile {
+ public:
+  // Reads the archive's directory. Throws tstn::IoError for a missing file and
+  // tstn::InvalidInput for one that is not a zip archive.
+  explicit NpzFile(const std::filesystem::path& path);
+  ~NpzFile();
+
+  const std::filesystem::path& path() const;
+  // Keys without the ".npy" suffix, in archive order.
+  std::vector<std::string> keys() const;
+  bool contains(const std::string& key) const;
+  // Throws tstn::InvalidInput naming the file and key when the key is missing (listing those
+  // present) or its data is corrupt.
+  NpyArray array(const std::string& key) const;
+  // The array as a matrix, checking its shape: `rows`/`cols` of -1 accept any size. A 1-D array is
+  // a column. Throws tstn::InvalidInput naming the key, its shape and the expected one.
+  Eigen::MatrixXd matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const;
+  // A 3-D array (d0, d1, d2) flattened to (d0 * d1) x d2, checking each extent (-1: any).
+  Eigen::MatrixXd tensor3(const std::string& key, Eigen::Index d0, Eigen::Index d1, Eigen::Index d2) const;
+
+ private:
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
+}  // namespace tstn::geometry
