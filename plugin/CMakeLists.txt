@@ -9,6 +9,7 @@ target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval
 add_library(tstn_cli STATIC
   cli/cli.cpp
   cli/command_animate.cpp
+  cli/command_bench.cpp
   cli/command_body.cpp
   cli/command_render.cpp
   cli/command_convert.cpp

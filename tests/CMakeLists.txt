@@ -36,7 +36,7 @@ if(NOT TSTN_NETWORK_ONLY)
     LIBS tstn::geometry ZLIB::ZLIB)
 
   tstn_test(test_evaluation
-    SOURCES evaluation/test_rmsd.cpp
+    SOURCES evaluation/test_rmsd.cpp evaluation/test_render.cpp
     LIBS tstn::eval)
 
   tstn_test(test_plugin
@@ -50,6 +50,6 @@ if(NOT TSTN_NETWORK_ONLY)
     COMMAND sh -c "\"$0\" info --no-such-option x.obj; test $? -eq 2" $<TARGET_FILE:tstn>)
   add_test(NAME cli.missing_file_exits_1
     COMMAND sh -c "\"$0\" info no-such-file.obj; test $? -eq 1" $<TARGET_FILE:tstn>)
-  add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --frames 8)
+  add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --frames 8 --vertices 800)
   set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS unit)
 endif()

@@ -37,5 +37,6 @@ Command body_command();
 Command animate_command();
 Command generate_command();
 Command export_command();
+Command bench_command();
 
 }  // namespace tstn::cli

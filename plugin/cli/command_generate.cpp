@@ -1,4 +1,6 @@
 // tstn generate: a dataset of identities x motions for training and evaluation.
+#include <sys/resource.h>
+
 #include "cli.h"
 #include "command.h"
 #include "progress.h"
@@ -8,6 +10,13 @@
 
 namespace tstn::cli {
 namespace {
+
+// This process's peak resident set, MiB.
+double peak_rss_mib() {
+  struct rusage usage {};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
 
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
@@ -62,7 +71,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   std::size_t val = reader.identities(geometry::Split::kValidation).size();
   context.out << "wrote " << out << ": " << reader.num_identities() << " identities (" << train << " training, "
               << val << " validation), " << reader.num_motions() << " motions, " << reader.num_vertices()
-              << " vertices\n";
+              << " vertices, peak RSS " << peak_rss_mib() << " MiB\n";
   return kSuccess;
 }
 

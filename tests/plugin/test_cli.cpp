@@ -158,10 +158,11 @@ TEST(Cli, ConvertSequences) {
 
 TEST(Cli, DemoRunsOnBuiltInDefaults) {
   TempDir dir;
-  const Result r = tstn({"demo", "--out", (dir / "demo").string(), "--frames", "6"});
+  const Result r = tstn({"demo", "--out", (dir / "demo").string(), "--frames", "6", "--vertices", "600"});
   ASSERT_EQ(r.code, kSuccess) << r.err;
-  EXPECT_TRUE(contains(r.out, "round trip:  RMSD 0 m")) << r.out;
-  EXPECT_EQ(geometry::read_sequence((dir / "demo" / "bounce").string()).num_frames(), 6);
+  EXPECT_TRUE(contains(r.out, "checksums verified")) << r.out;
+  EXPECT_EQ(geometry::read_sequence((dir / "demo" / "train00_jump").string()).num_frames(), 6);
+  EXPECT_TRUE(std::filesystem::exists(dir / "demo" / "identities.png"));
   EXPECT_EQ(tstn({"demo", "--frames", "0"}).code, kBadArguments);
 }
 
