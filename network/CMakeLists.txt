@@ -2,6 +2,9 @@
 # headers, so that this module builds with nothing but Eigen and libtorch.
 tstn_module(tstn_network ALIAS tstn::network SOURCES
   src/device.cpp
+  src/losses.cpp
+  src/modules.cpp
+  src/options.cpp
   src/tensor_convert.cpp
 )
 target_link_libraries(tstn_network PUBLIC tstn::geometry torch)

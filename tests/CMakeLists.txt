@@ -27,7 +27,7 @@ tstn_test(test_geometry
   LIBS tstn::geometry)
 
 tstn_test(test_network
-  SOURCES network/test_tensor_convert.cpp
+  SOURCES network/test_tensor_convert.cpp network/test_modules.cpp network/test_losses.cpp
   LIBS tstn::network)
 
 if(NOT TSTN_NETWORK_ONLY)

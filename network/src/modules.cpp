@@ -1,0 +1,182 @@
+#include "tstn/network/modules.h"
+
+#include <torch/torch.h>
+
+#include "tstn/error.h"
+
+namespace tstn::network {
+namespace {
+
+std::string shape_of(const torch::Tensor& t) {
+  std::string s = "[";
+  for (int64_t d = 0; d < t.dim(); ++d) s += (d ? ", " : "") + std::to_string(t.size(d));
+  return s + "]";
+}
+
+}  // namespace
+
+torch::Tensor instance_norm(const torch::Tensor& x, double eps) {
+  const auto mean = x.mean({-2}, /*keepdim=*/true);
+  const auto var = (x - mean).pow(2).mean({-2}, /*keepdim=*/true);
+  return (x - mean) / torch::sqrt(var + eps);
+}
+
+SpatialEncoderImpl::SpatialEncoderImpl(int width)
+    : fc1_(register_module("fc1", torch::nn::Linear(3, 64))),
+      fc2_(register_module("fc2", torch::nn::Linear(64, 128))),
+      fc3_(register_module("fc3", torch::nn::Linear(128, width))) {}
+
+torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& x) {
+  auto h = torch::leaky_relu(fc1_->forward(x), 0.2);
+  h = torch::leaky_relu(fc2_->forward(h), 0.2);
+  return torch::leaky_relu(fc3_->forward(h), 0.2);
+}
+
+TemporalEncoderImpl::TemporalEncoderImpl(const NetworkOptions& options) : options_(options) {
+  if (options.temporal == Temporal::kGlobal) {
+    const int flat = 3 * options.num_vertices;
+    in_ = register_module("in", torch::nn::Linear(flat, options.global_hidden));
+    lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.global_hidden, options.lstm_hidden)
+                                                        .num_layers(options.lstm_layers)));
+    out_ = register_module("out", torch::nn::Linear(options.lstm_hidden, flat));
+  } else if (options.temporal == Temporal::kPointwise) {
+    in_ = register_module("in", torch::nn::Linear(options.width, options.pointwise_hidden));
+    lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.pointwise_hidden, options.pointwise_hidden)));
+    out_ = register_module("out", torch::nn::Linear(options.pointwise_hidden, 3));
+  }
+}
+
+torch::Tensor TemporalEncoderImpl::forward(const torch::Tensor& pose, const torch::Tensor& features) {
+  const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
+  if (options_.temporal == Temporal::kGlobal) {
+    auto h = torch::relu(in_->forward(pose.reshape({B, T, 3 * N})));  // [B, T, H]
+    auto seq = std::get<0>(lstm_->forward(h.transpose(0, 1)));         // [T, B, hidden]
+    return torch::tanh(out_->forward(seq.transpose(0, 1))).reshape({B, T, N, 3});
+  }
+  // Pointwise: every vertex's trajectory is one LSTM sequence; features [B, T, M, W] with M the
+  // vertices (or 1 pooled code).
+  const int64_t M = features.size(2);
+  auto h = torch::relu(in_->forward(features));                                         // [B, T, M, P]
+  auto seq = h.permute({1, 0, 2, 3}).reshape({T, B * M, options_.pointwise_hidden});  // [T, B M, P]
+  auto y = std::get<0>(lstm_->forward(seq));                                          // [T, B M, P]
+  y = torch::tanh(out_->forward(y)).reshape({T, B, M, 3}).permute({1, 0, 2, 3});
+  return y;
+}
+
+AdaINImpl::AdaINImpl(int channels)
+    : scale_(register_module("scale", torch::nn::Linear(3, channels))),
+      bias_(register_module("bias", torch::nn::Linear(3, channels))) {}
+
+torch::Tensor AdaINImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
+  return instance_norm(x) * scale_->forward(identity) + bias_->forward(identity);
+}
+
+SpadainBlockImpl::SpadainBlockImpl(int c)
+    : norm1_(register_module("norm1", AdaIN(c))), norm2_(register_module("norm2", AdaIN(c))),
+      norm_skip_(register_module("norm_skip", AdaIN(c))),
+      fc1_(register_module("fc1", torch::nn::Linear(c, c))), fc2_(register_module("fc2", torch::nn::Linear(c, c))),
+      fc_skip_(register_module("fc_skip", torch::nn::Linear(c, c))) {}
+
+torch::Tensor SpadainBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
+  auto h = fc1_->forward(torch::relu(norm1_->forward(x, identity)));
+  h = fc2_->forward(torch::relu(norm2_->forward(h, identity)));
+  const auto skip = fc_skip_->forward(torch::relu(norm_skip_->forward(x, identity)));
+  return h + skip;
+}
+
+DecoderImpl::DecoderImpl(int c)
+    : fc1_(register_module("fc1", torch::nn::Linear(c, c))),
+      fc2_(register_module("fc2", torch::nn::Linear(c, c / 2))),
+      fc3_(register_module("fc3", torch::nn::Linear(c / 2, c / 4))),
+      fc4_(register_module("fc4", torch::nn::Linear(c / 4, 3))),
+      block1_(register_module("block1", SpadainBlock(c))),
+      block2_(register_module("block2", SpadainBlock(c / 2))),
+      block3_(register_module("block3", SpadainBlock(c / 4))) {}
+
+torch::Tensor DecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& identity) {
+  auto h = block1_->forward(instance_norm(fc1_->forward(z)), identity);
+  h = block2_->forward(instance_norm(fc2_->forward(h)), identity);
+  h = block3_->forward(instance_norm(fc3_->forward(h)), identity);
+  return 2.0 * torch::tanh(fc4_->forward(h));
+}
+
+GeneratorImpl::GeneratorImpl(const NetworkOptions& options) : options_(options) {
+  options.validate();
+  spatial_ = register_module("spatial", SpatialEncoder(options.width));
+  if (options.temporal != Temporal::kNone) temporal_ = register_module("temporal", TemporalEncoder(options));
+  decoder_ = register_module("decoder", Decoder(options.decoder_channels()));
+}
+
+torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
+  if (pose_in.dim() != 4 || pose_in.size(3) != 3 || identity_in.dim() != 3 || identity_in.size(2) != 3 ||
+      pose_in.size(0) != identity_in.size(0)) {
+    throw InvalidInput("the generator takes a pose window [B, T, N, 3] and an identity [B, N, 3], got " +
+                       shape_of(pose_in) + " and " + shape_of(identity_in));
+  }
+  const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
+  if (T != options_.window) {
+    throw InvalidInput("the window has " + std::to_string(T) + " frames, the model was built for T = " +
+                       std::to_string(options_.window));
+  }
+  if (options_.pose_pool == PosePool::kNone && N != Nid) {
+    throw InvalidInput("the pose has " + std::to_string(N) + " vertices and the identity " + std::to_string(Nid) +
+                       "; they must match unless pose_pool=max");
+  }
+  if (options_.temporal == Temporal::kGlobal && N != options_.num_vertices) {
+    throw InvalidInput("the pose has " + std::to_string(N) + " vertices, the model's template " +
+                       std::to_string(options_.num_vertices));
+  }
+  // Coordinates are halved before the network; the decoder's 2 tanh spans the result.
+  const auto pose = 0.5 * pose_in;
+  const auto identity = 0.5 * identity_in;
+  auto features = spatial_->forward(pose);  // [B, T, N, W]
+  if (options_.pose_pool == PosePool::kMax) features = std::get<0>(features.max(2, /*keepdim=*/true));  // [B, T, 1, W]
+  std::vector<torch::Tensor> parts;
+  parts.push_back(features.expand({B, T, Nid, options_.width}));
+  if (options_.temporal != Temporal::kNone) {
+    parts.push_back(temporal_->forward(pose, features).expand({B, T, Nid, 3}));
+  }
+  parts.push_back(identity.unsqueeze(1).expand({B, T, Nid, 3}));
+  const auto z = torch::cat(parts, 3).reshape({B * T, Nid, options_.decoder_channels()});
+  const auto id = identity.unsqueeze(1).expand({B, T, Nid, 3}).reshape({B * T, Nid, 3});
+  return decoder_->forward(z, id).reshape({B, T, Nid, 3});
+}
+
+DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(options) {
+  if (options.pooled_discriminator) {
+    fc1_ = register_module("fc1", torch::nn::Linear(3, 64));
+    fc2_ = register_module("fc2", torch::nn::Linear(64, 128));
+    fc3_ = register_module("fc3", torch::nn::Linear(128, 1));
+  } else {
+    if (options.num_vertices <= 0) throw InvalidInput("the MLP discriminator needs the vertex count");
+    fc1_ = register_module("fc1", torch::nn::Linear(3 * options.num_vertices, 512));
+    fc2_ = register_module("fc2", torch::nn::Linear(512, 128));
+    fc3_ = register_module("fc3", torch::nn::Linear(128, 1));
+  }
+}
+
+torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& frames_in) {
+  if (frames_in.dim() != 3 || frames_in.size(2) != 3) {
+    throw InvalidInput("the discriminator takes frames [B, N, 3], got " + shape_of(frames_in));
+  }
+  const auto frames = 0.5 * frames_in;
+  if (options_.pooled_discriminator) {
+    auto h = torch::relu(fc2_->forward(torch::relu(fc1_->forward(frames))));
+    return torch::sigmoid(fc3_->forward(std::get<0>(h.max(1))));
+  }
+  if (frames.size(1) != options_.num_vertices) {
+    throw InvalidInput("the discriminator was built for " + std::to_string(options_.num_vertices) +
+                       " vertices, got " + std::to_string(frames.size(1)));
+  }
+  auto h = torch::relu(fc1_->forward(frames.reshape({frames.size(0), -1})));
+  h = torch::relu(fc2_->forward(h));
+  return torch::sigmoid(fc3_->forward(h));
+}
+
+std::int64_t count_parameters(const torch::nn::Module& module) {
+  std::int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+}  // namespace tstn::network
