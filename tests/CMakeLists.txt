@@ -28,6 +28,7 @@ tstn_test(test_geometry
 
 tstn_test(test_network
   SOURCES network/test_tensor_convert.cpp network/test_modules.cpp network/test_losses.cpp
+    network/test_trainer.cpp
   LIBS tstn::network)
 
 if(NOT TSTN_NETWORK_ONLY)

@@ -35,14 +35,14 @@ torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& x) {
 TemporalEncoderImpl::TemporalEncoderImpl(const NetworkOptions& options) : options_(options) {
   if (options.temporal == Temporal::kGlobal) {
     const int flat = 3 * options.num_vertices;
-    in_ = register_module("in", torch::nn::Linear(flat, options.global_hidden));
+    in_ = register_module("project_in", torch::nn::Linear(flat, options.global_hidden));
     lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.global_hidden, options.lstm_hidden)
                                                         .num_layers(options.lstm_layers)));
-    out_ = register_module("out", torch::nn::Linear(options.lstm_hidden, flat));
+    out_ = register_module("project_out", torch::nn::Linear(options.lstm_hidden, flat));
   } else if (options.temporal == Temporal::kPointwise) {
-    in_ = register_module("in", torch::nn::Linear(options.width, options.pointwise_hidden));
+    in_ = register_module("project_in", torch::nn::Linear(options.width, options.pointwise_hidden));
     lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.pointwise_hidden, options.pointwise_hidden)));
-    out_ = register_module("out", torch::nn::Linear(options.pointwise_hidden, 3));
+    out_ = register_module("project_out", torch::nn::Linear(options.pointwise_hidden, 3));
   }
 }
 

@@ -83,4 +83,9 @@ torch::Tensor to_tensor(const geometry::Faces& F, const torch::Device& device) {
   return view.to(device, torch::kInt64, /*non_blocking=*/false, /*copy=*/true);
 }
 
+torch::Tensor to_tensor(const geometry::Edges& E, const torch::Device& device) {
+  auto view = torch::from_blob(const_cast<int*>(E.data()), {E.rows(), 2}, torch::kInt32);
+  return view.to(device, torch::kInt64, /*non_blocking=*/false, /*copy=*/true);
+}
+
 }  // namespace tstn::network

@@ -27,5 +27,7 @@ std::vector<geometry::Vertices> to_frames(const torch::Tensor& tensor);
 
 // Faces as a [#F, 3] int64 tensor, for index_select-based edge and normal computations.
 torch::Tensor to_tensor(const geometry::Faces& F, const torch::Device& device = torch::kCPU);
+// Edges as a [#E, 2] int64 tensor.
+torch::Tensor to_tensor(const geometry::Edges& E, const torch::Device& device = torch::kCPU);
 
 }  // namespace tstn::network

@@ -1,0 +1,110 @@
+// Training as the paper does it (DESIGN.md, Training): Adam (lr 1e-3, betas 0.9, 0.999) for G and
+// D, D and G updated alternately, consecutive-frame windows, a validation pass per epoch. Every
+// step's examples and random subsets derive from (seed, step) alone, so a resumed run takes the
+// same steps as an uninterrupted one. Checkpoints (module, optimiser, metadata) are written
+// atomically and refused with a clear message when they do not match.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <torch/types.h>
+
+#include "tstn/network/examples.h"
+#include "tstn/network/losses.h"
+#include "tstn/network/modules.h"
+
+namespace torch::optim {
+class Adam;
+}
+
+namespace tstn::network {
+
+struct TrainOptions {
+  int epochs = 10;
+  int steps_per_epoch = 100;      // the paper: 10^3 epochs x 10^3 examples
+  int batch = 1;                  // windows per step (the paper: one)
+  double learning_rate = 1e-3;
+  LossWeights weights;            // weight 0 switches a loss (and for adversarial, D) off
+  int extrinsic_budget = 2048;    // vertices used exactly by L_ext
+  int validation_examples = 64;   // validation windows per epoch (0: none)
+  std::uint64_t seed = 1;
+  std::string device = "cpu";     // cpu, cuda, cuda:N or auto
+};
+
+struct StepLosses {
+  double reconstruction = 0, intrinsic = 0, extrinsic = 0, adversarial = 0, discriminator = 0;
+  double generator_total = 0;
+};
+
+struct EpochReport {
+  int epoch = 0;                  // 1-based
+  StepLosses mean;                // over the epoch's steps
+  double validation_rmsd = -1;    // metres, mean over validation windows and frames; -1 without
+  double validation_rec = -1;     // L_rec on the validation windows
+  double seconds = 0;
+};
+
+// Metadata stored with a checkpoint.
+struct CheckpointInfo {
+  int schema = 1;
+  NetworkOptions network;
+  std::int64_t step = 0;          // optimiser steps taken
+  int epoch = 0;                  // epochs completed
+  std::uint64_t seed = 1;
+};
+
+class Trainer {
+ public:
+  // Builds G and D for `network` on the source's template. Throws tstn::InvalidInput for options
+  // that do not fit the source (window, vertex count) or an unavailable device.
+  Trainer(const NetworkOptions& network, const TrainOptions& options, std::shared_ptr<const ExampleSource> source);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  // One optimiser step of D (when adversarial) and one of G.
+  StepLosses step();
+  // The mean validation RMSD and L_rec over the first `count` validation windows.
+  std::pair<double, double> validate(int count);
+  // Runs the remaining epochs, calling `on_step(step_in_epoch)` and `on_epoch(report)`.
+  void run(const std::function<void(int, const StepLosses&)>& on_step,
+           const std::function<void(const EpochReport&)>& on_epoch);
+
+  // Atomic: a temporary file, then a rename. Throws tstn::IoError when it cannot be written.
+  void save(const std::filesystem::path& path) const;
+  // Continues from a checkpoint. Throws tstn::ModelError when it is corrupt or its architecture,
+  // vertex count or schema differ from this trainer's (naming which).
+  void resume(const std::filesystem::path& path);
+
+  std::int64_t steps_taken() const { return step_; }
+  int epochs_done() const { return epoch_; }
+  Generator generator() const { return generator_; }
+  Discriminator discriminator() const { return discriminator_; }
+  const NetworkOptions& network() const { return network_; }
+
+ private:
+  NetworkOptions network_;
+  TrainOptions options_;
+  std::shared_ptr<const ExampleSource> source_;
+  torch::Device device_;
+  Generator generator_{nullptr};
+  Discriminator discriminator_{nullptr};
+  std::unique_ptr<torch::optim::Adam> g_optimizer_, d_optimizer_;
+  torch::Tensor edges_;
+  std::int64_t step_ = 0;
+  int epoch_ = 0;
+};
+
+// Reads a checkpoint's metadata and generator, for inference. Throws tstn::ModelError for a file
+// that is not a tstn checkpoint, is corrupt, or has another schema.
+struct LoadedModel {
+  CheckpointInfo info;
+  Generator generator{nullptr};
+  geometry::Faces faces;  // the template's triangles
+};
+LoadedModel load_model(const std::filesystem::path& path, const std::string& device = "cpu");
+
+}  // namespace tstn::network

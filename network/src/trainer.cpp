@@ -1,0 +1,336 @@
+#include "tstn/network/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "tstn/error.h"
+#include "tstn/geometry/atomic_file.h"
+#include "tstn/geometry/edges.h"
+#include "tstn/network/device.h"
+#include "tstn/network/tensor_convert.h"
+
+namespace tstn::network {
+namespace {
+
+std::uint64_t mix(std::uint64_t x) {  // SplitMix64
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t key(std::uint64_t seed, std::int64_t step, std::uint64_t salt) {
+  return mix(mix(mix(seed) ^ static_cast<std::uint64_t>(step)) ^ salt);
+}
+
+constexpr int kSchema = 1;
+
+// Checkpoint metadata as "key=value" lines: readable, and needs no JSON library.
+std::string encode(const CheckpointInfo& info) {
+  const NetworkOptions& o = info.network;
+  std::ostringstream s;
+  s << "format=tstn-checkpoint\nschema=" << info.schema << "\nnum_vertices=" << o.num_vertices
+    << "\nwindow=" << o.window << "\nwidth=" << o.width << "\ntemporal=" << to_string(o.temporal)
+    << "\npose_pool=" << to_string(o.pose_pool) << "\nglobal_hidden=" << o.global_hidden
+    << "\nlstm_hidden=" << o.lstm_hidden << "\nlstm_layers=" << o.lstm_layers
+    << "\npointwise_hidden=" << o.pointwise_hidden << "\npooled_discriminator=" << o.pooled_discriminator
+    << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\n";
+  return s.str();
+}
+
+CheckpointInfo decode(const std::string& text, const std::string& file) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  if (kv["format"] != "tstn-checkpoint") throw ModelError("not a tstn checkpoint", {file});
+  auto get = [&](const char* k) -> const std::string& {
+    const auto it = kv.find(k);
+    if (it == kv.end()) throw ModelError(std::string("the checkpoint's metadata lacks '") + k + "'", {file});
+    return it->second;
+  };
+  CheckpointInfo info;
+  try {
+    info.schema = std::stoi(get("schema"));
+    // A later schema may name its fields differently: say so before reading them.
+    if (info.schema != kSchema) return info;
+    NetworkOptions& o = info.network;
+    o.num_vertices = std::stoi(get("num_vertices"));
+    o.window = std::stoi(get("window"));
+    o.width = std::stoi(get("width"));
+    o.temporal = parse_temporal(get("temporal"));
+    o.pose_pool = parse_pose_pool(get("pose_pool"));
+    o.global_hidden = std::stoi(get("global_hidden"));
+    o.lstm_hidden = std::stoi(get("lstm_hidden"));
+    o.lstm_layers = std::stoi(get("lstm_layers"));
+    o.pointwise_hidden = std::stoi(get("pointwise_hidden"));
+    o.pooled_discriminator = get("pooled_discriminator") == "1";
+    info.step = std::stoll(get("step"));
+    info.epoch = std::stoi(get("epoch"));
+    info.seed = std::stoull(get("seed"));
+  } catch (const ModelError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ModelError(std::string("the checkpoint's metadata is malformed: ") + e.what(), {file});
+  }
+  return info;
+}
+
+// The archive of a checkpoint file, with torch's errors turned into ours.
+torch::serialize::InputArchive open_archive(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw IoError("no such checkpoint", {path.string()});
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+  } catch (const std::exception&) {  // c10::Error, or TorchScript's ErrorReport for garbage
+    throw ModelError("the checkpoint cannot be read: it is corrupt or not a tstn checkpoint", {path.string()},
+                     "train again or point at the right file");
+  }
+  return archive;
+}
+
+CheckpointInfo read_info(torch::serialize::InputArchive& archive, const std::string& file) {
+  c10::IValue meta;
+  try {
+    archive.read("meta", meta);
+  } catch (const std::exception&) {
+    throw ModelError("the file has no tstn metadata", {file}, "it is not a tstn checkpoint");
+  }
+  if (!meta.isString()) throw ModelError("the checkpoint's metadata is not text", {file});
+  CheckpointInfo info = decode(meta.toStringRef(), file);
+  if (info.schema != kSchema) {
+    throw ModelError("the checkpoint has schema " + std::to_string(info.schema) + ", this tstn reads schema " +
+                     std::to_string(kSchema), {file}, "use the tstn version that wrote it, or retrain");
+  }
+  return info;
+}
+
+// Names the first architecture option that differs.
+void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::string& file) {
+  auto differ = [&](const char* what, const std::string& x, const std::string& y) {
+    throw ModelError("the checkpoint was trained with " + std::string(what) + " " + x + ", this run asks for " + y,
+                     {file}, "use the same architecture options, or start a new run");
+  };
+  if (a.num_vertices != b.num_vertices) differ("a template of vertex count", std::to_string(a.num_vertices), std::to_string(b.num_vertices));
+  if (a.window != b.window) differ("window", std::to_string(a.window), std::to_string(b.window));
+  if (a.width != b.width) differ("width", std::to_string(a.width), std::to_string(b.width));
+  if (a.temporal != b.temporal) differ("temporal", to_string(a.temporal), to_string(b.temporal));
+  if (a.pose_pool != b.pose_pool) differ("pose_pool", to_string(a.pose_pool), to_string(b.pose_pool));
+  if (a.global_hidden != b.global_hidden || a.lstm_hidden != b.lstm_hidden || a.lstm_layers != b.lstm_layers ||
+      a.pointwise_hidden != b.pointwise_hidden || a.pooled_discriminator != b.pooled_discriminator) {
+    differ("other hidden sizes", "", "different ones");
+  }
+}
+
+torch::Tensor stack(const std::vector<torch::Tensor>& v, const torch::Device& d) { return torch::stack(v).to(d); }
+
+}  // namespace
+
+Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std::shared_ptr<const ExampleSource> source)
+    : network_(network), options_(options), source_(std::move(source)), device_(select_device(options.device)) {
+  if (!source_) throw InvalidInput("the trainer needs examples");
+  if (network_.num_vertices == 0) network_.num_vertices = static_cast<int>(source_->num_vertices());
+  network_.validate();
+  if (network_.num_vertices != source_->num_vertices()) {
+    throw InvalidInput("the model is for " + std::to_string(network_.num_vertices) + " vertices, the data has " +
+                       std::to_string(source_->num_vertices()));
+  }
+  if (network_.window != source_->window()) {
+    throw InvalidInput("the model's window is " + std::to_string(network_.window) + " frames, the data's " +
+                       std::to_string(source_->window()));
+  }
+  if (source_->size(Part::kTrain) == 0) throw InvalidInput("there are no training windows");
+  if (options_.batch < 1 || options_.steps_per_epoch < 1 || options_.epochs < 0) {
+    throw InvalidInput("batch and steps per epoch must be positive");
+  }
+  torch::manual_seed(options_.seed);
+  generator_ = Generator(network_);
+  discriminator_ = Discriminator(network_);
+  generator_->to(device_);
+  discriminator_->to(device_);
+  const auto adam = torch::optim::AdamOptions(options_.learning_rate).betas({0.9, 0.999});
+  g_optimizer_ = std::make_unique<torch::optim::Adam>(generator_->parameters(), adam);
+  // D has its own optimiser over its own parameters (the reference's D never trains).
+  d_optimizer_ = std::make_unique<torch::optim::Adam>(discriminator_->parameters(), adam);
+  edges_ = to_tensor(geometry::edges(source_->faces()), device_);
+}
+
+Trainer::~Trainer() = default;
+
+StepLosses Trainer::step() {
+  const std::size_t n = source_->size(Part::kTrain);
+  std::vector<torch::Tensor> poses, identities, targets;
+  for (int b = 0; b < options_.batch; ++b) {
+    const Example e = source_->get(Part::kTrain, key(options_.seed, step_, static_cast<std::uint64_t>(b)) % n);
+    poses.push_back(e.pose);
+    identities.push_back(e.identity);
+    targets.push_back(e.target);
+  }
+  const auto pose = stack(poses, device_), identity = stack(identities, device_), target = stack(targets, device_);
+  const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
+  StepLosses out;
+  generator_->train();
+  discriminator_->train();
+  const bool adversarial = options_.weights.adversarial > 0;
+  if (adversarial) {
+    torch::Tensor fake;
+    {
+      torch::NoGradGuard no_grad;
+      fake = generator_->forward(pose, identity).reshape({B * T, N, 3});
+    }
+    d_optimizer_->zero_grad();
+    const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
+                                         discriminator_->forward(fake));
+    loss.backward();
+    d_optimizer_->step();
+    out.discriminator = loss.item<double>();
+  }
+  g_optimizer_->zero_grad();
+  const auto pred = generator_->forward(pose, identity);
+  torch::Tensor total = torch::zeros({}, pred.options());
+  const LossWeights& w = options_.weights;
+  if (w.reconstruction > 0) {
+    const auto l = reconstruction_loss(pred, target);
+    out.reconstruction = l.item<double>();
+    total = total + w.reconstruction * l;
+  }
+  if (w.intrinsic > 0) {
+    const auto l = intrinsic_loss(pred, identity, edges_);
+    out.intrinsic = l.item<double>();
+    total = total + w.intrinsic * l;
+  }
+  if (w.extrinsic > 0) {
+    torch::Generator subset = at::detail::createCPUGenerator(key(options_.seed, step_, 0xE27u));
+    const auto l = extrinsic_loss(pred, target, options_.extrinsic_budget, &subset);
+    out.extrinsic = l.item<double>();
+    total = total + w.extrinsic * l;
+  }
+  if (adversarial) {
+    const auto l = generator_adversarial_loss(discriminator_->forward(pred.reshape({B * T, N, 3})));
+    out.adversarial = l.item<double>();
+    total = total + w.adversarial * l;
+  }
+  total.backward();
+  g_optimizer_->step();
+  out.generator_total = total.item<double>();
+  ++step_;
+  return out;
+}
+
+std::pair<double, double> Trainer::validate(int count) {
+  const std::size_t n = source_->size(Part::kValidation);
+  if (count <= 0 || n == 0) return {-1.0, -1.0};
+  torch::NoGradGuard no_grad;
+  generator_->eval();
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(count), n);
+  double rmsd = 0, rec = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Example e = source_->get(Part::kValidation, i * n / k);
+    const auto pred = generator_->forward(e.pose.unsqueeze(0).to(device_), e.identity.unsqueeze(0).to(device_));
+    const auto target = e.target.unsqueeze(0).to(device_);
+    rec += reconstruction_loss(pred, target).item<double>();
+    rmsd += (pred - target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
+  }
+  return {rmsd / static_cast<double>(k), rec / static_cast<double>(k)};
+}
+
+void Trainer::run(const std::function<void(int, const StepLosses&)>& on_step,
+                  const std::function<void(const EpochReport&)>& on_epoch) {
+  while (epoch_ < options_.epochs) {
+    const auto start = std::chrono::steady_clock::now();
+    EpochReport report;
+    report.epoch = epoch_ + 1;
+    for (int s = 0; s < options_.steps_per_epoch; ++s) {
+      const StepLosses l = step();
+      report.mean.reconstruction += l.reconstruction / options_.steps_per_epoch;
+      report.mean.intrinsic += l.intrinsic / options_.steps_per_epoch;
+      report.mean.extrinsic += l.extrinsic / options_.steps_per_epoch;
+      report.mean.adversarial += l.adversarial / options_.steps_per_epoch;
+      report.mean.discriminator += l.discriminator / options_.steps_per_epoch;
+      report.mean.generator_total += l.generator_total / options_.steps_per_epoch;
+      if (on_step) on_step(s + 1, l);
+    }
+    std::tie(report.validation_rmsd, report.validation_rec) = validate(options_.validation_examples);
+    ++epoch_;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (on_epoch) on_epoch(report);
+  }
+}
+
+void Trainer::save(const std::filesystem::path& path) const {
+  torch::serialize::OutputArchive archive;
+  CheckpointInfo info;
+  info.schema = kSchema;
+  info.network = network_;
+  info.step = step_;
+  info.epoch = epoch_;
+  info.seed = options_.seed;
+  archive.write("meta", c10::IValue(encode(info)));
+  archive.write("faces", to_tensor(source_->faces()));
+  torch::serialize::OutputArchive g, d, go, dopt;
+  generator_->save(g);
+  discriminator_->save(d);
+  g_optimizer_->save(go);
+  d_optimizer_->save(dopt);
+  archive.write("generator", g);
+  archive.write("discriminator", d);
+  archive.write("g_optimizer", go);
+  archive.write("d_optimizer", dopt);
+  geometry::write_file_atomically(path, [&archive](std::ostream& out) { archive.save_to(out); });
+}
+
+void Trainer::resume(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  auto archive = open_archive(path);
+  const CheckpointInfo info = read_info(archive, file);
+  require_same(info.network, network_, file);
+  try {
+    torch::serialize::InputArchive g, d, go, dopt;
+    archive.read("generator", g);
+    archive.read("discriminator", d);
+    archive.read("g_optimizer", go);
+    archive.read("d_optimizer", dopt);
+    generator_->load(g);
+    discriminator_->load(d);
+    g_optimizer_->load(go);
+    d_optimizer_->load(dopt);
+  } catch (const std::exception&) {
+    throw ModelError("the checkpoint's modules or optimiser state do not load", {file}, "it is damaged; train again");
+  }
+  generator_->to(device_);
+  discriminator_->to(device_);
+  step_ = info.step;
+  epoch_ = info.epoch;
+}
+
+LoadedModel load_model(const std::filesystem::path& path, const std::string& device) {
+  const std::string file = path.string();
+  auto archive = open_archive(path);
+  LoadedModel m;
+  m.info = read_info(archive, file);
+  m.generator = Generator(m.info.network);
+  try {
+    torch::serialize::InputArchive g;
+    archive.read("generator", g);
+    m.generator->load(g);
+    torch::Tensor faces;
+    archive.read("faces", faces);
+    const auto f = faces.to(torch::kInt32).contiguous();
+    m.faces.resize(f.size(0), 3);
+    std::copy(f.data_ptr<int>(), f.data_ptr<int>() + f.numel(), m.faces.data());
+  } catch (const std::exception&) {
+    throw ModelError("the checkpoint's generator does not load", {file}, "it is damaged; train again");
+  }
+  m.generator->to(select_device(device));
+  m.generator->eval();
+  return m;
+}
+
+}  // namespace tstn::network
