@@ -3,14 +3,16 @@
 tstn_module(tstn_network ALIAS tstn::network SOURCES
   src/device.cpp
   src/examples.cpp
+  src/flops.cpp
   src/inference.cpp
   src/losses.cpp
   src/modules.cpp
   src/options.cpp
+  src/runtime.cpp
   src/tensor_convert.cpp
   src/trainer.cpp
 )
-target_link_libraries(tstn_network PUBLIC tstn::geometry torch)
+target_link_libraries(tstn_network PUBLIC tstn::geometry torch PRIVATE ${CMAKE_DL_LIBS})
 # Examples from dataset folders need the dataset reader, which is not part of the Eigen-only core.
 if(NOT TSTN_NETWORK_ONLY)
   target_sources(tstn_network PRIVATE src/dataset_examples.cpp)

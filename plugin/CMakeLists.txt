@@ -12,6 +12,9 @@ add_library(tstn_cli STATIC
   cli/command_bench.cpp
   cli/command_body.cpp
   cli/command_render.cpp
+  cli/command_train.cpp
+  cli/command_transfer.cpp
+  cli/default_model.cpp
   cli/command_convert.cpp
   cli/command_demo.cpp
   cli/command_export.cpp

@@ -36,6 +36,11 @@ if(NOT TSTN_NETWORK_ONLY)
     SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp geometry/test_makehuman_body.cpp geometry/test_template_decimation.cpp geometry/test_soft_tissue.cpp geometry/test_dataset.cpp geometry/test_npz_smpl.cpp
     LIBS tstn::geometry ZLIB::ZLIB)
 
+  tstn_test(test_network_data
+    SOURCES network/test_training_data.cpp
+    LIBS tstn::network
+    LABELS heavy)
+
   tstn_test(test_evaluation
     SOURCES evaluation/test_rmsd.cpp evaluation/test_render.cpp
     LIBS tstn::eval)

@@ -11,11 +11,12 @@ void require_window(const torch::Tensor& t, const char* what) {
   if (t.dim() != 4 || t.size(3) != 3) throw InvalidInput(std::string(what) + " must be [B, T, N, 3]");
 }
 
-// Pairwise distances of [M, n, 3] point sets, as [M, n, n]; the diagonal is exactly zero and its
-// gradient is defined (no sqrt at 0).
+// Pairwise distances of [M, n, 3] point sets, as [M, n, n], from the Gram matrix
+// (|a|^2 + |b|^2 - 2 a.b): no [M, n, n, 3] intermediate. Coincident points (the diagonal) get
+// exactly zero and a defined gradient (no sqrt at 0).
 torch::Tensor pairwise_distances(const torch::Tensor& x) {
-  const auto diff = x.unsqueeze(2) - x.unsqueeze(1);
-  const auto sq = diff.pow(2).sum(-1);
+  const auto norms = x.pow(2).sum(-1);
+  const auto sq = torch::clamp_min(norms.unsqueeze(2) + norms.unsqueeze(1) - 2.0 * torch::bmm(x, x.transpose(1, 2)), 0.0);
   const auto mask = sq > 0;
   return torch::where(mask, torch::sqrt(torch::where(mask, sq, torch::ones_like(sq))), torch::zeros_like(sq));
 }

@@ -37,7 +37,8 @@ std::string encode(const CheckpointInfo& info) {
     << "\npose_pool=" << to_string(o.pose_pool) << "\nglobal_hidden=" << o.global_hidden
     << "\nlstm_hidden=" << o.lstm_hidden << "\nlstm_layers=" << o.lstm_layers
     << "\npointwise_hidden=" << o.pointwise_hidden << "\npooled_discriminator=" << o.pooled_discriminator
-    << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\n";
+    << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\nbody=" << info.body
+    << "\ndecimate=" << info.decimate << "\n";
   return s.str();
 }
 
@@ -74,6 +75,8 @@ CheckpointInfo decode(const std::string& text, const std::string& file) {
     info.step = std::stoll(get("step"));
     info.epoch = std::stoi(get("epoch"));
     info.seed = std::stoull(get("seed"));
+    info.body = kv.count("body") ? kv["body"] : "";
+    info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
   } catch (const ModelError&) {
     throw;
   } catch (const std::exception& e) {
@@ -272,6 +275,8 @@ void Trainer::save(const std::filesystem::path& path) const {
   info.step = step_;
   info.epoch = epoch_;
   info.seed = options_.seed;
+  info.body = options_.body;
+  info.decimate = options_.decimate;
   archive.write("meta", c10::IValue(encode(info)));
   archive.write("faces", to_tensor(source_->faces()));
   torch::serialize::OutputArchive g, d, go, dopt;
@@ -291,6 +296,15 @@ void Trainer::resume(const std::filesystem::path& path) {
   auto archive = open_archive(path);
   const CheckpointInfo info = read_info(archive, file);
   require_same(info.network, network_, file);
+  {
+    torch::serialize::InputArchive probe;
+    try {
+      archive.read("g_optimizer", probe);
+    } catch (const std::exception&) {
+      throw ModelError("the file is an inference-only model, without the optimiser state a resume needs", {file},
+                       "resume from the training checkpoint instead");
+    }
+  }
   try {
     torch::serialize::InputArchive g, d, go, dopt;
     archive.read("generator", g);
@@ -308,6 +322,23 @@ void Trainer::resume(const std::filesystem::path& path) {
   discriminator_->to(device_);
   step_ = info.step;
   epoch_ = info.epoch;
+}
+
+void save_model(const LoadedModel& model, const std::filesystem::path& path) {
+  torch::serialize::OutputArchive archive;
+  archive.write("meta", c10::IValue(encode(model.info)));
+  archive.write("faces", to_tensor(model.faces));
+  torch::serialize::OutputArchive g;
+  Generator copy(model.info.network);
+  {
+    // Save from CPU so that the file loads anywhere.
+    torch::NoGradGuard no_grad;
+    auto source = model.generator->named_parameters();
+    for (auto& p : copy->named_parameters()) p.value().copy_(source[p.key()].to(torch::kCPU));
+  }
+  copy->save(g);
+  archive.write("generator", g);
+  geometry::write_file_atomically(path, [&archive](std::ostream& out) { archive.save_to(out); });
 }
 
 LoadedModel load_model(const std::filesystem::path& path, const std::string& device) {

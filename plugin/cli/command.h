@@ -38,5 +38,7 @@ Command animate_command();
 Command generate_command();
 Command export_command();
 Command bench_command();
+Command train_command();
+Command transfer_command();
 
 }  // namespace tstn::cli

@@ -14,6 +14,13 @@
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/motion_source.h"
 #include "tstn/geometry/soft_tissue.h"
+#include "tstn/network/flops.h"
+#include "tstn/network/runtime.h"
+#include "tstn/network/trainer.h"
+
+#include <torch/torch.h>
+
+#include <fstream>
 
 namespace tstn::cli {
 namespace {
@@ -33,7 +40,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
-      ("repeats", po::value<int>()->default_value(200), "frames timed for the per-frame medians");
+      ("repeats", po::value<int>()->default_value(200), "frames timed for the per-frame medians")
+      ("threads", po::value<int>()->default_value(0), "network: intra-op threads (0: all cores)");
   positional.add("suite", 1);
 }
 
@@ -120,16 +128,100 @@ int bodies(const po::variables_map& vm, CommandContext& context) {
   return kSuccess;
 }
 
+double peak_rss_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return -1;
+}
+
+// Random frames of N vertices with a strip of triangles as connectivity: timing needs the shapes,
+// not a body.
+std::shared_ptr<network::MemoryExamples> random_examples(int N, int T) {
+  geometry::Faces F(N - 2, 3);
+  for (int f = 0; f < N - 2; ++f) F.row(f) << f, f + 1, f + 2;
+  std::vector<torch::Tensor> seqs = {torch::randn({T, N, 3}) * 0.3, torch::randn({T, N, 3}) * 0.3};
+  std::vector<network::MemoryExamples::Item> items = {{0, 1, 0}, {1, 0, 0}};
+  return std::make_shared<network::MemoryExamples>(F, seqs, T, items, items);
+}
+
+int network_suite(const po::variables_map& vm, CommandContext& context) {
+  std::ostream& out = context.out;
+  const int threads = network::configure_cpu_runtime(vm["threads"].as<int>());
+  const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 50));
+  out << std::fixed << std::setprecision(1);
+  // The machine's sgemm rate, measured here as the reference for the achieved rate.
+  {
+    const auto a = torch::randn({2048, 2048}), b = torch::randn({2048, 2048});
+    std::vector<double> t;
+    for (int k = 0; k < 5; ++k) {
+      const auto s = Clock::now();
+      const auto c = torch::mm(a, b);
+      t.push_back(seconds_since(s));
+      if (c.numel() == 0) throw Error("empty product");
+    }
+    out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
+        << " threads)\n";
+  }
+  for (int N : {2000, 6890}) {
+    for (int width : {128, 1024}) {
+      network::NetworkOptions o;
+      o.num_vertices = N;
+      o.window = 4;
+      o.width = width;
+      if (width < 1024) {  // the CPU protocol's smaller temporal encoder
+        o.global_hidden = 256;
+        o.lstm_hidden = 128;
+        o.lstm_layers = 2;
+      }
+      const auto data = random_examples(N, o.window);
+      network::TrainOptions train;
+      train.validation_examples = 0;
+      network::Trainer trainer(o, train, data);
+      const double flops = network::generator_forward_flops(o);
+      const int reps = width >= 1024 ? std::min(repeats, 3) : repeats;
+      std::vector<double> infer, step;
+      const auto pose = torch::randn({1, o.window, N, 3}) * 0.3, identity = torch::randn({1, N, 3}) * 0.3;
+      for (int k = 0; k < reps + 1; ++k) {
+        torch::NoGradGuard no_grad;
+        trainer.generator()->eval();
+        const auto s = Clock::now();
+        const auto y = trainer.generator()->forward(pose, identity);
+        if (k > 0) infer.push_back(seconds_since(s));  // the first run warms up
+        if (y.numel() == 0) throw Error("empty output");
+      }
+      for (int k = 0; k < reps + 1; ++k) {
+        const auto s = Clock::now();
+        trainer.step();
+        if (k > 0) step.push_back(seconds_since(s));
+      }
+      const double fwd = median(infer), trn = median(step);
+      // A step is a D step (G forward, D forward and backward) and a G step (forward and
+      // backward, about 3 forwards), plus the losses.
+      const double step_flops = 4.0 * flops + 3.0 * network::discriminator_forward_flops(o, 2 * o.window);
+      out << "N " << N << ", T 4, width " << width << ": inference " << 1e3 * fwd << " ms/window ("
+          << flops / fwd / 1e9 << " GFLOP/s of " << flops / 1e9 << " GFLOP), training " << 1e3 * trn
+          << " ms/step (" << step_flops / trn / 1e9 << " GFLOP/s), peak RSS so far " << peak_rss_mib()
+          << " MiB (medians of " << reps << ")\n";
+    }
+  }
+  out << "reference PyTorch at N 6890, width 1024 on this machine (DESIGN.md): 13900 ms/window, 48000 ms/step\n";
+  return kSuccess;
+}
+
 int run(const po::variables_map& vm, CommandContext& context) {
   const std::string suite = vm["suite"].as<std::string>();
   if (suite == "bodies") return bodies(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies)");
+  if (suite == "network") return network_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies] [--data DIR]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network] [--data DIR]"};
 }
 
 }  // namespace tstn::cli

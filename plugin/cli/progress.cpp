@@ -27,6 +27,11 @@ bool Progress::stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 void Progress::update(std::size_t done, std::size_t total, const std::string& note) {
   if (quiet_) return;
+  if (!started_) {
+    started_ = true;
+    first_done_ = done > 0 ? done - 1 : 0;
+    start_ = std::chrono::steady_clock::now();
+  }
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double since = std::chrono::duration<double>(now - last_print_).count();
@@ -35,7 +40,7 @@ void Progress::update(std::size_t done, std::size_t total, const std::string& no
   if (terminal_ && !last && since < 0.1 && printed_) return;
   last_print_ = now;
   printed_ = true;
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(done - first_done_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total - done) / rate : NAN;
   const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
   char numbers[96];

@@ -28,6 +28,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
   bool printed_ = false;
+  std::size_t first_done_ = 0;  // the count at the first update: a resumed run's rate starts there
+  bool started_ = false;
 };
 
 }  // namespace tstn::cli

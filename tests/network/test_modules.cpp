@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include "tstn/error.h"
+#include "tstn/network/flops.h"
 #include "tstn/network/losses.h"
 #include "tstn/network/modules.h"
 
@@ -101,6 +102,8 @@ TEST(Modules, ThePaperSizedModelHasThePapersParameterCount) {
   EXPECT_NEAR(static_cast<double>(count_parameters(*g)), 34.9e6, 0.05e6);
   EXPECT_EQ(count_parameters(*d), 3 * 6890 * 512 + 512 + 512 * 128 + 128 + 128 + 1);
   EXPECT_NEAR(static_cast<double>(count_parameters(*d)), 10.7e6, 0.06e6);
+  // DESIGN.md: a forward pass costs about 330 GFLOP.
+  EXPECT_NEAR(generator_forward_flops(o) / 1e9, 330.0, 15.0);
 }
 
 TEST(Modules, InstanceNormNormalisesEachChannelOverVertices) {

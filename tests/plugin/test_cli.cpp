@@ -156,6 +156,38 @@ TEST(Cli, ConvertSequences) {
   EXPECT_EQ(tstn({"convert", (dir / "in" / "frame_0000.ply").string(), (dir / "dir").string()}).code, kFailure);
 }
 
+TEST(Cli, GenerateTrainTransfer) {
+  TempDir dir;
+  const std::string data = (dir / "ds").string(), model = (dir / "m.pt").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+1", "--frames", "8", "--motions", "walk",
+                  "--out", data, "-q"}).code, kSuccess);
+  const Result t = tstn({"train", "--data", data, "--out", model, "--epochs", "2", "--steps", "3", "--width", "16",
+                         "--global-hidden", "16", "--lstm-hidden", "8", "--lstm-layers", "1", "--validation", "2",
+                         "--threads", "1", "-q"});
+  ASSERT_EQ(t.code, kSuccess) << t.err;
+  EXPECT_EQ(test::read_text(model + ".jsonl").find("\"epoch\": 2") != std::string::npos, true);
+  // Asking a resume for another architecture is refused, naming the option.
+  const Result bad = tstn({"train", "--data", data, "--out", model, "--resume", "--width", "32", "-q"});
+  EXPECT_EQ(bad.code, kFailure);
+  EXPECT_TRUE(contains(bad.err, "width 16")) << bad.err;
+  // The identity by shape, the motion a clip on the model's own body.
+  const Result r = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
+                         "--frames", "6", "--out", (dir / "out").string(), "--threads", "1"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const geometry::MeshSequence out = geometry::read_sequence((dir / "out").string());
+  EXPECT_EQ(out.num_frames(), 6);
+  // A motion of another template is refused with both vertex counts.
+  ASSERT_EQ(tstn({"animate", "--body", "procedural:800", "--frames", "4", "-o", (dir / "other").string()}).code, kSuccess);
+  const Result m = tstn({"transfer", "--model", model, "--identity-beta", "0", "--motion", (dir / "other").string(),
+                         "--out", (dir / "x").string()});
+  EXPECT_EQ(m.code, kFailure);
+  EXPECT_TRUE(contains(m.err, "vertices but the model's template has")) << m.err;
+  const Result none = tstn({"transfer", "--model", (dir / "none.pt").string(), "--identity-beta", "0", "--motion", "walk",
+                            "--out", (dir / "y").string()});
+  EXPECT_EQ(none.code, kFailure);
+  EXPECT_TRUE(contains(none.err, "none.pt")) << none.err;
+}
+
 TEST(Cli, DemoRunsOnBuiltInDefaults) {
   TempDir dir;
   const Result r = tstn({"demo", "--out", (dir / "demo").string(), "--frames", "6", "--vertices", "600"});

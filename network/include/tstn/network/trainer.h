@@ -32,6 +32,8 @@ struct TrainOptions {
   int validation_examples = 64;   // validation windows per epoch (0: none)
   std::uint64_t seed = 1;
   std::string device = "cpu";     // cpu, cuda, cuda:N or auto
+  std::string body;               // the data's body model and decimation, kept in checkpoints so
+  int decimate = 0;               // that inference can pose the same template
 };
 
 struct StepLosses {
@@ -54,6 +56,8 @@ struct CheckpointInfo {
   std::int64_t step = 0;          // optimiser steps taken
   int epoch = 0;                  // epochs completed
   std::uint64_t seed = 1;
+  std::string body;               // as load_body_model takes it; empty when unknown
+  int decimate = 0;
 };
 
 class Trainer {
@@ -106,5 +110,9 @@ struct LoadedModel {
   geometry::Faces faces;  // the template's triangles
 };
 LoadedModel load_model(const std::filesystem::path& path, const std::string& device = "cpu");
+
+// Writes an inference-only copy (metadata, template and generator; no discriminator or optimiser
+// state), atomically: what gets shipped. Trainer::resume refuses it with a message saying so.
+void save_model(const LoadedModel& model, const std::filesystem::path& path);
 
 }  // namespace tstn::network

@@ -1,0 +1,27 @@
+#include "tstn/network/runtime.h"
+
+#include <dlfcn.h>
+#include <malloc.h>
+
+#include <thread>
+
+#include <torch/torch.h>
+
+namespace tstn::network {
+
+int configure_cpu_runtime(int threads) {
+  // Large blocks stay on the heap instead of being unmapped and faulted in again every step.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+  mallopt(M_TOP_PAD, 64 * 1024 * 1024);
+  // libtorch parallelises over its own threads; OpenBLAS threading underneath them oversubscribes
+  // the cores (measured here: 2 + 2 threads ran a step 2.6x slower than 2 + 1). The BLAS is chosen
+  // by Debian's alternatives at run time, so its setter is looked up, not linked.
+  using SetThreads = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+  const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  torch::set_num_threads(n);
+  return n;
+}
+
+}  // namespace tstn::network
