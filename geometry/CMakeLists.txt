@@ -23,7 +23,7 @@ tstn_module(tstn_geometry ALIAS tstn::geometry SOURCES
 target_link_libraries(tstn_geometry PUBLIC Eigen3::Eigen Threads::Threads)
 
 # Skeletons, skinning and the body models. The CGAL parts stay in few translation units
-# (cgal_remesh.cpp) and out of the public headers.
+# (cgal_mesh_ops.cpp) and out of the public headers.
 target_sources(tstn_geometry PRIVATE
   src/body_model.cpp
   src/bvh.cpp
@@ -37,8 +37,7 @@ target_sources(tstn_geometry PRIVATE
 if(NOT TSTN_NETWORK_ONLY)
   target_sources(tstn_geometry PRIVATE
     src/amass.cpp
-    src/cgal_decimate.cpp
-    src/cgal_remesh.cpp
+    src/cgal_mesh_ops.cpp
     src/marching_tetrahedra.cpp
     src/dataset.cpp
     src/dataset_reader.cpp

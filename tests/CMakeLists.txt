@@ -10,7 +10,7 @@ function(tstn_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tstn_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
-    TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}")
+    TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}" TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(labels unit ${ARG_LABELS})
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -8,7 +8,7 @@
 
 #include "tstn/error.h"
 #include "tstn/geometry/internal/marching_tetrahedra.h"
-#include "tstn/geometry/internal/remesh.h"
+#include "tstn/geometry/internal/cgal_mesh_ops.h"
 #include "tstn/geometry/normals.h"
 #include "tstn/geometry/vertex_adjacency.h"
 

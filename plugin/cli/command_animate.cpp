@@ -1,6 +1,7 @@
 // tstn animate: a body performing a motion (a procedural clip or a BVH file), as a mesh sequence.
 #include "cli.h"
 #include "command.h"
+#include "input.h"
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/motion_source.h"
 #include "tstn/geometry/sequence_io.h"
@@ -10,12 +11,8 @@ namespace tstn::cli {
 namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
+  add_body_options(options);
   options.add_options()
-      ("body", po::value<std::string>()->default_value("procedural"),
-       "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
-      ("decimate", po::value<int>()->default_value(0),
-       "decimate the body's template to this many vertices, with exact correspondence (0: no)")
-      ("beta", po::value<std::string>()->default_value(""), "comma-separated shape parameters")
       ("motion", po::value<std::string>()->default_value("walk"),
        "walk, run, jump, squat, wave, kick, turn, or a .bvh file")
       ("fps", po::value<double>()->default_value(30.0), "output frame rate")
@@ -30,9 +27,8 @@ void describe(po::options_description& options, po::positional_options_descripti
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
-  const auto body = geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
-  const std::string beta_text = vm["beta"].as<std::string>();
-  const Eigen::VectorXd beta = beta_text.empty() ? Eigen::VectorXd() : geometry::parse_beta(beta_text);
+  const auto body = body_from(vm);
+  const Eigen::VectorXd beta = beta_from(vm["beta"].as<std::string>());
   geometry::MotionSourceOptions options;
   options.fps = vm["fps"].as<double>();
   options.seconds = vm["seconds"].as<double>();

@@ -1,6 +1,7 @@
 // tstn body: writes a body model's mesh for a shape, to look at identities or feed other tools.
 #include "cli.h"
 #include "command.h"
+#include "input.h"
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/mesh_io.h"
 
@@ -8,19 +9,14 @@ namespace tstn::cli {
 namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
+  add_body_options(options);
   options.add_options()
-      ("body", po::value<std::string>()->default_value("procedural"),
-       "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
-      ("decimate", po::value<int>()->default_value(0),
-       "decimate the body's template to this many vertices, with exact correspondence (0: no)")
-      ("beta", po::value<std::string>()->default_value(""),
-       "comma-separated shape parameters (missing ones are 0, the mean shape)")
       ("out,o", po::value<std::string>(), "mesh file to write (.obj, .ply, .off)")
       ("list", "print the skeleton and the shape parameters");
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
-  const auto body = geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
+  const auto body = body_from(vm);
   if (vm.count("list")) {
     context.out << body->name() << " body: " << body->num_vertices() << " vertices, "
                 << body->faces().rows() << " triangles, " << body->skeleton().size() << " joints\n"
@@ -31,8 +27,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     context.out << "\n";
   }
   if (vm.count("out")) {
-    const std::string beta_text = vm["beta"].as<std::string>();
-    const Eigen::VectorXd beta = beta_text.empty() ? Eigen::VectorXd() : geometry::parse_beta(beta_text);
+    const Eigen::VectorXd beta = beta_from(vm["beta"].as<std::string>());
     const std::string out = vm["out"].as<std::string>();
     geometry::write_mesh(out, body->rest_mesh(beta));
     context.out << "wrote " << out << "\n";

@@ -37,10 +37,6 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("device", po::value<std::string>()->default_value("cpu"), "cpu, cuda, cuda:N or auto");
 }
 
-Eigen::VectorXd beta_of(const std::string& text) {
-  return text.empty() ? Eigen::VectorXd() : geometry::parse_beta(text);
-}
-
 int run(const po::variables_map& vm, CommandContext& context) {
   const int threads = vm["threads"].as<int>();
   network::configure_cpu_runtime(threads);
@@ -72,7 +68,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     geometry::MotionSourceOptions m;
     m.max_frames = vm["frames"].as<int>();
     m.seconds = vm["seconds"].as<double>();
-    const Eigen::VectorXd beta = beta_of(vm["source-beta"].as<std::string>());
+    const Eigen::VectorXd beta = beta_from(vm["source-beta"].as<std::string>());
     const geometry::Motion mo = geometry::load_motion(source, b, m);
     motion = geometry::animate(b, beta, geometry::body_poses(mo, b, beta), m.fps);
   } else {
@@ -83,7 +79,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (vm.count("identity")) {
     identity = geometry::read_mesh(vm["identity"].as<std::string>()).V;
   } else if (vm.count("identity-beta")) {
-    identity = need_body().rest_vertices(beta_of(vm["identity-beta"].as<std::string>()));
+    identity = need_body().rest_vertices(beta_from(vm["identity-beta"].as<std::string>()));
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }

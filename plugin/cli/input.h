@@ -4,6 +4,9 @@
 #include <optional>
 #include <string>
 
+#include <boost/program_options.hpp>
+
+#include "tstn/geometry/body_model.h"
 #include "tstn/geometry/mesh_io.h"
 #include "tstn/geometry/sequence_io.h"
 
@@ -19,5 +22,11 @@ struct LoadedInput {
 
 // A folder, a frame pattern or a list file is read as a sequence; a .obj/.ply/.off file as a mesh.
 LoadedInput load_input(const std::string& source, const geometry::SequenceReadOptions& options);
+
+// --body, --decimate and --beta, as the commands that build a body share them.
+void add_body_options(boost::program_options::options_description& options);
+geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& vm);
+// "B0,B1,..." to beta; an empty text is the mean shape.
+Eigen::VectorXd beta_from(const std::string& text);
 
 }  // namespace tstn::cli

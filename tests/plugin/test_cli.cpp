@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "cli.h"
+#include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/mesh_io.h"
+#include "tstn/network/trainer.h"
 #include "tstn/geometry/primitives.h"
 #include "tstn/geometry/sequence_io.h"
 #include "test_support.h"
@@ -186,6 +188,19 @@ TEST(Cli, GenerateTrainTransfer) {
                             "--out", (dir / "y").string()});
   EXPECT_EQ(none.code, kFailure);
   EXPECT_TRUE(contains(none.err, "none.pt")) << none.err;
+}
+
+// The shipped model was trained on a procedural template built by an earlier build: the body built
+// now must have exactly its triangles, or out-of-the-box transfer breaks.
+TEST(ShippedModel, MatchesTheProceduralTemplateBuiltToday) {
+  const std::filesystem::path path = std::filesystem::path(TSTN_SOURCE_DIR) / "data" / "models" / "tstn-procedural.pt";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  const network::LoadedModel model = network::load_model(path);
+  ASSERT_FALSE(model.info.body.empty());
+  const auto body = geometry::load_body_model(model.info.body, model.info.decimate);
+  EXPECT_EQ(body->num_vertices(), model.info.network.num_vertices);
+  EXPECT_EQ(body->faces(), model.faces);
+  EXPECT_LE(std::filesystem::file_size(path), 20u * 1024 * 1024);
 }
 
 TEST(Cli, DemoRunsOnBuiltInDefaults) {

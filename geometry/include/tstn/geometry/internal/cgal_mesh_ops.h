@@ -1,5 +1,5 @@
-// CGAL operations behind plain Mesh interfaces, so that CGAL headers stay in few translation units
-// (cgal_remesh.cpp, cgal_decimate.cpp).
+// CGAL operations behind plain Mesh interfaces, so that CGAL's mesh-processing headers stay in one
+// translation unit (cgal_mesh_ops.cpp).
 #pragma once
 
 #include <vector>
@@ -7,6 +7,12 @@
 #include "tstn/geometry/mesh.h"
 
 namespace tstn::geometry::internal {
+
+// Remeshes a closed manifold triangle mesh towards edges of `target_edge_length` (metres) with
+// CGAL::Polygon_mesh_processing::isotropic_remeshing, projecting onto the input surface. The
+// result is compacted and deterministic for a given input. Throws tstn::InvalidInput when the input
+// is not a valid polygon mesh.
+Mesh isotropic_remesh(const Mesh& mesh, double target_edge_length, int iterations);
 
 // Simplifies a closed manifold mesh by edge collapse (Lindstrom-Turk cost and placement) until at
 // most `target_vertices` remain. Deterministic for a given input.

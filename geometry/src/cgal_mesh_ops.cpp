@@ -1,10 +1,12 @@
-// Edge-collapse simplification and closest-point queries; the only translation unit that includes
-// CGAL's simplification and AABB-tree headers.
+// Remeshing, edge-collapse simplification and closest-point queries: the only translation unit of
+// geometry that includes CGAL's mesh-processing headers.
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
@@ -23,12 +25,18 @@ namespace {
 
 namespace pmp = CGAL::Polygon_mesh_processing;
 namespace sms = CGAL::Surface_mesh_simplification;
+// Remeshing uses filtered exact predicates (Epick), as the procedural template was built with:
+// the template, and so every model trained on it, depends on its decisions. Simplification and
+// closest points need only plain doubles.
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 
-SurfaceMesh to_surface_mesh(const Mesh& mesh) {
-  std::vector<Point> points;
+template <typename SM = SurfaceMesh>
+SM to_surface_mesh(const Mesh& mesh) {
+  using P = typename SM::Point;
+  std::vector<P> points;
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) points.emplace_back(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2));
   std::vector<std::array<std::size_t, 3>> polygons;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
@@ -38,26 +46,19 @@ SurfaceMesh to_surface_mesh(const Mesh& mesh) {
   if (!pmp::is_polygon_soup_a_polygon_mesh(polygons)) {
     throw InvalidInput("the triangles do not form a manifold polygon mesh");
   }
-  SurfaceMesh sm;
+  SM sm;
   pmp::polygon_soup_to_polygon_mesh(points, polygons, sm);
   return sm;
 }
 
-}  // namespace
-
-Mesh decimate_edge_collapse(const Mesh& mesh, int target_vertices) {
-  SurfaceMesh sm = to_surface_mesh(mesh);
-  // A closed triangle mesh of V vertices has 3V - 6 edges.
-  const std::size_t target_edges = static_cast<std::size_t>(std::max(12, 3 * target_vertices - 6));
-  sms::Count_stop_predicate<SurfaceMesh> stop(target_edges);
-  sms::edge_collapse(sm, stop,
-                     CGAL::parameters::get_cost(sms::LindstromTurk_cost<SurfaceMesh>())
-                         .get_placement(sms::LindstromTurk_placement<SurfaceMesh>()));
+// Compacted Surface_mesh to Mesh: vertex i is CGAL's vertex index i.
+template <typename SM>
+Mesh from_surface_mesh(SM& sm) {
   sm.collect_garbage();
   Mesh out;
   out.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
   for (auto v : sm.vertices()) {
-    const Point& p = sm.point(v);
+    const auto& p = sm.point(v);
     out.V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
   }
   out.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
@@ -68,6 +69,26 @@ Mesh decimate_edge_collapse(const Mesh& mesh, int target_vertices) {
     ++row;
   }
   return out;
+}
+
+}  // namespace
+
+Mesh isotropic_remesh(const Mesh& mesh, double target_edge_length, int iterations) {
+  auto sm = to_surface_mesh<CGAL::Surface_mesh<Epick::Point_3>>(mesh);
+  pmp::isotropic_remeshing(faces(sm), target_edge_length, sm,
+                           CGAL::parameters::number_of_iterations(static_cast<unsigned>(iterations)));
+  return from_surface_mesh(sm);
+}
+
+Mesh decimate_edge_collapse(const Mesh& mesh, int target_vertices) {
+  SurfaceMesh sm = to_surface_mesh(mesh);
+  // A closed triangle mesh of V vertices has 3V - 6 edges.
+  const std::size_t target_edges = static_cast<std::size_t>(std::max(12, 3 * target_vertices - 6));
+  sms::Count_stop_predicate<SurfaceMesh> stop(target_edges);
+  sms::edge_collapse(sm, stop,
+                     CGAL::parameters::get_cost(sms::LindstromTurk_cost<SurfaceMesh>())
+                         .get_placement(sms::LindstromTurk_placement<SurfaceMesh>()));
+  return from_surface_mesh(sm);
 }
 
 SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points) {
