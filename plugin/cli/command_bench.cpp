@@ -21,6 +21,7 @@
 #include <torch/torch.h>
 
 #include <fstream>
+#include <functional>
 
 namespace tstn::cli {
 namespace {
@@ -164,6 +165,28 @@ int network_suite(const po::variables_map& vm, CommandContext& context) {
     }
     out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
         << " threads)\n";
+  }
+  // Pointwise layers: the reference's 1x1 Conv1d on [B, C, N] against a Linear on [B N, C] (the
+  // layout tstn uses), forward and backward, at the decoder's widest layer.
+  {
+    const int64_t C = 1030, N = 6890, B = 4;
+    torch::nn::Conv1d conv(torch::nn::Conv1dOptions(C, C, 1));
+    torch::nn::Linear linear(C, C);
+    const auto xc = torch::randn({B, C, N}, torch::requires_grad());
+    const auto xl = torch::randn({B * N, C}, torch::requires_grad());
+    auto time_it = [](const std::function<torch::Tensor()>& f) {
+      std::vector<double> t;
+      for (int k = 0; k < 4; ++k) {
+        const auto s = Clock::now();
+        f().sum().backward();
+        if (k > 0) t.push_back(seconds_since(s));
+      }
+      return median(t);
+    };
+    const double tc = time_it([&] { return conv->forward(xc); });
+    const double tl = time_it([&] { return linear->forward(xl); });
+    out << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d "
+        << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Linear)\n";
   }
   for (int N : {2000, 6890}) {
     for (int width : {128, 1024}) {
