@@ -3,18 +3,9 @@
 #include <torch/torch.h>
 
 #include "tstn/error.h"
+#include "tstn/network/internal/shape_string.h"
 
 namespace tstn::network {
-namespace {
-
-std::string shape_of(const torch::Tensor& t) {
-  std::string s = "[";
-  for (int64_t d = 0; d < t.dim(); ++d) s += (d ? ", " : "") + std::to_string(t.size(d));
-  return s + "]";
-}
-
-}  // namespace
-
 torch::Tensor instance_norm(const torch::Tensor& x, double eps) {
   const auto mean = x.mean({-2}, /*keepdim=*/true);
   const auto var = (x - mean).pow(2).mean({-2}, /*keepdim=*/true);
@@ -111,7 +102,7 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
   if (pose_in.dim() != 4 || pose_in.size(3) != 3 || identity_in.dim() != 3 || identity_in.size(2) != 3 ||
       pose_in.size(0) != identity_in.size(0)) {
     throw InvalidInput("the generator takes a pose window [B, T, N, 3] and an identity [B, N, 3], got " +
-                       shape_of(pose_in) + " and " + shape_of(identity_in));
+                       internal::shape_string(pose_in) + " and " + internal::shape_string(identity_in));
   }
   const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
   if (T != options_.window) {
@@ -157,7 +148,7 @@ DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(o
 
 torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& frames_in) {
   if (frames_in.dim() != 3 || frames_in.size(2) != 3) {
-    throw InvalidInput("the discriminator takes frames [B, N, 3], got " + shape_of(frames_in));
+    throw InvalidInput("the discriminator takes frames [B, N, 3], got " + internal::shape_string(frames_in));
   }
   const auto frames = 0.5 * frames_in;
   if (options_.pooled_discriminator) {

@@ -5,15 +5,10 @@
 #include <torch/torch.h>
 
 #include "tstn/error.h"
+#include "tstn/network/internal/shape_string.h"
 
 namespace tstn::network {
 namespace {
-
-std::string shape_of(const torch::Tensor& t) {
-  std::string s = "[";
-  for (int64_t d = 0; d < t.dim(); ++d) s += (d ? ", " : "") + std::to_string(t.size(d));
-  return s + "]";
-}
 
 void require_floating(const torch::Tensor& t, const char* what) {
   if (!t.defined()) throw InvalidInput(std::string(what) + ": the tensor is undefined");
@@ -54,7 +49,7 @@ torch::Tensor to_tensor(const geometry::MeshSequence& sequence, torch::Dtype dty
 geometry::Vertices to_vertices(const torch::Tensor& tensor) {
   require_floating(tensor, "to_vertices");
   if (tensor.dim() != 2 || tensor.size(1) != 3) {
-    throw InvalidInput("to_vertices: expected a [#V, 3] tensor, got " + shape_of(tensor));
+    throw InvalidInput("to_vertices: expected a [#V, 3] tensor, got " + internal::shape_string(tensor));
   }
   const auto host = tensor.detach().to(torch::kCPU, torch::kFloat64).contiguous();
   geometry::Vertices V(host.size(0), 3);
@@ -65,7 +60,7 @@ geometry::Vertices to_vertices(const torch::Tensor& tensor) {
 std::vector<geometry::Vertices> to_frames(const torch::Tensor& tensor) {
   require_floating(tensor, "to_frames");
   if (tensor.dim() != 3 || tensor.size(2) != 3) {
-    throw InvalidInput("to_frames: expected a [T, #V, 3] tensor, got " + shape_of(tensor));
+    throw InvalidInput("to_frames: expected a [T, #V, 3] tensor, got " + internal::shape_string(tensor));
   }
   const auto host = tensor.detach().to(torch::kCPU, torch::kFloat64).contiguous();
   const int64_t T = host.size(0);
