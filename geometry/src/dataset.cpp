@@ -14,6 +14,7 @@
 #include "tstn/geometry/atomic_file.h"
 #include "tstn/geometry/internal/dataset_format.h"
 #include "tstn/geometry/internal/read_file.h"
+#include "tstn/geometry/internal/text_parse.h"
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/motion_source.h"
 #include "tstn/geometry/procedural_clips.h"
@@ -346,9 +347,8 @@ DatasetSpec read_dataset_spec(const fs::path& folder_or_manifest) {
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
-    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    throw InvalidInput("the manifest is not valid JSON", {file.string(), line}, "regenerate the dataset");
+    throw InvalidInput("the manifest is not valid JSON", {file.string(), internal::line_of_offset(text, e.byte)},
+                       "regenerate the dataset");
   }
   if (!j.contains("schema") || j["schema"] != internal::kDatasetSchema) {
     throw InvalidInput("not a tstn dataset manifest (schema " + (j.contains("schema") ? j["schema"].dump() : "missing") + ")",

@@ -11,6 +11,7 @@
 #include "tstn/error.h"
 #include "tstn/geometry/internal/dataset_format.h"
 #include "tstn/geometry/internal/read_file.h"
+#include "tstn/geometry/internal/splitmix.h"
 
 namespace fs = std::filesystem;
 
@@ -54,12 +55,7 @@ class Mapping {
   std::size_t size_ = 0;
 };
 
-std::uint64_t mix(std::uint64_t x) {  // SplitMix64
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
+std::uint64_t mix(std::uint64_t x) { return internal::splitmix64(x); }
 
 }  // namespace
 

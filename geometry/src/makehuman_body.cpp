@@ -96,10 +96,7 @@ nlohmann::json read_json(const fs::path& path) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann reports a byte offset; turn it into a line.
-    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
-    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    throw ModelError("malformed JSON: " + std::string(e.what()), {path.string(), line});
+    throw ModelError("malformed JSON: " + std::string(e.what()), {path.string(), internal::line_of_offset(text, e.byte)});
   }
 }
 

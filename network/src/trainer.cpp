@@ -9,18 +9,14 @@
 #include "tstn/error.h"
 #include "tstn/geometry/atomic_file.h"
 #include "tstn/geometry/edges.h"
+#include "tstn/geometry/internal/splitmix.h"
 #include "tstn/network/device.h"
 #include "tstn/network/tensor_convert.h"
 
 namespace tstn::network {
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {  // SplitMix64
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
+std::uint64_t mix(std::uint64_t x) { return geometry::internal::splitmix64(x); }
 
 std::uint64_t key(std::uint64_t seed, std::int64_t step, std::uint64_t salt) {
   return mix(mix(mix(seed) ^ static_cast<std::uint64_t>(step)) ^ salt);

@@ -41,6 +41,14 @@ bool parse_int(std::string_view token, Int& value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
+// The 1-based line of a byte offset into `text` (parsers such as nlohmann's report offsets).
+inline long line_of_offset(std::string_view text, std::size_t offset) {
+  const std::size_t end = offset < text.size() ? offset : text.size();
+  long line = 1;
+  for (std::size_t i = 0; i < end; ++i) line += text[i] == '\n';
+  return line;
+}
+
 // Shortest text that reads back as exactly `value`.
 inline void append_double(std::string& out, double value) {
   char buffer[32];
