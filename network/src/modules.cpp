@@ -1,5 +1,7 @@
 #include "tstn/network/modules.h"
 
+#include <cmath>
+
 #include <torch/torch.h>
 
 #include "tstn/error.h"
@@ -7,15 +9,30 @@
 
 namespace tstn::network {
 torch::Tensor instance_norm(const torch::Tensor& x, double eps) {
-  const auto mean = x.mean({-2}, /*keepdim=*/true);
-  const auto var = (x - mean).pow(2).mean({-2}, /*keepdim=*/true);
-  return (x - mean) / torch::sqrt(var + eps);
+  // at::instance_norm fuses the statistics and the normalisation (one pass, one saved tensor)
+  // where the textbook expression keeps four full-size intermediates for the backward pass.
+  return at::instance_norm(x, /*weight=*/{}, /*bias=*/{}, /*running_mean=*/{}, /*running_var=*/{},
+                           /*use_input_stats=*/true, /*momentum=*/0.0, eps, /*cudnn_enabled=*/false);
+}
+
+PointwiseImpl::PointwiseImpl(int in, int out) {
+  weight_ = register_parameter("weight", torch::empty({out, in}));
+  bias_ = register_parameter("bias", torch::empty({out}));
+  // torch::nn::Linear's initialisation, in its order, so seeded runs start where they used to.
+  torch::NoGradGuard no_grad;
+  torch::nn::init::kaiming_uniform_(weight_, std::sqrt(5.0));
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+  bias_.uniform_(-bound, bound);
+}
+
+torch::Tensor PointwiseImpl::forward(const torch::Tensor& x) {
+  return torch::conv1d(x, weight_.unsqueeze(2), bias_);
 }
 
 SpatialEncoderImpl::SpatialEncoderImpl(int width)
-    : fc1_(register_module("fc1", torch::nn::Linear(3, 64))),
-      fc2_(register_module("fc2", torch::nn::Linear(64, 128))),
-      fc3_(register_module("fc3", torch::nn::Linear(128, width))) {}
+    : fc1_(register_module("fc1", Pointwise(3, 64))),
+      fc2_(register_module("fc2", Pointwise(64, 128))),
+      fc3_(register_module("fc3", Pointwise(128, width))) {}
 
 torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& x) {
   auto h = torch::leaky_relu(fc1_->forward(x), 0.2);
@@ -26,12 +43,12 @@ torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& x) {
 TemporalEncoderImpl::TemporalEncoderImpl(const NetworkOptions& options) : options_(options) {
   if (options.temporal == Temporal::kGlobal) {
     const int flat = 3 * options.num_vertices;
-    in_ = register_module("project_in", torch::nn::Linear(flat, options.global_hidden));
+    global_in_ = register_module("project_in", torch::nn::Linear(flat, options.global_hidden));
     lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.global_hidden, options.lstm_hidden)
                                                         .num_layers(options.lstm_layers)));
     out_ = register_module("project_out", torch::nn::Linear(options.lstm_hidden, flat));
   } else if (options.temporal == Temporal::kPointwise) {
-    in_ = register_module("project_in", torch::nn::Linear(options.width, options.pointwise_hidden));
+    pointwise_in_ = register_module("project_in", Pointwise(options.width, options.pointwise_hidden));
     lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.pointwise_hidden, options.pointwise_hidden)));
     out_ = register_module("project_out", torch::nn::Linear(options.pointwise_hidden, 3));
   }
@@ -40,23 +57,22 @@ TemporalEncoderImpl::TemporalEncoderImpl(const NetworkOptions& options) : option
 torch::Tensor TemporalEncoderImpl::forward(const torch::Tensor& pose, const torch::Tensor& features) {
   const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
   if (options_.temporal == Temporal::kGlobal) {
-    auto h = torch::relu(in_->forward(pose.reshape({B, T, 3 * N})));  // [B, T, H]
-    auto seq = std::get<0>(lstm_->forward(h.transpose(0, 1)));         // [T, B, hidden]
-    return torch::tanh(out_->forward(seq.transpose(0, 1))).reshape({B, T, N, 3});
+    auto h = torch::relu(global_in_->forward(pose.reshape({B, T, 3 * N})));  // [B, T, H]
+    auto seq = std::get<0>(lstm_->forward(h.transpose(0, 1)));                // [T, B, hidden]
+    auto y = torch::tanh(out_->forward(seq.transpose(0, 1))).reshape({B, T, N, 3});
+    return y.permute({0, 1, 3, 2}).reshape({B * T, 3, N});
   }
-  // Pointwise: every vertex's trajectory is one LSTM sequence; features [B, T, M, W] with M the
-  // vertices (or 1 pooled code).
-  const int64_t M = features.size(2);
-  auto h = torch::relu(in_->forward(features));                                         // [B, T, M, P]
-  auto seq = h.permute({1, 0, 2, 3}).reshape({T, B * M, options_.pointwise_hidden});  // [T, B M, P]
-  auto y = std::get<0>(lstm_->forward(seq));                                          // [T, B M, P]
-  y = torch::tanh(out_->forward(y)).reshape({T, B, M, 3}).permute({1, 0, 2, 3});
-  return y;
+  // Pointwise: every vertex's trajectory is one LSTM sequence, M vertices (or 1 pooled code).
+  const int64_t M = features.size(2), P = options_.pointwise_hidden;
+  auto h = torch::relu(pointwise_in_->forward(features));                         // [B T, P, M]
+  auto seq = h.reshape({B, T, P, M}).permute({1, 0, 3, 2}).reshape({T, B * M, P});  // [T, B M, P]
+  auto y = torch::tanh(out_->forward(std::get<0>(lstm_->forward(seq))));            // [T, B M, 3]
+  return y.reshape({T, B, M, 3}).permute({1, 0, 3, 2}).reshape({B * T, 3, M});
 }
 
 AdaINImpl::AdaINImpl(int channels)
-    : scale_(register_module("scale", torch::nn::Linear(3, channels))),
-      bias_(register_module("bias", torch::nn::Linear(3, channels))) {}
+    : scale_(register_module("scale", Pointwise(3, channels))),
+      bias_(register_module("bias", Pointwise(3, channels))) {}
 
 torch::Tensor AdaINImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
   return instance_norm(x) * scale_->forward(identity) + bias_->forward(identity);
@@ -65,8 +81,8 @@ torch::Tensor AdaINImpl::forward(const torch::Tensor& x, const torch::Tensor& id
 SpadainBlockImpl::SpadainBlockImpl(int c)
     : norm1_(register_module("norm1", AdaIN(c))), norm2_(register_module("norm2", AdaIN(c))),
       norm_skip_(register_module("norm_skip", AdaIN(c))),
-      fc1_(register_module("fc1", torch::nn::Linear(c, c))), fc2_(register_module("fc2", torch::nn::Linear(c, c))),
-      fc_skip_(register_module("fc_skip", torch::nn::Linear(c, c))) {}
+      fc1_(register_module("fc1", Pointwise(c, c))), fc2_(register_module("fc2", Pointwise(c, c))),
+      fc_skip_(register_module("fc_skip", Pointwise(c, c))) {}
 
 torch::Tensor SpadainBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
   auto h = fc1_->forward(torch::relu(norm1_->forward(x, identity)));
@@ -76,10 +92,10 @@ torch::Tensor SpadainBlockImpl::forward(const torch::Tensor& x, const torch::Ten
 }
 
 DecoderImpl::DecoderImpl(int c)
-    : fc1_(register_module("fc1", torch::nn::Linear(c, c))),
-      fc2_(register_module("fc2", torch::nn::Linear(c, c / 2))),
-      fc3_(register_module("fc3", torch::nn::Linear(c / 2, c / 4))),
-      fc4_(register_module("fc4", torch::nn::Linear(c / 4, 3))),
+    : fc1_(register_module("fc1", Pointwise(c, c))),
+      fc2_(register_module("fc2", Pointwise(c, c / 2))),
+      fc3_(register_module("fc3", Pointwise(c / 2, c / 4))),
+      fc4_(register_module("fc4", Pointwise(c / 4, 3))),
       block1_(register_module("block1", SpadainBlock(c))),
       block2_(register_module("block2", SpadainBlock(c / 2))),
       block3_(register_module("block3", SpadainBlock(c / 4))) {}
@@ -119,18 +135,18 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
   }
   // Coordinates are halved before the network; the decoder's 2 tanh spans the result.
   const auto pose = 0.5 * pose_in;
-  const auto identity = 0.5 * identity_in;
-  auto features = spatial_->forward(pose);  // [B, T, N, W]
-  if (options_.pose_pool == PosePool::kMax) features = std::get<0>(features.max(2, /*keepdim=*/true));  // [B, T, 1, W]
+  const auto frames = pose.reshape({B * T, N, 3}).transpose(1, 2);  // [B T, 3, N]
+  const auto id = (0.5 * identity_in).transpose(1, 2).unsqueeze(1).expand({B, T, 3, Nid}).reshape({B * T, 3, Nid});
+  auto features = spatial_->forward(frames);  // [B T, W, N]
+  if (options_.pose_pool == PosePool::kMax) features = std::get<0>(features.max(2, /*keepdim=*/true));  // [B T, W, 1]
   std::vector<torch::Tensor> parts;
-  parts.push_back(features.expand({B, T, Nid, options_.width}));
+  parts.push_back(features.expand({B * T, options_.width, Nid}));
   if (options_.temporal != Temporal::kNone) {
-    parts.push_back(temporal_->forward(pose, features).expand({B, T, Nid, 3}));
+    parts.push_back(temporal_->forward(pose, features).expand({B * T, 3, Nid}));
   }
-  parts.push_back(identity.unsqueeze(1).expand({B, T, Nid, 3}));
-  const auto z = torch::cat(parts, 3).reshape({B * T, Nid, options_.decoder_channels()});
-  const auto id = identity.unsqueeze(1).expand({B, T, Nid, 3}).reshape({B * T, Nid, 3});
-  return decoder_->forward(z, id).reshape({B, T, Nid, 3});
+  parts.push_back(id);
+  const auto z = torch::cat(parts, 1);  // [B T, C, N_id]
+  return decoder_->forward(z, id).reshape({B, T, 3, Nid}).transpose(2, 3);
 }
 
 DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(options) {

@@ -11,7 +11,9 @@ namespace tstn::network {
 
 int configure_cpu_runtime(int threads) {
   // Large blocks stay on the heap instead of being unmapped and faulted in again every step.
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  // glibc caps M_MMAP_THRESHOLD at 32 MiB, below a width-1024 activation (113 MB at N = 6890), so
+  // mmap is switched off altogether: measured, a training step went from 43 s to 17 s.
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
   mallopt(M_TOP_PAD, 64 * 1024 * 1024);
   // libtorch parallelises over its own threads; OpenBLAS threading underneath them oversubscribes

@@ -166,8 +166,8 @@ int network_suite(const po::variables_map& vm, CommandContext& context) {
     out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
         << " threads)\n";
   }
-  // Pointwise layers: the reference's 1x1 Conv1d on [B, C, N] against a Linear on [B N, C] (the
-  // layout tstn uses), forward and backward, at the decoder's widest layer.
+  // Pointwise layers: a 1x1 Conv1d on [B, C, N] (what tstn uses) against a Linear on [B N, C],
+  // forward and backward, at the decoder's widest layer.
   {
     const int64_t C = 1030, N = 6890, B = 4;
     torch::nn::Conv1d conv(torch::nn::Conv1dOptions(C, C, 1));
@@ -186,7 +186,7 @@ int network_suite(const po::variables_map& vm, CommandContext& context) {
     const double tc = time_it([&] { return conv->forward(xc); });
     const double tl = time_it([&] { return linear->forward(xl); });
     out << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d "
-        << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Linear)\n";
+        << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Conv1d)\n";
   }
   for (int N : {2000, 6890}) {
     for (int width : {128, 1024}) {

@@ -35,10 +35,12 @@ TEST(Modules, OutputShapesForEveryVariantAndWindow) {
       const auto out = g->forward(pose, identity);
       EXPECT_EQ(out.sizes(), (std::vector<int64_t>{2, T, 40, 3}));
       EXPECT_LE(out.abs().max().item<double>(), 2.0);  // 2 tanh
-      EXPECT_EQ(SpatialEncoder(32)->forward(pose).sizes(), (std::vector<int64_t>{2, T, 40, 32}));
+      // Inside, per-vertex features are channels-first [B T, C, N].
+      const auto frames = pose.reshape({2 * T, 40, 3}).transpose(1, 2);
+      EXPECT_EQ(SpatialEncoder(32)->forward(frames).sizes(), (std::vector<int64_t>{2 * T, 32, 40}));
       if (temporal != Temporal::kNone) {
         TemporalEncoder e(o);
-        EXPECT_EQ(e->forward(pose, torch::randn({2, T, 40, 32})).sizes(), (std::vector<int64_t>{2, T, 40, 3}));
+        EXPECT_EQ(e->forward(pose, torch::randn({2 * T, 32, 40})).sizes(), (std::vector<int64_t>{2 * T, 3, 40}));
       }
       Discriminator d(o);
       const auto p = d->forward(out.reshape({2 * T, 40, 3}));
@@ -107,10 +109,28 @@ TEST(Modules, ThePaperSizedModelHasThePapersParameterCount) {
 }
 
 TEST(Modules, InstanceNormNormalisesEachChannelOverVertices) {
-  const auto x = torch::randn({2, 50, 4}, torch::kFloat64) * 3.0 + 1.0;
+  const auto x = torch::randn({2, 4, 50}, torch::kFloat64) * 3.0 + 1.0;  // [B, C, N]
   const auto y = instance_norm(x);
-  EXPECT_LT(y.mean(1).abs().max().item<double>(), 1e-12);
-  EXPECT_NEAR(y.pow(2).mean(1).mean().item<double>(), 1.0, 1e-4);
+  EXPECT_LT(y.mean(2).abs().max().item<double>(), 1e-12);
+  EXPECT_NEAR(y.pow(2).mean(2).mean().item<double>(), 1.0, 1e-4);
+  // The textbook definition, channel by channel.
+  const auto mean = x.mean(2, true);
+  const auto var = (x - mean).pow(2).mean(2, true);
+  EXPECT_TRUE(torch::allclose(y, (x - mean) / torch::sqrt(var + 1e-5), 1e-9, 1e-9));
+}
+
+TEST(Modules, PointwiseEqualsALinearLayerOnChannelsLast) {
+  torch::manual_seed(3);
+  Pointwise pointwise(5, 7);
+  torch::manual_seed(3);
+  torch::nn::Linear linear(5, 7);
+  // Same initialisation, same parameter names and shapes (the checkpoint format).
+  EXPECT_TRUE(torch::equal(pointwise->named_parameters()["weight"], linear->weight));
+  EXPECT_TRUE(torch::equal(pointwise->named_parameters()["bias"], linear->bias));
+  const auto x = torch::randn({2, 5, 11});  // [B, C, N]
+  const auto y = pointwise->forward(x);
+  const auto expected = linear->forward(x.transpose(1, 2)).transpose(1, 2);
+  EXPECT_TRUE(torch::allclose(y, expected, 1e-5, 1e-6));
 }
 
 }  // namespace

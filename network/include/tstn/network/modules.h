@@ -1,8 +1,10 @@
 // The modules of the Temporal Shape Transfer Network (Regateiro and Boyer, 3DV 2022): the spatial
 // encoder E_s, the temporal encoder E_t, the SPAdaIN decoder G and the discriminator D.
-// Tensors are channels-last: a frame is [B, N, C], a window [B, T, N, C]. Pointwise layers are
-// Linear layers on that layout (one GEMM over all vertices), which computes exactly what the
-// reference's 1x1 convolutions do. Submodule names are the checkpoint format: never rename one.
+// The public forwards take and return channels-last windows [B, T, N, 3]. Inside, per-vertex
+// features are channels-first [B, C, N] and the pointwise layers are 1x1 convolutions, which
+// libtorch runs through oneDNN: measured by `tstn bench network`, 2.7x faster forward and backward
+// than a Linear layer on [B N, C]. Their parameters keep a Linear layer's names and shapes, so the
+// checkpoint format did not change. Submodule names are the checkpoint format: never rename one.
 #pragma once
 
 #include <torch/nn/module.h>
@@ -16,17 +18,29 @@
 namespace tstn::network {
 
 // Instance normalisation over the vertices of each channel, without affine parameters:
-// x [B, N, C] -> (x - mean_N) / sqrt(var_N + eps).
+// x [B, C, N] -> (x - mean_N) / sqrt(var_N + eps), with the biased variance.
 torch::Tensor instance_norm(const torch::Tensor& x, double eps = 1e-5);
+
+// A pointwise (1x1 convolution) layer on channels-first features: [B, in, N] -> [B, out, N].
+// Parameters "weight" [out, in] and "bias" [out], initialised as torch::nn::Linear does.
+class PointwiseImpl : public torch::nn::Module {
+ public:
+  PointwiseImpl(int in, int out);
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  torch::Tensor weight_, bias_;
+};
+TORCH_MODULE(Pointwise);
 
 // E_s: pointwise 3 -> 64 -> 128 -> width with leaky ReLU; one feature per vertex and frame.
 class SpatialEncoderImpl : public torch::nn::Module {
  public:
   explicit SpatialEncoderImpl(int width);
-  torch::Tensor forward(const torch::Tensor& x);  // [..., N, 3] -> [..., N, width]
+  torch::Tensor forward(const torch::Tensor& x);  // [B, 3, N] -> [B, width, N]
 
  private:
-  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
 };
 TORCH_MODULE(SpatialEncoder);
 
@@ -36,25 +50,27 @@ TORCH_MODULE(SpatialEncoder);
 class TemporalEncoderImpl : public torch::nn::Module {
  public:
   explicit TemporalEncoderImpl(const NetworkOptions& options);
-  // pose [B, T, N, 3] (halved), features [B, T, N, width] -> [B, T, N, 3]
+  // pose [B, T, N, 3] (halved), features [B T, width, M] (M = N, or 1 when pooled)
+  // -> [B T, 3, N or M]
   torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& features);
 
  private:
   NetworkOptions options_;
-  torch::nn::Linear in_{nullptr}, out_{nullptr};
+  torch::nn::Linear global_in_{nullptr}, out_{nullptr};
+  Pointwise pointwise_in_{nullptr};
   torch::nn::LSTM lstm_{nullptr};
 };
 TORCH_MODULE(TemporalEncoder);
 
 // AdaIN conditioned on the identity: instance-normalises x and applies a per-vertex scale and bias
-// computed from the identity's xyz by two pointwise layers.
+// computed from the identity's xyz by two pointwise layers. x [B, C, N], identity [B, 3, N].
 class AdaINImpl : public torch::nn::Module {
  public:
   explicit AdaINImpl(int channels);
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& identity);
 
  private:
-  torch::nn::Linear scale_{nullptr}, bias_{nullptr};
+  Pointwise scale_{nullptr}, bias_{nullptr};
 };
 TORCH_MODULE(AdaIN);
 
@@ -67,7 +83,7 @@ class SpadainBlockImpl : public torch::nn::Module {
 
  private:
   AdaIN norm1_{nullptr}, norm2_{nullptr}, norm_skip_{nullptr};
-  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc_skip_{nullptr};
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc_skip_{nullptr};
 };
 TORCH_MODULE(SpadainBlock);
 
@@ -75,10 +91,10 @@ TORCH_MODULE(SpadainBlock);
 class DecoderImpl : public torch::nn::Module {
  public:
   explicit DecoderImpl(int channels);
-  torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& identity);  // [B, N, C], [B, N, 3]
+  torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& identity);  // [B, C, N], [B, 3, N]
 
  private:
-  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr}, fc4_{nullptr};
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr}, fc4_{nullptr};
   SpadainBlock block1_{nullptr}, block2_{nullptr}, block3_{nullptr};
 };
 TORCH_MODULE(Decoder);
