@@ -1,8 +1,11 @@
 # Metrics, error fields, tables and rendering over geometry core types.
 tstn_module(tstn_eval ALIAS tstn::eval SOURCES
+  src/cgal_surface_hausdorff.cpp
+  src/frame_series.cpp
+  src/hausdorff.cpp
   src/per_vertex_error.cpp
   src/render.cpp
   src/rmsd.cpp
   src/write_png.cpp
 )
-target_link_libraries(tstn_eval PUBLIC tstn::geometry PRIVATE PNG::PNG)
+target_link_libraries(tstn_eval PUBLIC tstn::geometry PRIVATE CGAL::CGAL PNG::PNG)

@@ -4,8 +4,11 @@ tstn_module(tstn_geometry ALIAS tstn::geometry SOURCES
   src/atomic_file.cpp
   src/bounding_box.cpp
   src/centroid.cpp
+  src/closest_point_on_triangle.cpp
+  src/deformation_transfer.cpp
   src/edges.cpp
   src/error.cpp
+  src/kd_tree.cpp
   src/log.cpp
   src/mesh_io.cpp
   src/mesh_sequence.cpp
@@ -38,6 +41,8 @@ if(NOT TSTN_NETWORK_ONLY)
   target_sources(tstn_geometry PRIVATE
     src/amass.cpp
     src/cgal_mesh_ops.cpp
+    src/contact_preserving_transfer.cpp
+    src/contacts.cpp
     src/marching_tetrahedra.cpp
     src/dataset.cpp
     src/dataset_reader.cpp

@@ -24,6 +24,7 @@ tstn_test(test_geometry
     geometry/test_sequence_io.cpp
     geometry/test_topology.cpp
     geometry/test_makehuman_base.cpp
+    geometry/test_kd_tree.cpp
   LIBS tstn::geometry)
 
 tstn_test(test_network
@@ -34,6 +35,7 @@ tstn_test(test_network
 if(NOT TSTN_NETWORK_ONLY)
   tstn_test(test_bodies
     SOURCES geometry/test_procedural_body.cpp geometry/test_motion.cpp geometry/test_makehuman_body.cpp geometry/test_template_decimation.cpp geometry/test_soft_tissue.cpp geometry/test_dataset.cpp geometry/test_npz_smpl.cpp
+      geometry/test_deformation_transfer.cpp
     LIBS tstn::geometry ZLIB::ZLIB)
 
   tstn_test(test_network_data

@@ -2,6 +2,7 @@
 // geometry that includes CGAL's mesh-processing headers.
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -117,6 +118,32 @@ SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points
     wb = std::clamp(wb, 0.0, 1.0);
     wc = std::clamp(wc, 0.0, 1.0 - wb);
     out.weights.row(i) << 1.0 - wb - wc, wb, wc;
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> faces_near(const Mesh& surface, const Vertices& points, double radius) {
+  std::vector<Kernel::Triangle_3> triangles;
+  triangles.reserve(static_cast<std::size_t>(surface.num_faces()));
+  auto point = [&](int v) { return Point(surface.V(v, 0), surface.V(v, 1), surface.V(v, 2)); };
+  for (Eigen::Index f = 0; f < surface.num_faces(); ++f) {
+    triangles.emplace_back(point(surface.F(f, 0)), point(surface.F(f, 1)), point(surface.F(f, 2)));
+  }
+  using Iterator = std::vector<Kernel::Triangle_3>::const_iterator;
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  std::vector<std::vector<int>> out(static_cast<std::size_t>(points.rows()));
+  if (triangles.empty()) return out;
+  const Iterator first = triangles.cbegin();
+  Tree tree(first, triangles.cend());
+  std::vector<Primitive::Id> hits;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const CGAL::Bbox_3 box(points(i, 0) - radius, points(i, 1) - radius, points(i, 2) - radius,
+                           points(i, 0) + radius, points(i, 1) + radius, points(i, 2) + radius);
+    hits.clear();
+    tree.all_intersected_primitives(box, std::back_inserter(hits));
+    auto& faces = out[static_cast<std::size_t>(i)];
+    for (const auto& id : hits) faces.push_back(static_cast<int>(id - first));
   }
   return out;
 }

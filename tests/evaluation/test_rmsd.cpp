@@ -47,7 +47,7 @@ TEST(Rmsd, SequenceReportsTheWorstFrame) {
     V.col(2).array() += (t == 2 ? 0.5 : 0.1);
     b.push_back(V);
   }
-  const SequenceRmsd r = rmsd(a, b);
+  const FrameSeries r = rmsd(a, b);
   EXPECT_EQ(r.worst_frame, 2);
   EXPECT_NEAR(r.max, 0.5, 1e-15);
   EXPECT_NEAR(r.mean, (0.1 * 3 + 0.5) / 4, 1e-15);

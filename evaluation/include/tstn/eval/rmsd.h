@@ -4,6 +4,7 @@
 // root-mean-square used here (DESIGN.md, Evaluation).
 #pragma once
 
+#include "tstn/eval/frame_series.h"
 #include "tstn/geometry/mesh.h"
 #include "tstn/geometry/mesh_sequence.h"
 
@@ -13,14 +14,7 @@ namespace tstn::eval {
 // or are empty.
 double rmsd(const geometry::Vertices& A, const geometry::Vertices& B);
 
-struct SequenceRmsd {
-  double mean = 0.0;                // mean over frames of the per-frame RMSD, metres
-  double max = 0.0;                 // worst frame, metres
-  Eigen::Index worst_frame = -1;    // its index
-  Eigen::VectorXd per_frame;        // T values, metres
-};
-
-// Per-frame RMSD of two sequences of equal length and vertex count.
-SequenceRmsd rmsd(const geometry::MeshSequence& A, const geometry::MeshSequence& B);
+// Per-frame RMSD of two sequences of equal length and vertex count, metres.
+FrameSeries rmsd(const geometry::MeshSequence& A, const geometry::MeshSequence& B);
 
 }  // namespace tstn::eval

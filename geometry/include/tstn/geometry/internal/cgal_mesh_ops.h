@@ -25,4 +25,8 @@ struct SurfacePoints {
 };
 SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points);
 
+// For each point, the triangles whose bounding boxes meet the axis-aligned cube of half-side
+// `radius` around it, by a CGAL AABB tree over a triangle soup (no manifoldness needed).
+std::vector<std::vector<int>> faces_near(const Mesh& surface, const Vertices& points, double radius);
+
 }  // namespace tstn::geometry::internal
