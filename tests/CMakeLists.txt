@@ -44,7 +44,8 @@ if(NOT TSTN_NETWORK_ONLY)
     LABELS heavy)
 
   tstn_test(test_evaluation
-    SOURCES evaluation/test_rmsd.cpp evaluation/test_render.cpp
+    SOURCES evaluation/test_rmsd.cpp evaluation/test_render.cpp evaluation/test_hausdorff.cpp
+      evaluation/test_metrics.cpp
     LIBS tstn::eval)
 
   tstn_test(test_plugin

@@ -5,6 +5,7 @@
 #include "command.h"
 #include "input.h"
 #include "tstn/error.h"
+#include "tstn/eval/heat_map.h"
 #include "tstn/eval/render.h"
 #include "tstn/geometry/internal/text_parse.h"
 
@@ -25,15 +26,6 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("width", po::value<int>()->default_value(800), "image width in pixels")
       ("height", po::value<int>()->default_value(800), "image height in pixels");
   positional.add("inputs", -1);
-}
-
-// Blue (0) through green and yellow to red (1).
-Eigen::RowVector3d heat_colour(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  const double r = std::clamp(1.5 - std::abs(4.0 * t - 3.0), 0.0, 1.0);
-  const double g = std::clamp(1.5 - std::abs(4.0 * t - 2.0), 0.0, 1.0);
-  const double b = std::clamp(1.5 - std::abs(4.0 * t - 1.0), 0.0, 1.0);
-  return {r, g, b};
 }
 
 Eigen::VectorXd read_values(const std::string& path) {
@@ -83,16 +75,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (vm.count("values")) {
     const std::string path = vm["values"].as<std::string>();
     const Eigen::VectorXd values = read_values(path);
-    const double top = vm.count("max-value") ? vm["max-value"].as<double>() : values.maxCoeff();
+    eval::HeatScale scale;
+    if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
     for (auto& item : items) {
       if (values.size() != item.mesh.V.rows()) {
         throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
                            std::to_string(item.mesh.V.rows()) + " vertices", {path});
       }
-      item.colours.resize(values.size(), 3);
-      for (Eigen::Index v = 0; v < values.size(); ++v) {
-        item.colours.row(v) = heat_colour(top > 0 ? values(v) / top : 0.0);
-      }
+      item.colours = eval::heat_colours(values, scale);
     }
   }
   const std::string out = vm["out"].as<std::string>();

@@ -7,6 +7,7 @@
 #include "tstn/geometry/contacts.h"
 #include "tstn/geometry/deformation_transfer.h"
 #include "tstn/geometry/procedural_body.h"
+#include "planted_hand.h"
 #include "test_support.h"
 
 namespace tstn::geometry {
@@ -84,9 +85,7 @@ TEST(DeformationTransfer, RefusesMismatchedAndDegenerateInput) {
   expect_error<InvalidInput>([&] { DeformationTransferSolver(split, split.V); }, {"not connected"});
 }
 
-BodyParts parts() {
-  return BodyParts(body().part_labels(), body().skeleton().parents, body().faces());
-}
+BodyParts parts() { return test::body_parts(body()); }
 
 TEST(Contacts, FindsOnlyPairsOfPartsThatCanTouch) {
   const BodyParts p = parts();
@@ -102,32 +101,6 @@ TEST(Contacts, FindsOnlyPairsOfPartsThatCanTouch) {
   }
 }
 
-// A pose whose left hand rests against the left thigh: the shoulder is turned in until the thin
-// source's wrist part (the hand) first touches another part (from the T-pose, about 85 degrees).
-struct Planted {
-  Pose pose;
-  std::vector<Contact> hand_contacts;
-};
-
-Planted plant_hand(const Eigen::VectorXd& beta) {
-  const Skeleton& s = body().skeleton();
-  const BodyParts p = parts();
-  const int wrist = s.find("l_wrist");
-  for (double degrees = 60; degrees <= 110; degrees += 0.5) {
-    Pose pose = Pose::identity(s.size());
-    pose.rotations[static_cast<std::size_t>(s.find("l_shoulder"))] =
-        Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, -Eigen::Vector3d::UnitZ()));
-    Planted out{pose, {}};
-    for (const Contact& c : find_contacts(body().posed_vertices(beta, pose), p, 0.01)) {
-      if (p.labels()[static_cast<std::size_t>(c.a)] == wrist || p.labels()[static_cast<std::size_t>(c.b)] == wrist) {
-        out.hand_contacts.push_back(c);
-      }
-    }
-    if (!out.hand_contacts.empty()) return out;
-  }
-  return {};
-}
-
 double worst_gap(const Vertices& V, const std::vector<Contact>& contacts) {
   double worst = 0.0;
   for (const Contact& c : contacts) worst = std::max(worst, (V.row(c.a) - V.row(c.b)).norm());
@@ -136,7 +109,7 @@ double worst_gap(const Vertices& V, const std::vector<Contact>& contacts) {
 
 TEST(ContactPreservingTransfer, KeepsAPlantedContactThatDeformationTransferLoses) {
   const Eigen::VectorXd thin = shape(0.0, 0.0);
-  const Planted planted = plant_hand(thin);
+  const test::PlantedHand planted = test::plant_hand(body(), thin);
   ASSERT_FALSE(planted.hand_contacts.empty()) << "no shoulder angle brought the hand to the thigh";
   Eigen::VectorXd slim = shape(-1.5, 0.0);
   slim(ProceduralBody::kHipWidth) = -1.5;
@@ -162,7 +135,7 @@ TEST(ContactPreservingTransfer, KeepsAPlantedContactThatDeformationTransferLoses
 
 TEST(ContactPreservingTransfer, PushesPenetratingVerticesOut) {
   const Eigen::VectorXd thin = shape(-1.0, 0.0);
-  Planted planted = plant_hand(thin);
+  test::PlantedHand planted = test::plant_hand(body(), thin);
   ASSERT_FALSE(planted.hand_contacts.empty());
   // Turn the arm further in, then transfer to a heavier body: the hand sinks into the thigh.
   const Skeleton& s = body().skeleton();
