@@ -1,8 +1,15 @@
 # The plugin: what other projects link and call, and the tstn command line.
+include(GNUInstallDirs)
 tstn_module(tstn_plugin ALIAS tstn::plugin SOURCES
+  src/default_model.cpp
+  src/deformation_transfer.cpp
+  src/methods.cpp
+  src/network_method.cpp
   src/version.cpp
 )
-target_compile_definitions(tstn_plugin PRIVATE TSTN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(tstn_plugin PRIVATE TSTN_VERSION="${PROJECT_VERSION}"
+  TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
+  TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
 target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval)
 
 # The commands live in a library so that tests drive the CLI in-process.
@@ -14,7 +21,6 @@ add_library(tstn_cli STATIC
   cli/command_render.cpp
   cli/command_train.cpp
   cli/command_transfer.cpp
-  cli/default_model.cpp
   cli/command_convert.cpp
   cli/command_demo.cpp
   cli/command_export.cpp

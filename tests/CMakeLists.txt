@@ -49,7 +49,7 @@ if(NOT TSTN_NETWORK_ONLY)
     LIBS tstn::eval)
 
   tstn_test(test_plugin
-    SOURCES plugin/test_cli.cpp
+    SOURCES plugin/test_cli.cpp plugin/test_methods.cpp
     LIBS tstn::cli)
 
   # The installed binary's exit codes, as a shell sees them.

@@ -8,7 +8,7 @@
 #include "cli.h"
 #include "command.h"
 #include "progress.h"
-#include "default_model.h"
+#include "tstn/default_model.h"
 #include "tstn/eval/render.h"
 #include "tstn/error.h"
 #include "tstn/eval/rmsd.h"

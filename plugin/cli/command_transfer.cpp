@@ -3,7 +3,7 @@
 
 #include "cli.h"
 #include "command.h"
-#include "default_model.h"
+#include "tstn/default_model.h"
 #include "input.h"
 #include "tstn/error.h"
 #include "tstn/geometry/load_body_model.h"

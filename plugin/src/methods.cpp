@@ -1,0 +1,130 @@
+#include "tstn/methods.h"
+
+#include <chrono>
+#include <string>
+
+#include "tstn/error.h"
+#include "tstn/geometry/deformation_transfer.h"
+#include "tstn/internal/network_method.h"
+
+namespace tstn {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What deformation transfer and its contact-preserving extension share: the source rest mesh, and
+// a system factorised per identity and reused while the identity stays the same.
+template <typename Solver>
+class OptimisationMethod : public DeformationTransfer {
+ protected:
+  explicit OptimisationMethod(std::string name) : DeformationTransfer(std::move(name)) {}
+
+  bool needs_source_rest() const override { return true; }
+  bool needs_rest_identity() const override { return true; }
+  void do_prepare() override {
+    if (!source_rest()) {
+      throw InvalidInput(name() + " needs the source body's rest mesh", {},
+                         "call set_source_rest() (tstn transfer: --source-rest MESH)");
+    }
+  }
+  void source_rest_changed() override { solver_.reset(); }
+
+  virtual std::unique_ptr<Solver> make_solver(const geometry::Mesh& source_rest, const geometry::Vertices& target_rest) = 0;
+  virtual geometry::Vertices solve(const Solver& solver, const geometry::Vertices& pose) = 0;
+
+  geometry::MeshSequence do_transfer(const geometry::Mesh& identity, const geometry::MeshSequence& motion,
+                                     TransferTimings& timings) override {
+    const geometry::Mesh& rest = *source_rest();
+    if (rest.num_vertices() != motion.num_vertices()) {
+      throw InvalidInput("the source rest mesh has " + std::to_string(rest.num_vertices()) + " vertices and the motion " +
+                         std::to_string(motion.num_vertices()), {}, "give the rest mesh of the body that moves");
+    }
+    if (motion.F.rows() > 0 && rest.F != motion.F) {
+      throw InvalidInput("the source rest mesh's faces differ from the motion's", {},
+                         "give the rest mesh of the body that moves");
+    }
+    if (!solver_ || cached_identity_.rows() != identity.V.rows() || cached_identity_ != identity.V) {
+      const auto start = std::chrono::steady_clock::now();
+      solver_ = make_solver(rest, identity.V);
+      cached_identity_ = identity.V;
+      timings.prepare_seconds += seconds_since(start);
+    }
+    geometry::MeshSequence out;
+    out.F = rest.F;
+    out.fps = motion.fps;
+    out.frames.reserve(motion.frames.size());
+    for (const auto& frame : motion.frames) {
+      const auto start = std::chrono::steady_clock::now();
+      out.frames.push_back(solve(*solver_, frame));
+      timings.frame_seconds.push_back(seconds_since(start));
+    }
+    return out;
+  }
+
+ private:
+  std::unique_ptr<Solver> solver_;
+  geometry::Vertices cached_identity_;
+};
+
+class DeformationTransferMethod final : public OptimisationMethod<geometry::DeformationTransferSolver> {
+ public:
+  DeformationTransferMethod() : OptimisationMethod("dt") {}
+
+ protected:
+  std::unique_ptr<geometry::DeformationTransferSolver> make_solver(const geometry::Mesh& source_rest,
+                                                                   const geometry::Vertices& target_rest) override {
+    return std::make_unique<geometry::DeformationTransferSolver>(source_rest, target_rest);
+  }
+  geometry::Vertices solve(const geometry::DeformationTransferSolver& solver, const geometry::Vertices& pose) override {
+    return solver.transfer(pose);
+  }
+};
+
+class ContactPreservingMethod final : public OptimisationMethod<geometry::ContactPreservingTransfer> {
+ public:
+  explicit ContactPreservingMethod(const MethodOptions& options) : OptimisationMethod("cpst"), options_(options) {}
+
+ protected:
+  void do_prepare() override {
+    OptimisationMethod::do_prepare();
+    if (options_.part_labels.empty() || options_.part_parents.empty()) {
+      throw InvalidInput("cpst needs the template's body parts", {},
+                         "set MethodOptions::part_labels and part_parents (BodyModel::part_labels, Skeleton::parents)");
+    }
+  }
+  std::unique_ptr<geometry::ContactPreservingTransfer> make_solver(const geometry::Mesh& source_rest,
+                                                                   const geometry::Vertices& target_rest) override {
+    geometry::BodyParts parts(options_.part_labels, options_.part_parents, source_rest.F);
+    return std::make_unique<geometry::ContactPreservingTransfer>(source_rest, target_rest, std::move(parts), options_.cpst);
+  }
+  geometry::Vertices solve(const geometry::ContactPreservingTransfer& solver, const geometry::Vertices& pose) override {
+    return solver.transfer(pose).V;
+  }
+
+ private:
+  MethodOptions options_;
+};
+
+}  // namespace
+
+std::vector<std::string> method_names() { return {"tstn", "npt", "dt", "cpst"}; }
+
+DeformationTransfer::Ptr create_method(const std::string& name, const MethodOptions& options) {
+  if (name == "tstn") return internal::make_network_method(false, options);
+  if (name == "npt") return internal::make_network_method(true, options);
+  if (name == "dt") return std::make_unique<DeformationTransferMethod>();
+  if (name == "cpst") return std::make_unique<ContactPreservingMethod>(options);
+  std::string known;
+  for (const auto& n : method_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InvalidInput("unknown method \"" + name + "\"", {}, "the known methods are " + known);
+}
+
+DeformationTransfer::Ptr create_method_from_spec(const std::string& spec, MethodOptions options) {
+  const auto colon = spec.find(':');
+  if (colon != std::string::npos) options.model = spec.substr(colon + 1);
+  return create_method(spec.substr(0, colon), options);
+}
+
+}  // namespace tstn
