@@ -14,6 +14,7 @@ target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval
 
 # The commands live in a library so that tests drive the CLI in-process.
 add_library(tstn_cli STATIC
+  cli/bench_evaluation.cpp
   cli/cli.cpp
   cli/command_animate.cpp
   cli/command_bench.cpp
@@ -22,7 +23,9 @@ add_library(tstn_cli STATIC
   cli/command_train.cpp
   cli/command_transfer.cpp
   cli/command_convert.cpp
+  cli/command_compare.cpp
   cli/command_demo.cpp
+  cli/command_evaluate.cpp
   cli/command_export.cpp
   cli/command_generate.cpp
   cli/command_info.cpp
@@ -33,7 +36,7 @@ add_library(tstn::cli ALIAS tstn_cli)
 target_include_directories(tstn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(tstn_cli
   PUBLIC tstn::plugin
-  PRIVATE Boost::program_options nlohmann_json::nlohmann_json tstn_warnings)
+  PRIVATE Boost::program_options nlohmann_json::nlohmann_json flann::flann_cpp tstn_warnings)
 
 add_executable(tstn cli/main.cpp)
 target_link_libraries(tstn PRIVATE tstn_cli tstn_warnings)

@@ -45,7 +45,7 @@ if(NOT TSTN_NETWORK_ONLY)
 
   tstn_test(test_evaluation
     SOURCES evaluation/test_rmsd.cpp evaluation/test_render.cpp evaluation/test_hausdorff.cpp
-      evaluation/test_metrics.cpp
+      evaluation/test_metrics.cpp evaluation/test_compare.cpp
     LIBS tstn::eval)
 
   tstn_test(test_plugin

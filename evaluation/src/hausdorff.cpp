@@ -1,9 +1,12 @@
 #include "tstn/eval/hausdorff.h"
 
 #include <cmath>
+#include <functional>
+#include <future>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <thread>
 
 #include "tstn/error.h"
 #include "tstn/geometry/internal/splitmix.h"
@@ -56,9 +59,21 @@ std::vector<Eigen::Index> shuffled(Eigen::Index n) {
 HausdorffResult vertex_hausdorff(const geometry::Vertices& A, const geometry::Vertices& B) {
   check(A, "A");
   check(B, "B");
-  const geometry::KdTree tree_a(A), tree_b(B);
-  const Directed ab = directed(A, B, tree_b, shuffled(A.rows()));
-  const Directed ba = directed(B, A, tree_a, shuffled(B.rows()));
+  // The two directions are independent: the second runs on another thread when the sets are big
+  // enough to pay for it (measured by tstn bench evaluation).
+  auto one_way = [](const geometry::Vertices& P, const geometry::Vertices& Q) {
+    const geometry::KdTree tree(Q);
+    return directed(P, Q, tree, shuffled(P.rows()));
+  };
+  Directed ab, ba;
+  if (A.rows() + B.rows() >= 4096 && std::thread::hardware_concurrency() > 1) {
+    auto other = std::async(std::launch::async, one_way, std::cref(B), std::cref(A));
+    ab = one_way(A, B);
+    ba = other.get();
+  } else {
+    ab = one_way(A, B);
+    ba = one_way(B, A);
+  }
   HausdorffResult r;
   r.a_to_b = std::sqrt(ab.squared);
   r.b_to_a = std::sqrt(ba.squared);

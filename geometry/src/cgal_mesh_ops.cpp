@@ -122,30 +122,59 @@ SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points
   return out;
 }
 
-std::vector<std::vector<int>> faces_near(const Mesh& surface, const Vertices& points, double radius) {
-  std::vector<Kernel::Triangle_3> triangles;
-  triangles.reserve(static_cast<std::size_t>(surface.num_faces()));
+namespace {
+
+using Triangle = Kernel::Triangle_3;
+using TriangleIterator = std::vector<Triangle>::const_iterator;
+using TrianglePrimitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
+using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, TrianglePrimitive>>;
+
+}  // namespace
+
+struct GroupedClosestPoints::Trees {
+  std::vector<std::vector<Triangle>> triangles;  // per group
+  std::vector<std::vector<int>> faces;           // per group: mesh face of each triangle
+  std::vector<std::unique_ptr<TriangleTree>> trees;
+  std::vector<Eigen::AlignedBox3d> boxes;
+};
+
+GroupedClosestPoints::GroupedClosestPoints(const Mesh& surface, const std::vector<int>& face_group, int groups)
+    : trees_(std::make_unique<Trees>()) {
+  Trees& t = *trees_;
+  t.triangles.resize(static_cast<std::size_t>(groups));
+  t.faces.resize(static_cast<std::size_t>(groups));
+  t.boxes.resize(static_cast<std::size_t>(groups));
   auto point = [&](int v) { return Point(surface.V(v, 0), surface.V(v, 1), surface.V(v, 2)); };
   for (Eigen::Index f = 0; f < surface.num_faces(); ++f) {
-    triangles.emplace_back(point(surface.F(f, 0)), point(surface.F(f, 1)), point(surface.F(f, 2)));
+    const int g = face_group[static_cast<std::size_t>(f)];
+    if (g < 0) continue;
+    t.triangles[static_cast<std::size_t>(g)].emplace_back(point(surface.F(f, 0)), point(surface.F(f, 1)), point(surface.F(f, 2)));
+    t.faces[static_cast<std::size_t>(g)].push_back(static_cast<int>(f));
+    for (int k = 0; k < 3; ++k) t.boxes[static_cast<std::size_t>(g)].extend(surface.V.row(surface.F(f, k)).transpose());
   }
-  using Iterator = std::vector<Kernel::Triangle_3>::const_iterator;
-  using Primitive = CGAL::AABB_triangle_primitive<Kernel, Iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  std::vector<std::vector<int>> out(static_cast<std::size_t>(points.rows()));
-  if (triangles.empty()) return out;
-  const Iterator first = triangles.cbegin();
-  Tree tree(first, triangles.cend());
-  std::vector<Primitive::Id> hits;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const CGAL::Bbox_3 box(points(i, 0) - radius, points(i, 1) - radius, points(i, 2) - radius,
-                           points(i, 0) + radius, points(i, 1) + radius, points(i, 2) + radius);
-    hits.clear();
-    tree.all_intersected_primitives(box, std::back_inserter(hits));
-    auto& faces = out[static_cast<std::size_t>(i)];
-    for (const auto& id : hits) faces.push_back(static_cast<int>(id - first));
+  for (auto& triangles : t.triangles) {
+    if (triangles.empty()) {
+      t.trees.emplace_back();
+      continue;
+    }
+    t.trees.push_back(std::make_unique<TriangleTree>(triangles.cbegin(), triangles.cend()));
+    t.trees.back()->accelerate_distance_queries();
   }
-  return out;
+}
+
+GroupedClosestPoints::~GroupedClosestPoints() = default;
+
+bool GroupedClosestPoints::empty(int group) const { return !trees_->trees[static_cast<std::size_t>(group)]; }
+
+double GroupedClosestPoints::box_squared_distance(int group, const Eigen::Vector3d& p) const {
+  return trees_->boxes[static_cast<std::size_t>(group)].squaredExteriorDistance(p);
+}
+
+std::pair<int, Eigen::Vector3d> GroupedClosestPoints::closest(int group, const Eigen::Vector3d& p) const {
+  const auto g = static_cast<std::size_t>(group);
+  const auto [q, id] = trees_->trees[g]->closest_point_and_primitive(Point(p.x(), p.y(), p.z()));
+  const int face = trees_->faces[g][static_cast<std::size_t>(id - trees_->triangles[g].cbegin())];
+  return {face, Eigen::Vector3d(q.x(), q.y(), q.z())};
 }
 
 }  // namespace tstn::geometry::internal

@@ -1,9 +1,12 @@
 #include "tstn/geometry/contact_preserving_transfer.h"
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <string>
 
 #include "tstn/error.h"
+#include "tstn/geometry/closest_point_on_triangle.h"
 #include "tstn/geometry/internal/deformation_transfer_system.h"
 
 namespace tstn::geometry {
@@ -11,11 +14,15 @@ namespace {
 
 using System = DeformationTransferSolver::System;
 
-struct Constraints {
-  std::vector<Contact> contacts;
-  Eigen::MatrixX3d contact_offsets;           // s_a - s_b per contact
-  std::map<Eigen::Index, Eigen::RowVector3d> targets;  // penetrating vertex -> target, unplaced frame
-  double wc = 0.0, wp = 0.0;
+// One soft constraint weight * ||x_a - sum_k w_k x_{b_k} - offset||^2: vertex a held at `offset`
+// from a point of the surface (a contact's partner vertex, or the closest point of the face a
+// vertex penetrates). Both sides move, so two parts pressed together separate symmetrically.
+struct Link {
+  Eigen::Index a = 0;
+  std::array<Eigen::Index, 3> b{};
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  Eigen::RowVector3d offset = Eigen::RowVector3d::Zero();
+  double weight = 0.0;
 };
 
 void add_vertex(Eigen::MatrixX3d& y, Eigen::Index vertex, const Eigen::RowVector3d& value) {
@@ -28,53 +35,63 @@ Eigen::RowVector3d vertex_of(const Eigen::MatrixX3d& x, Eigen::Index vertex) {
   return c >= 0 ? Eigen::RowVector3d(x.row(c)) : Eigen::RowVector3d::Zero();
 }
 
-// (A^T A + contact and penetration terms) x
-Eigen::MatrixX3d apply(const System& s, const Constraints& k, const Eigen::MatrixX3d& x) {
-  Eigen::MatrixX3d y = s.At * (s.A * x);
-  for (const Contact& c : k.contacts) {
-    const Eigen::RowVector3d d = k.wc * (vertex_of(x, c.a) - vertex_of(x, c.b));
-    add_vertex(y, c.a, d);
-    add_vertex(y, c.b, -d);
+// Adds weight * L^T v for the link's difference operator L.
+void scatter(Eigen::MatrixX3d& y, const Link& l, const Eigen::RowVector3d& v) {
+  add_vertex(y, l.a, l.weight * v);
+  for (int k = 0; k < 3; ++k) {
+    if (l.w(k) != 0.0) add_vertex(y, l.b[static_cast<std::size_t>(k)], -l.weight * l.w(k) * v);
   }
-  for (const auto& [v, target] : k.targets) add_vertex(y, v, k.wp * vertex_of(x, v));
-  return y;
 }
 
-Eigen::MatrixX3d right_hand_side(const System& s, const Constraints& k, const Eigen::MatrixX3d& At_s) {
-  Eigen::MatrixX3d b = At_s;
-  for (std::size_t i = 0; i < k.contacts.size(); ++i) {
-    const Eigen::RowVector3d d = k.wc * k.contact_offsets.row(static_cast<Eigen::Index>(i));
-    add_vertex(b, k.contacts[i].a, d);
-    add_vertex(b, k.contacts[i].b, -d);
+Eigen::RowVector3d difference(const Eigen::MatrixX3d& x, const Link& l) {
+  Eigen::RowVector3d d = vertex_of(x, l.a);
+  for (int k = 0; k < 3; ++k) {
+    if (l.w(k) != 0.0) d -= l.w(k) * vertex_of(x, l.b[static_cast<std::size_t>(k)]);
   }
-  for (const auto& [v, target] : k.targets) add_vertex(b, v, k.wp * target);
+  return d;
+}
+
+struct Constraints {
+  std::vector<Link> contacts;
+  std::map<Eigen::Index, Link> penetrations;  // by vertex: the latest detection
+};
+
+Eigen::MatrixX3d right_hand_side(const Constraints& k, const Eigen::MatrixX3d& At_s) {
+  Eigen::MatrixX3d b = At_s;
+  for (const Link& l : k.contacts) scatter(b, l, l.offset);
+  for (const auto& [v, l] : k.penetrations) scatter(b, l, l.offset);
   return b;
 }
 
-// Conjugate gradients on the three coordinate columns at once, preconditioned by the factorised
-// A^T A. Returns the iterations used.
-int solve(const System& s, const Constraints& k, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
-          const ContactPreservingOptions& o) {
-  Eigen::MatrixX3d r = b - apply(s, k, x);
-  const Eigen::RowVector3d b_norm = b.colwise().norm().cwiseMax(1e-300);
-  Eigen::MatrixX3d z = s.ldlt.solve(r);
-  Eigen::MatrixX3d p = z;
-  Eigen::RowVector3d rz = (r.cwiseProduct(z)).colwise().sum();
-  int it = 0;
-  for (; it < o.max_cg_iterations; ++it) {
-    if ((r.colwise().norm().array() / b_norm.array()).maxCoeff() < o.cg_tolerance) break;
-    const Eigen::MatrixX3d q = apply(s, k, p);
-    const Eigen::RowVector3d pq = (p.cwiseProduct(q)).colwise().sum();
-    const Eigen::RowVector3d alpha = rz.array() / pq.array().max(1e-300);
-    x += p * alpha.asDiagonal();
-    r -= q * alpha.asDiagonal();
-    z = s.ldlt.solve(r);
-    const Eigen::RowVector3d rz_next = (r.cwiseProduct(z)).colwise().sum();
-    const Eigen::RowVector3d beta = rz_next.array() / rz.array().max(1e-300);
-    p = z + p * beta.asDiagonal();
-    rz = rz_next;
+// Adds weight L^T L of one link to the triplets of the normal matrix.
+void add_link(std::vector<Eigen::Triplet<double>>& t, const Link& l) {
+  std::array<Eigen::Index, 4> vertex{l.a, l.b[0], l.b[1], l.b[2]};
+  std::array<double, 4> coefficient{1.0, -l.w(0), -l.w(1), -l.w(2)};
+  for (int r = 0; r < 4; ++r) {
+    const Eigen::Index cr = System::column(vertex[static_cast<std::size_t>(r)]);
+    if (cr < 0 || coefficient[static_cast<std::size_t>(r)] == 0.0) continue;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Index cc = System::column(vertex[static_cast<std::size_t>(c)]);
+      if (cc < 0 || coefficient[static_cast<std::size_t>(c)] == 0.0) continue;
+      t.emplace_back(static_cast<int>(cr), static_cast<int>(cc),
+                     l.weight * coefficient[static_cast<std::size_t>(r)] * coefficient[static_cast<std::size_t>(c)]);
+    }
   }
-  return it;
+}
+
+// Minimises E exactly: the normal matrix with the links' terms, factorised afresh. A sparse LDLT of
+// this size (the 40k unknowns of the MakeHuman body) takes about 40 ms; conjugate gradients
+// preconditioned by the plain system stalled under the stiff penalties and made results worse.
+Eigen::MatrixX3d solve(const System& s, const Constraints& k, const Eigen::MatrixX3d& At_s) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (const Link& l : k.contacts) add_link(t, l);
+  for (const auto& [v, l] : k.penetrations) add_link(t, l);
+  Eigen::SparseMatrix<double> links(s.normal.rows(), s.normal.cols());
+  links.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> M = s.normal + links;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+  if (ldlt.info() != Eigen::Success) throw InvalidInput("the contact-preserving system could not be factorised");
+  return ldlt.solve(right_hand_side(k, At_s));
 }
 
 }  // namespace
@@ -87,7 +104,7 @@ ContactPreservingTransfer::ContactPreservingTransfer(const Mesh& source_rest, co
                        " vertices, the template has " + std::to_string(source_rest.num_vertices()));
   }
   if (!(options.contact_weight >= 0 && options.penetration_weight >= 0 && options.contact_epsilon > 0 &&
-        options.max_depth > 0 && options.rounds >= 0 && options.max_cg_iterations > 0)) {
+        options.max_depth > 0 && options.rounds >= 0)) {
     throw InvalidInput("contact-preserving options must be non-negative weights, positive distances and counts");
   }
 }
@@ -102,28 +119,57 @@ ContactPreservingFrame ContactPreservingTransfer::transfer(const Vertices& sourc
   Eigen::MatrixX3d x = s.ldlt.solve(At_s);
 
   Constraints k;
-  k.wc = options_.contact_weight;
-  k.wp = options_.penetration_weight;
-  k.contacts = find_contacts(source_pose, parts_, options_.contact_epsilon);
-  k.contact_offsets.resize(static_cast<Eigen::Index>(k.contacts.size()), 3);
-  for (std::size_t i = 0; i < k.contacts.size(); ++i) {
-    k.contact_offsets.row(static_cast<Eigen::Index>(i)) = source_pose.row(k.contacts[i].a) - source_pose.row(k.contacts[i].b);
+  for (const Contact& c : find_contacts(source_pose, parts_, options_.contact_epsilon)) {
+    Link l;
+    l.a = c.a;
+    l.b = {c.b, c.b, c.b};
+    l.w = Eigen::Vector3d(1, 0, 0);
+    l.offset = source_pose.row(c.a) - source_pose.row(c.b);
+    l.weight = options_.contact_weight;
+    k.contacts.push_back(l);
   }
   out.contacts = static_cast<int>(k.contacts.size());
 
-  auto penetrations = find_penetrations(out.V, parts_, options_.max_depth);
+  // Penetrations the source itself has (skin folds at armpits and groin, self-intersecting capture)
+  // are the motion's, not the transfer's: only new ones are pushed out and counted.
+  std::vector<char> in_source(static_cast<std::size_t>(source_pose.rows()), 0);
+  for (const auto& p : find_penetrations(source_pose, parts_, options_.max_depth)) {
+    in_source[static_cast<std::size_t>(p.vertex)] = 1;
+  }
+  auto new_penetrations = [&](const Vertices& V) {
+    auto all = find_penetrations(V, parts_, options_.max_depth);
+    all.erase(std::remove_if(all.begin(), all.end(),
+                             [&](const Penetration& p) { return in_source[static_cast<std::size_t>(p.vertex)] != 0; }),
+              all.end());
+    return all;
+  };
+  auto penetrations = new_penetrations(out.V);
   out.penetrations_before = static_cast<int>(penetrations.size());
   for (int round = 0; round <= options_.rounds; ++round) {
     if (penetrations.empty() && (round > 0 || k.contacts.empty())) break;
-    // Targets live in the solver's unplaced frame (anchor at the origin): undo the placement shift.
-    const Eigen::RowVector3d shift = out.V.row(0) - vertex_of(x, 0);
+    const Faces& F = s.F;
     for (const auto& p : penetrations) {
-      k.targets[p.vertex] = (p.surface_point + options_.margin * p.normal).transpose() - shift;
+      // Hold the vertex `margin` outside the face it went through, keeping its offset along it.
+      Link l;
+      l.a = p.vertex;
+      l.b = {F(p.face, 0), F(p.face, 1), F(p.face, 2)};
+      const auto c = closest_point_on_triangle(out.V.row(p.vertex).transpose(), out.V.row(l.b[0]).transpose(),
+                                               out.V.row(l.b[1]).transpose(), out.V.row(l.b[2]).transpose());
+      l.w = c.barycentric;
+      const Eigen::Vector3d d = out.V.row(p.vertex).transpose() - c.point;
+      l.offset = (d - d.dot(p.normal) * p.normal + options_.margin * p.normal).transpose();
+      l.weight = options_.penetration_weight;
+      k.penetrations[p.vertex] = l;
     }
-    out.cg_iterations += solve(s, k, right_hand_side(s, k, At_s), x, options_);
-    out.V = s.place(x, source_pose);
+    x = solve(s, k, At_s);
+    Vertices V = s.place(x, source_pose);
     ++out.rounds;
-    penetrations = find_penetrations(out.V, parts_, options_.max_depth);
+    auto next = new_penetrations(V);
+    // Deep overlaps can cascade (a pushed vertex drags the face it left into the other part); a
+    // round that leaves more penetrations than the best so far is dropped, and the rounds end.
+    if (round > 0 && next.size() > penetrations.size()) break;
+    out.V = std::move(V);
+    penetrations = std::move(next);
   }
   out.penetrations_after = static_cast<int>(penetrations.size());
   return out;

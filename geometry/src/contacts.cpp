@@ -1,6 +1,7 @@
 #include "tstn/geometry/contacts.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "tstn/error.h"
@@ -73,39 +74,49 @@ std::vector<Contact> find_contacts(const Vertices& V, const BodyParts& parts, do
 
 std::vector<Penetration> find_penetrations(const Vertices& V, const BodyParts& parts, double max_depth) {
   check_size(V, parts);
-  const Vertices normals = vertex_normals(V, parts.faces());
-  const auto candidates = internal::faces_near(Mesh{V, parts.faces()}, V, max_depth);
   const auto& label = parts.labels();
   const Faces& F = parts.faces();
+  // Each face belongs to the part most of its corners have (the first corner's on a three-way
+  // tie), and each part gets its own AABB tree: a vertex then asks only the parts it can touch for
+  // their closest point, which a tree over the whole body cannot filter (its nearest face is the
+  // vertex's own). Measured on the 13,380-vertex MakeHuman body, this replaced a 1.1 s box query.
+  std::vector<int> face_part(static_cast<std::size_t>(F.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const int a = label[static_cast<std::size_t>(F(f, 0))], b = label[static_cast<std::size_t>(F(f, 1))],
+              c = label[static_cast<std::size_t>(F(f, 2))];
+    face_part[static_cast<std::size_t>(f)] = (b == c && a != b) ? b : a;
+  }
+  const internal::GroupedClosestPoints closest(Mesh{V, F}, face_part, parts.num_parts());
+  const Vertices normals = vertex_normals(V, F);
+  const double reach2 = max_depth * max_depth;
   std::vector<Penetration> out;
   for (Eigen::Index i = 0; i < V.rows(); ++i) {
     const int p = label[static_cast<std::size_t>(i)];
     const Eigen::Vector3d v = V.row(i).transpose();
     Penetration best;
-    best.depth = max_depth;
-    Eigen::Vector3d weights = Eigen::Vector3d::Zero();
-    for (const int f : candidates[static_cast<std::size_t>(i)]) {
-      bool other = true;
-      for (int k = 0; k < 3; ++k) other = other && parts.can_touch(p, label[static_cast<std::size_t>(F(f, k))]);
-      if (!other) continue;
-      const auto c = closest_point_on_triangle(v, V.row(F(f, 0)).transpose(), V.row(F(f, 1)).transpose(),
-                                               V.row(F(f, 2)).transpose());
-      const double d = (c.point - v).norm();
-      if (d < best.depth) {
-        best.depth = d;
-        best.face = f;
-        best.surface_point = c.point;
-        weights = c.barycentric;
+    double best2 = reach2;
+    for (int q = 0; q < parts.num_parts(); ++q) {
+      if (!parts.can_touch(p, q) || closest.empty(q) || closest.box_squared_distance(q, v) >= best2) continue;
+      const auto [face, point] = closest.closest(q, v);
+      const double d2 = (point - v).squaredNorm();
+      if (d2 < best2) {
+        best2 = d2;
+        best.face = face;
+        best.surface_point = point;
       }
     }
     if (best.face < 0) continue;
     const Eigen::Index f = best.face;
-    Eigen::Vector3d n = weights(0) * normals.row(F(f, 0)).transpose() + weights(1) * normals.row(F(f, 1)).transpose() +
-                        weights(2) * normals.row(F(f, 2)).transpose();
+    const auto c = closest_point_on_triangle(v, V.row(F(f, 0)).transpose(), V.row(F(f, 1)).transpose(),
+                                             V.row(F(f, 2)).transpose());
+    Eigen::Vector3d n = c.barycentric(0) * normals.row(F(f, 0)).transpose() +
+                        c.barycentric(1) * normals.row(F(f, 1)).transpose() +
+                        c.barycentric(2) * normals.row(F(f, 2)).transpose();
     if (n.squaredNorm() == 0.0) continue;
     n.normalize();
     if ((v - best.surface_point).dot(n) < 0.0) {
       best.vertex = i;
+      best.depth = std::sqrt(best2);
       best.normal = n;
       out.push_back(best);
     }

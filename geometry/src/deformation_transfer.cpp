@@ -122,8 +122,8 @@ DeformationTransferSolver::DeformationTransferSolver(const Mesh& source_rest, co
   s.A.resize(3 * s.m, s.n + s.m - 1);
   s.A.setFromTriplets(entries.begin(), entries.end());
   s.At = s.A.transpose();
-  const Eigen::SparseMatrix<double> normal = s.At * s.A;
-  s.ldlt.compute(normal);
+  s.normal = s.At * s.A;
+  s.ldlt.compute(s.normal);
   if (s.ldlt.info() != Eigen::Success) throw InvalidInput("the deformation-transfer system could not be factorised");
   s.rest_offset = target_rest.colwise().mean() - source_rest.V.colwise().mean();
   s.factorisation_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

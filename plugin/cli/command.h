@@ -40,5 +40,7 @@ Command export_command();
 Command bench_command();
 Command train_command();
 Command transfer_command();
+Command evaluate_command();
+Command compare_command();
 
 }  // namespace tstn::cli

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 
+#include "bench_evaluation.h"
 #include "cli.h"
 #include "command.h"
 #include "tstn/error.h"
@@ -38,7 +39,7 @@ double median(std::vector<double> v) {
 
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
-      ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies")
+      ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies, network or evaluation")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
       ("repeats", po::value<int>()->default_value(200), "frames timed for the per-frame medians")
@@ -238,13 +239,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const std::string suite = vm["suite"].as<std::string>();
   if (suite == "bodies") return bodies(vm, context);
   if (suite == "network") return network_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network)");
+  if (suite == "evaluation") return evaluation_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network] [--data DIR]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation] [--data DIR]"};
 }
 
 }  // namespace tstn::cli

@@ -23,19 +23,22 @@ class OptimisationMethod : public DeformationTransfer {
 
   bool needs_source_rest() const override { return true; }
   bool needs_rest_identity() const override { return true; }
-  void do_prepare() override {
-    if (!source_rest()) {
-      throw InvalidInput(name() + " needs the source body's rest mesh", {},
-                         "call set_source_rest() (tstn transfer: --source-rest MESH)");
-    }
-  }
+  // Nothing to load: the factorisation needs the identity, so it happens at its first transfer
+  // (and is timed as preparation there).
+  void do_prepare() override {}
   void source_rest_changed() override { solver_.reset(); }
 
+  virtual void check_ready() const {}
   virtual std::unique_ptr<Solver> make_solver(const geometry::Mesh& source_rest, const geometry::Vertices& target_rest) = 0;
   virtual geometry::Vertices solve(const Solver& solver, const geometry::Vertices& pose) = 0;
 
   geometry::MeshSequence do_transfer(const geometry::Mesh& identity, const geometry::MeshSequence& motion,
                                      TransferTimings& timings) override {
+    if (!source_rest()) {
+      throw InvalidInput(name() + " needs the source body's rest mesh", {},
+                         "call set_source_rest() (tstn transfer: --source-rest MESH)");
+    }
+    check_ready();
     const geometry::Mesh& rest = *source_rest();
     if (rest.num_vertices() != motion.num_vertices()) {
       throw InvalidInput("the source rest mesh has " + std::to_string(rest.num_vertices()) + " vertices and the motion " +
@@ -87,8 +90,7 @@ class ContactPreservingMethod final : public OptimisationMethod<geometry::Contac
   explicit ContactPreservingMethod(const MethodOptions& options) : OptimisationMethod("cpst"), options_(options) {}
 
  protected:
-  void do_prepare() override {
-    OptimisationMethod::do_prepare();
+  void check_ready() const override {
     if (options_.part_labels.empty() || options_.part_parents.empty()) {
       throw InvalidInput("cpst needs the template's body parts", {},
                          "set MethodOptions::part_labels and part_parents (BodyModel::part_labels, Skeleton::parents)");

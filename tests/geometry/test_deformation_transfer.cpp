@@ -122,7 +122,7 @@ TEST(ContactPreservingTransfer, KeepsAPlantedContactThatDeformationTransferLoses
   const double dt_gap = worst_gap(dt, planted.hand_contacts), cpst_gap = worst_gap(frame.V, planted.hand_contacts);
   std::cout << "hand contacts " << planted.hand_contacts.size() << ", imposed " << frame.contacts
             << ", gap dt " << dt_gap << " m, cpst " << cpst_gap << " m, penetrations " << frame.penetrations_before
-            << " -> " << frame.penetrations_after << ", rounds " << frame.rounds << ", cg " << frame.cg_iterations
+            << " -> " << frame.penetrations_after << ", rounds " << frame.rounds
             << "\n";
   const double source_gap = worst_gap(pose, planted.hand_contacts);
   EXPECT_GT(dt_gap, 0.02);                      // the slimmer target's hand floats off its hip

@@ -213,5 +213,60 @@ TEST(Cli, DemoRunsOnBuiltInDefaults) {
   EXPECT_EQ(tstn({"demo", "--frames", "0"}).code, kBadArguments);
 }
 
+TEST(Cli, CompareExitsByTolerance) {
+  TempDir dir;
+  const geometry::Mesh a = geometry::make_icosphere(2);
+  geometry::Mesh b = a;
+  b.V.row(7) += Eigen::RowVector3d(0.0, 0.01, 0.0);
+  geometry::write_mesh(dir / "a.ply", a);
+  geometry::write_mesh(dir / "b.ply", b);
+  const std::string A = (dir / "a.ply").string(), B = (dir / "b.ply").string();
+  const Result within = tstn({"compare", A, B, "--max-hausdorff", "0.02", "--max-rmsd", "0.01"});
+  EXPECT_EQ(within.code, kSuccess) << within.err;
+  EXPECT_TRUE(contains(within.out, "within")) << within.out;
+  const Result beyond = tstn({"compare", A, B, "--max-hausdorff", "0.001"});
+  EXPECT_EQ(beyond.code, kFailure);
+  EXPECT_TRUE(contains(beyond.out, "BEYOND")) << beyond.out;
+  const Result json = tstn({"compare", A, B, "--json", "--max-edge-error", "1"});
+  ASSERT_EQ(json.code, kSuccess) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_TRUE(j["within"].get<bool>());
+  EXPECT_GT(j["hausdorff"].get<double>(), 0.0);
+  EXPECT_EQ(tstn({"compare", A, (dir / "missing.ply").string()}).code, kBadArguments);
+  geometry::write_mesh(dir / "c.ply", geometry::make_icosphere(1));
+  const Result mismatch = tstn({"compare", A, (dir / "c.ply").string(), "--max-rmsd", "0.1"});
+  EXPECT_EQ(mismatch.code, kBadArguments);
+  EXPECT_TRUE(contains(mismatch.err, "same vertex count")) << mismatch.err;
+}
+
+TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
+  TempDir dir;
+  const std::string data = (dir / "data").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+2", "--frames", "6", "--out", data, "-q"}).code,
+            kSuccess);
+  const Result r = tstn({"evaluate", "--data", data, "--pairs", "1", "--out", (dir / "eval").string(), "-q", "dt",
+                         "cpst", "shipped=tstn"});
+  // The shipped model's template is not this 600-vertex body: that column fails with both counts,
+  // the others are filled, and the exit code says something failed.
+  EXPECT_EQ(r.code, kFailure);
+  EXPECT_TRUE(contains(r.out, "shipped (tstn) failed")) << r.out;
+  for (const char* ext : {".md", ".csv", ".json"}) EXPECT_TRUE(std::filesystem::exists(dir / "eval" / (std::string("table") + ext)));
+  const auto j = nlohmann::json::parse(test::read_text(dir / "eval" / "table.json"));
+  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped"}));
+  for (const auto& row : j["rows"]) {
+    for (const char* method : {"dt", "cpst"}) {
+      for (const char* split : {"Train", "Val"}) {
+        ASSERT_FALSE(row["values"][method][split].is_null()) << row["metric"] << " " << method << " " << split;
+        EXPECT_GE(row["values"][method][split].get<double>(), 0.0);
+      }
+    }
+    EXPECT_TRUE(row["values"]["shipped"]["Val"].is_null());
+  }
+  EXPECT_FALSE(std::filesystem::is_empty(dir / "eval" / "heat_maps"));
+  const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});
+  EXPECT_EQ(unknown.code, kFailure);
+  EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst")) << unknown.out;
+}
+
 }  // namespace
 }  // namespace tstn::cli

@@ -3,12 +3,16 @@
 // out. Per frame it minimises, over the target's vertices and fourth vertices x,
 //   E(x) = sum_j ||T_j(x) - S_j||_F^2                                  (deformation transfer)
 //        + w_c sum_{(a,b) in C} ||(x_a - x_b) - (s_a - s_b)||^2           (source contacts kept)
-//        + w_p sum_{i in P} ||x_i - (c_i + margin n_i)||^2                (penetrations pushed out)
-// with C the source frame's contacts (geometry/contacts.h), and P, c_i, n_i the penetrating
-// vertices of the current result, their closest points on the other part and its normal. P is
-// re-detected after each solve and only grows (an active set), for a few rounds. Each solve is
-// conjugate gradients preconditioned by the factorised deformation-transfer system, so no frame
-// refactorises anything.
+//        + w_p sum_{i in P} ||(x_i - sum_k c_ik x_{f_i,k}) - o_i||^2      (penetrations pushed out)
+// with C the source frame's contacts (geometry/contacts.h); P the vertices of the current result
+// that penetrate another part while their source vertex does not; f_i the face they went through,
+// c_ik the barycentric coordinates of the closest point on it, and o_i the current offset from that
+// point with its normal component replaced by +margin. Both terms are relative, so the two sides of
+// a contact or a penetration move together. P is re-detected after each solve and only grows (an
+// active set), for a few rounds; a round that leaves more penetrations than the one before is
+// dropped and ends the rounds (measured on MakeHuman with the hand in the head: one solve removed
+// 62 % of the new penetrations, and further rounds cascaded). Each solve factorises the constrained normal equations afresh
+// (a sparse LDLT, about 40 ms at 13k vertices).
 #pragma once
 
 #include <memory>
@@ -25,18 +29,15 @@ struct ContactPreservingOptions {
   double penetration_weight = 1e6;  // w_p, 1/m^2
   double margin = 0.001;            // metres beyond the surface a penetrating vertex is sent
   double max_depth = 0.03;          // metres: deeper penetrations are not looked for
-  int rounds = 5;                   // penetration re-detections after the first solve
-  int max_cg_iterations = 200;
-  double cg_tolerance = 1e-10;      // relative residual
+  int rounds = 3;                   // penetration re-detections after the first solve
 };
 
 struct ContactPreservingFrame {
   Vertices V;                  // the result, #V by 3
   int contacts = 0;            // source contacts imposed
-  int penetrations_before = 0; // in the plain deformation-transfer result
-  int penetrations_after = 0;  // in the result
+  int penetrations_before = 0; // new ones (not in the source) in the plain deformation-transfer result
+  int penetrations_after = 0;  // new ones in the result
   int rounds = 0;              // solves done
-  int cg_iterations = 0;       // over all solves
 };
 
 class ContactPreservingTransfer {

@@ -2,6 +2,8 @@
 // translation unit (cgal_mesh_ops.cpp).
 #pragma once
 
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "tstn/geometry/mesh.h"
@@ -25,8 +27,25 @@ struct SurfacePoints {
 };
 SurfacePoints closest_surface_points(const Mesh& surface, const Vertices& points);
 
-// For each point, the triangles whose bounding boxes meet the axis-aligned cube of half-side
-// `radius` around it, by a CGAL AABB tree over a triangle soup (no manifoldness needed).
-std::vector<std::vector<int>> faces_near(const Mesh& surface, const Vertices& points, double radius);
+// Closest-point queries restricted to one group of a mesh's faces (a body part): one CGAL AABB tree
+// per group over a triangle soup (no manifoldness needed), built once.
+class GroupedClosestPoints {
+ public:
+  // face_group  #F group indices in [0, groups), or -1 for a face in no group.
+  GroupedClosestPoints(const Mesh& surface, const std::vector<int>& face_group, int groups);
+  ~GroupedClosestPoints();
+  GroupedClosestPoints(const GroupedClosestPoints&) = delete;
+  GroupedClosestPoints& operator=(const GroupedClosestPoints&) = delete;
+
+  bool empty(int group) const;
+  // Squared distance from p to the group's bounding box (0 inside it).
+  double box_squared_distance(int group, const Eigen::Vector3d& p) const;
+  // The group's face closest to p, and the closest point on it. The group must not be empty.
+  std::pair<int, Eigen::Vector3d> closest(int group, const Eigen::Vector3d& p) const;
+
+ private:
+  struct Trees;
+  std::unique_ptr<Trees> trees_;
+};
 
 }  // namespace tstn::geometry::internal

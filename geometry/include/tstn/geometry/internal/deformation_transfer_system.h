@@ -21,6 +21,7 @@ struct DeformationTransferSolver::System {
   std::vector<Eigen::Matrix3d> source_rest_inverse;  // V_j^-1 per triangle
   Eigen::SparseMatrix<double> A;                     // 3m by (n + m - 1): rows (j, column l of T_j)
   Eigen::SparseMatrix<double> At;                    // its transpose
+  Eigen::SparseMatrix<double> normal;                // A^T A
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;  // of A^T A
   Eigen::RowVector3d rest_offset;                    // centroid(target rest) - centroid(source rest)
   double factorisation_seconds = 0.0;
