@@ -31,6 +31,7 @@ function(tstn_module name)
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
-  target_link_libraries(${name} PUBLIC tstn_cxx PRIVATE tstn_warnings)
+  # Warnings are the build's business, not a consumer's: kept out of the installed interface.
+  target_link_libraries(${name} PUBLIC tstn_cxx PRIVATE $<BUILD_INTERFACE:tstn_warnings>)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()

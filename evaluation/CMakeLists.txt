@@ -15,4 +15,4 @@ tstn_module(tstn_eval ALIAS tstn::eval SOURCES
   src/velocity.cpp
   src/write_png.cpp
 )
-target_link_libraries(tstn_eval PUBLIC tstn::geometry PRIVATE CGAL::CGAL PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(tstn_eval PUBLIC tstn::geometry PRIVATE CGAL::CGAL PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -55,5 +55,5 @@ if(NOT TSTN_NETWORK_ONLY)
     src/template_decimation.cpp
     src/procedural_body.cpp
   )
-  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ZLIB::ZLIB)
 endif()

@@ -11,6 +11,20 @@ target_compile_definitions(tstn_plugin PRIVATE TSTN_VERSION="${PROJECT_VERSION}"
   TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
   TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
 target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval)
+set_target_properties(tstn_plugin PROPERTIES EXPORT_NAME tstn)
+add_library(tstn::tstn ALIAS tstn_plugin)
+
+# The CGAL adapter is header-only templates over the Surface_mesh's point type.
+add_library(tstn_cgal INTERFACE)
+add_library(tstn::cgal ALIAS tstn_cgal)
+target_link_libraries(tstn_cgal INTERFACE tstn_plugin CGAL::CGAL)
+set_target_properties(tstn_cgal PROPERTIES EXPORT_NAME cgal)
+
+# The PCL adapter: one translation unit with PCL's headers.
+tstn_module(tstn_pcl ALIAS tstn::pcl SOURCES src/pcl_polygon_mesh.cpp)
+target_include_directories(tstn_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(tstn_pcl PUBLIC tstn_plugin ${PCL_COMMON_LIBRARIES})
+set_target_properties(tstn_pcl PROPERTIES EXPORT_NAME pcl)
 
 # The commands live in a library so that tests drive the CLI in-process.
 add_library(tstn_cli STATIC
@@ -40,3 +54,31 @@ target_link_libraries(tstn_cli
 
 add_executable(tstn cli/main.cpp)
 target_link_libraries(tstn PRIVATE tstn_cli tstn_warnings)
+
+# Installation: headers, libraries, the tstn binary, the shipped model and a CMake package, so that
+# a consumer writes find_package(tstn CONFIG REQUIRED) and links tstn::tstn, tstn::cgal, tstn::pcl.
+include(CMakePackageConfigHelpers)
+foreach(target tstn_geometry tstn_network tstn_eval)
+  string(REPLACE "tstn_" "" short ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${short})
+endforeach()
+set_target_properties(tstn_cxx PROPERTIES EXPORT_NAME cxx)
+install(TARGETS tstn_cxx tstn_geometry tstn_network tstn_eval tstn_plugin tstn_cgal tstn_pcl
+  EXPORT tstnTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tstn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module geometry network evaluation plugin)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/models DESTINATION ${CMAKE_INSTALL_DATADIR}/tstn)
+set(TSTN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tstn)
+install(EXPORT tstnTargets NAMESPACE tstn:: DESTINATION ${TSTN_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tstnConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tstnConfig.cmake INSTALL_DESTINATION ${TSTN_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tstnConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tstnConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tstnConfigVersion.cmake
+  DESTINATION ${TSTN_CMAKE_DIR})

@@ -52,6 +52,15 @@ if(NOT TSTN_NETWORK_ONLY)
     SOURCES plugin/test_cli.cpp plugin/test_methods.cpp
     LIBS tstn::cli)
 
+  tstn_test(test_adapters
+    SOURCES plugin/test_adapters.cpp
+    LIBS tstn::cgal tstn::pcl)
+
+  # cmake --install, then the examples built against the installed package and run.
+  add_test(NAME install.examples
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  set_tests_properties(install.examples PROPERTIES LABELS "unit;install" TIMEOUT 1200)
+
   # The installed binary's exit codes, as a shell sees them.
   add_test(NAME cli.version COMMAND tstn --version)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS unit)
