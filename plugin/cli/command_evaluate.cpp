@@ -38,7 +38,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("seed", po::value<std::uint64_t>()->default_value(1), "picks the triples")
       ("out,o", po::value<std::string>(), "folder for table.md, table.csv, table.json and heat maps")
       ("heat-maps", po::value<int>()->default_value(1), "validation triples exported as heat maps (with --out)")
-      ("heat-max", po::value<double>()->default_value(0.05), "error drawn red in heat maps, metres (0: each map's max)")
+      ("heat-max", po::value<double>()->default_value(0.05, "0.05"), "error drawn red in heat maps, metres (0: each map's max)")
       ("no-contacts", "skip the contact and penetration rows (they need the dataset's body model)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto")

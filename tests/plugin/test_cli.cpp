@@ -4,7 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <regex>
+
 #include "cli.h"
+#include "command.h"
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/mesh_io.h"
 #include "tstn/network/trainer.h"
@@ -180,10 +183,15 @@ TEST(Cli, GenerateTrainTransfer) {
   EXPECT_EQ(out.num_frames(), 6);
   // A motion of another template is refused with both vertex counts.
   ASSERT_EQ(tstn({"animate", "--body", "procedural:800", "--frames", "4", "-o", (dir / "other").string()}).code, kSuccess);
-  const Result m = tstn({"transfer", "--model", model, "--identity-beta", "0", "--motion", (dir / "other").string(),
-                         "--out", (dir / "x").string()});
+  const Result m = tstn({"transfer", "--model", model, "--identity", (dir / "other" / "frame_0000.ply").string(),
+                         "--motion", (dir / "other").string(), "--out", (dir / "x").string()});
   EXPECT_EQ(m.code, kFailure);
   EXPECT_TRUE(contains(m.err, "vertices but the model's template has")) << m.err;
+  // An identity of another template than the motion is refused before the network runs.
+  const Result id = tstn({"transfer", "--model", model, "--identity-beta", "0", "--motion", (dir / "other").string(),
+                          "--out", (dir / "x").string()});
+  EXPECT_EQ(id.code, kFailure);
+  EXPECT_TRUE(contains(id.err, "the identity has")) << id.err;
   const Result none = tstn({"transfer", "--model", (dir / "none.pt").string(), "--identity-beta", "0", "--motion", "walk",
                             "--out", (dir / "y").string()});
   EXPECT_EQ(none.code, kFailure);
@@ -266,6 +274,24 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});
   EXPECT_EQ(unknown.code, kFailure);
   EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst")) << unknown.out;
+}
+
+TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
+  const std::filesystem::path docs = std::filesystem::path(TSTN_SOURCE_DIR) / "docs" / "cli";
+  const std::string index = test::read_text(docs / "README.md");
+  for (const Command& c : commands()) {
+    SCOPED_TRACE(c.name);
+    const std::filesystem::path page = docs / (std::string(c.name) + ".md");
+    ASSERT_TRUE(std::filesystem::exists(page)) << page;
+    const std::string text = test::read_text(page);
+    EXPECT_TRUE(contains(index, std::string("(") + c.name + ".md)"));
+    const Result help = tstn({c.name, "--help"});
+    ASSERT_EQ(help.code, kSuccess);
+    const std::regex option("--[a-z][a-z0-9-]*");
+    for (auto it = std::sregex_iterator(help.out.begin(), help.out.end(), option); it != std::sregex_iterator(); ++it) {
+      EXPECT_TRUE(contains(text, it->str())) << it->str() << " is missing from " << page << "; regenerate the page";
+    }
+  }
 }
 
 }  // namespace
