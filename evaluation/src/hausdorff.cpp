@@ -45,6 +45,16 @@ Directed directed(const geometry::Vertices& A, const geometry::Vertices& B, cons
   return r;
 }
 
+HausdorffResult combine(const Directed& ab, const Directed& ba) {
+  HausdorffResult r;
+  r.a_to_b = std::sqrt(ab.squared);
+  r.b_to_a = std::sqrt(ba.squared);
+  r.where_a = ab.where;
+  r.where_b = ba.where;
+  r.value = std::max(r.a_to_b, r.b_to_a);
+  return r;
+}
+
 std::vector<Eigen::Index> shuffled(Eigen::Index n) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
@@ -74,13 +84,7 @@ HausdorffResult vertex_hausdorff(const geometry::Vertices& A, const geometry::Ve
     ab = one_way(A, B);
     ba = one_way(B, A);
   }
-  HausdorffResult r;
-  r.a_to_b = std::sqrt(ab.squared);
-  r.b_to_a = std::sqrt(ba.squared);
-  r.where_a = ab.where;
-  r.where_b = ba.where;
-  r.value = std::max(r.a_to_b, r.b_to_a);
-  return r;
+  return combine(ab, ba);
 }
 
 HausdorffResult vertex_hausdorff_brute_force(const geometry::Vertices& A, const geometry::Vertices& B) {
@@ -99,13 +103,7 @@ HausdorffResult vertex_hausdorff_brute_force(const geometry::Vertices& A, const 
     return r;
   };
   const Directed ab = directed_brute(A, B), ba = directed_brute(B, A);
-  HausdorffResult r;
-  r.a_to_b = std::sqrt(ab.squared);
-  r.b_to_a = std::sqrt(ba.squared);
-  r.where_a = ab.where;
-  r.where_b = ba.where;
-  r.value = std::max(r.a_to_b, r.b_to_a);
-  return r;
+  return combine(ab, ba);
 }
 
 FrameSeries vertex_hausdorff(const geometry::MeshSequence& A, const geometry::MeshSequence& B) {

@@ -20,15 +20,11 @@
 namespace tstn::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = BenchClock;
 namespace fs = std::filesystem;
 
-double ms_since(Clock::time_point t) { return 1e3 * std::chrono::duration<double>(Clock::now() - t).count(); }
+double ms_since(Clock::time_point t) { return 1e3 * seconds_since(t); }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 template <typename F>
 double median_ms(int repeats, F&& f) {
