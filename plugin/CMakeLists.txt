@@ -28,7 +28,7 @@ set_target_properties(tstn_pcl PROPERTIES EXPORT_NAME pcl)
 
 # The commands live in a library so that tests drive the CLI in-process.
 add_library(tstn_cli STATIC
-  cli/bench_evaluation.cpp
+  cli/bench_suites.cpp
   cli/cli.cpp
   cli/command_animate.cpp
   cli/command_bench.cpp
@@ -44,6 +44,7 @@ add_library(tstn_cli STATIC
   cli/command_generate.cpp
   cli/command_info.cpp
   cli/input.cpp
+  cli/launcher.cpp
   cli/progress.cpp
 )
 add_library(tstn::cli ALIAS tstn_cli)

@@ -52,6 +52,13 @@ if(NOT TSTN_NETWORK_ONLY)
     SOURCES plugin/test_cli.cpp plugin/test_methods.cpp
     LIBS tstn::cli)
 
+  tstn_test(test_distributed
+    SOURCES plugin/test_distributed.cpp
+    LIBS tstn::network nlohmann_json::nlohmann_json
+    LABELS distributed)
+  target_compile_definitions(test_distributed PRIVATE TSTN_BINARY="$<TARGET_FILE:tstn>")
+  add_dependencies(test_distributed tstn)
+
   tstn_test(test_adapters
     SOURCES plugin/test_adapters.cpp
     LIBS tstn::cgal tstn::pcl)

@@ -1,5 +1,7 @@
 #include "tstn/network/trainer.h"
 
+#include "tstn/network/distributed.h"
+
 #include <torch/torch.h>
 
 #include <chrono>
@@ -163,11 +165,21 @@ Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std
 
 Trainer::~Trainer() = default;
 
+void Trainer::set_process_group(std::shared_ptr<ProcessGroup> group) {
+  group_ = std::move(group);
+  if (!group_) return;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> all = generator_->parameters();
+  for (const auto& p : discriminator_->parameters()) all.push_back(p);
+  group_->broadcast(all);
+}
+
 StepLosses Trainer::step() {
   const std::size_t n = source_->size(Part::kTrain);
   std::vector<torch::Tensor> poses, identities, targets;
+  const std::uint64_t first = group_ ? static_cast<std::uint64_t>(group_->rank()) * static_cast<std::uint64_t>(options_.batch) : 0;
   for (int b = 0; b < options_.batch; ++b) {
-    const Example e = source_->get(Part::kTrain, key(options_.seed, step_, static_cast<std::uint64_t>(b)) % n);
+    const Example e = source_->get(Part::kTrain, key(options_.seed, step_, first + static_cast<std::uint64_t>(b)) % n);
     poses.push_back(e.pose);
     identities.push_back(e.identity);
     targets.push_back(e.target);
@@ -188,6 +200,7 @@ StepLosses Trainer::step() {
     const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
                                          discriminator_->forward(fake));
     loss.backward();
+    if (group_) group_->average_gradients(discriminator_->parameters());
     d_optimizer_->step();
     out.discriminator = loss.item<double>();
   }
@@ -217,8 +230,14 @@ StepLosses Trainer::step() {
     total = total + w.adversarial * l;
   }
   total.backward();
+  if (group_) group_->average_gradients(generator_->parameters());
   g_optimizer_->step();
   out.generator_total = total.item<double>();
+  if (group_) {
+    const auto mean = group_->average({out.reconstruction, out.intrinsic, out.extrinsic, out.adversarial,
+                                       out.discriminator, out.generator_total});
+    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5]};
+  }
   ++step_;
   return out;
 }

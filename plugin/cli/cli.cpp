@@ -102,7 +102,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (vm.count("verbose")) log::set_level(log::Level::kDebug);
   if (vm.count("quiet")) log::set_level(log::Level::kError);
 
-  CommandContext context{out, err};
+  CommandContext context{out, err, std::vector<std::string>(args.begin() + 1, args.end())};
   try {
     return it->run(vm, context);
   } catch (const po::error& e) {

@@ -15,6 +15,7 @@ namespace po = boost::program_options;
 struct CommandContext {
   std::ostream& out;
   std::ostream& err;
+  std::vector<std::string> args;  // the command's own arguments, after its name (a launcher re-runs them)
 };
 
 struct Command {

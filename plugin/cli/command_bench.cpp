@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 
-#include "bench_evaluation.h"
+#include "bench_suites.h"
 #include "cli.h"
 #include "command.h"
 #include "tstn/error.h"
@@ -34,7 +34,7 @@ using Clock = BenchClock;
 
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
-      ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies, network or evaluation")
+      ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies, network, evaluation or distributed")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
       ("repeats", po::value<int>()->default_value(200), "frames timed for the per-frame medians")
@@ -235,13 +235,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (suite == "bodies") return bodies(vm, context);
   if (suite == "network") return network_suite(vm, context);
   if (suite == "evaluation") return evaluation_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation)");
+  if (suite == "distributed") return distributed_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation] [--data DIR]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed] [--data DIR]"};
 }
 
 }  // namespace tstn::cli

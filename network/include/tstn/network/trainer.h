@@ -22,6 +22,8 @@ class Adam;
 
 namespace tstn::network {
 
+class ProcessGroup;
+
 struct TrainOptions {
   int epochs = 10;
   int steps_per_epoch = 100;      // the paper: 10^3 epochs x 10^3 examples
@@ -69,6 +71,13 @@ class Trainer {
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
+  // Data parallelism: from here on every step takes this rank's shard of the global batch
+  // (windows rank * batch .. rank * batch + batch - 1 of the step, so the ranks' shards are disjoint
+  // and together are the windows one process with batch x world_size would take), gradients of D
+  // and G are averaged over the ranks before each optimiser step, and the reported losses are the
+  // ranks' average. Broadcasts G's and D's parameters from rank 0. Call it after resume() too.
+  void set_process_group(std::shared_ptr<ProcessGroup> group);
+
   // One optimiser step of D (when adversarial) and one of G.
   StepLosses step();
   // The mean validation RMSD and L_rec over the first `count` validation windows.
@@ -98,6 +107,7 @@ class Trainer {
   Discriminator discriminator_{nullptr};
   std::unique_ptr<torch::optim::Adam> g_optimizer_, d_optimizer_;
   torch::Tensor edges_;
+  std::shared_ptr<ProcessGroup> group_;
   std::int64_t step_ = 0;
   int epoch_ = 0;
 };

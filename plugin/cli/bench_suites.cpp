@@ -1,11 +1,15 @@
-#include "bench_evaluation.h"
+#include "bench_suites.h"
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <random>
+#include <regex>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <flann/flann.hpp>
 
 #include "cli.h"
@@ -154,6 +158,63 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
         << contacts << " source contacts imposed, penetrating vertices " << before << " -> " << after
         << " over the frames (the paper's CPST: 20 minutes a frame)\n";
   }
+  return kSuccess;
+}
+
+}  // namespace tstn::cli
+
+namespace tstn::cli {
+namespace {
+
+// Runs this executable with `args` and returns what it printed; throws when it fails.
+std::string run_self(const std::string& args) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("cannot find this executable (/proc/self/exe)");
+  const std::string command = "'" + exe.string() + "' " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw Error("cannot run " + command);
+  std::string out;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  if (pclose(pipe) != 0) throw Error("the benchmark's run failed: " + command + "\n" + out);
+  return out;
+}
+
+double figure(const std::string& text, const std::string& rank, const std::string& what) {
+  const std::regex pattern("rank " + rank + ": ([0-9.e+-]+) steps/s(, allreduce ([0-9.e+-]+) ms/step)?");
+  std::smatch m;
+  if (!std::regex_search(text, m, pattern)) throw Error("no figures in the run's output:\n" + text);
+  return what == "steps" ? std::stod(m[1]) : (m[3].matched ? std::stod(m[3]) : 0.0);
+}
+
+}  // namespace
+
+int distributed_suite(const po::variables_map& vm, CommandContext& context) {
+  (void)vm;
+  std::ostream& out = context.out;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-distributed-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{dir};
+  const std::string data = (dir / "data").string();
+  run_self("generate --body procedural:2000 --identities 4+2 --frames 20 --out '" + data + "' -q");
+  // The CPU protocol's network; a global batch of 2 windows a step either way.
+  const std::string common = "train --data '" + data + "' --epochs 1 --steps 20 --width 128 --global-hidden 256 "
+                             "--lstm-hidden 128 --lstm-layers 2 --validation 0 ";
+  const std::string one = run_self(common + "--out '" + (dir / "one.pt").string() + "' --batch 2 --threads 2");
+  const std::string two = run_self(common + "--out '" + (dir / "two.pt").string() + "' --batch 1 --threads 1 --nproc 2");
+  out << std::fixed << std::setprecision(2);
+  out << "training, procedural body 2000 vertices, width 128, global batch 2, 20 steps:\n"
+      << "  1 rank x 2 threads: " << figure(one, "0", "steps") << " steps/s\n"
+      << "  2 ranks x 1 thread (Gloo on loopback): " << figure(two, "0", "steps") << " steps/s, allreduce "
+      << figure(two, "0", "allreduce") << " ms/step (rank 0), " << figure(two, "1", "allreduce") << " ms/step (rank 1)\n";
   return kSuccess;
 }
 

@@ -1,5 +1,6 @@
-// tstn bench evaluation: the metrics' and baselines' speed (its own translation unit, the only one
-// that includes FLANN, which it measures against).
+// The benchmark suites without libtorch: evaluation (the metrics' and baselines' speed; the only
+// translation unit that includes FLANN, which it measures against) and distributed (training
+// processes it starts and times), plus the timing helpers both benchmark units share.
 #pragma once
 
 #include <algorithm>
@@ -23,5 +24,7 @@ inline double median(std::vector<double> v) {
 }
 
 int evaluation_suite(const po::variables_map& vm, CommandContext& context);
+// tstn bench distributed: training steps per second with 1 and 2 local ranks, allreduce time.
+int distributed_suite(const po::variables_map& vm, CommandContext& context);
 
 }  // namespace tstn::cli
