@@ -29,8 +29,9 @@ void Progress::update(std::size_t done, std::size_t total, const std::string& no
   if (quiet_) return;
   if (!started_) {
     started_ = true;
+    // The rate counts from the constructor, the items from just before this first one (a resumed
+    // run starts at its checkpoint's count). Restarting the clock here printed an absurd first rate.
     first_done_ = done > 0 ? done - 1 : 0;
-    start_ = std::chrono::steady_clock::now();
   }
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();

@@ -4,10 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <chrono>
 #include <regex>
+#include <thread>
 
 #include "cli.h"
 #include "command.h"
+#include "progress.h"
 #include "tstn/geometry/load_body_model.h"
 #include "tstn/geometry/mesh_io.h"
 #include "tstn/network/trainer.h"
@@ -292,6 +295,21 @@ TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
       EXPECT_TRUE(contains(text, it->str())) << it->str() << " is missing from " << page << "; regenerate the page";
     }
   }
+}
+
+TEST(Progress, PlainLinesCarryAPlausibleRate) {
+  std::ostringstream err;
+  Progress progress(err, "work", /*terminal=*/false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  progress.update(1, 10, "first");
+  const std::string line = err.str();
+  EXPECT_TRUE(contains(line, "work: 1/10")) << line;
+  // One item in at least 50 ms: at most 20 a second (the first line once claimed millions).
+  const auto at = line.find("/s");
+  ASSERT_NE(at, std::string::npos) << line;
+  const auto start = line.rfind(' ', at);
+  EXPECT_LE(std::stod(line.substr(start + 1, at - start - 1)), 20.0) << line;
+  EXPECT_TRUE(contains(line, "(first)")) << line;
 }
 
 }  // namespace
