@@ -68,6 +68,11 @@ if(NOT TSTN_NETWORK_ONLY)
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
   set_tests_properties(install.examples PROPERTIES LABELS "unit;install" TIMEOUT 1200)
 
+  # A miniature of the benchmark protocol (docs/benchmark.md), so that its pipeline cannot silently break.
+  add_test(NAME protocol.tiny
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_protocol.sh ${CMAKE_CURRENT_BINARY_DIR}/protocol-tiny $<TARGET_FILE:tstn>)
+  set_tests_properties(protocol.tiny PROPERTIES LABELS "unit;protocol" TIMEOUT 900)
+
   # The installed binary's exit codes, as a shell sees them.
   add_test(NAME cli.version COMMAND tstn --version)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS unit)

@@ -42,6 +42,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("no-contacts", "skip the contact and penetration rows (they need the dataset's body model)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto")
+      ("title", po::value<std::string>()->default_value("Table 1: shape and motion transfer"), "the table's title")
       ("json", "print the table as JSON instead of Markdown");
   positional.add("methods", -1);
 }
@@ -54,11 +55,20 @@ struct MethodSpec {
   std::string label, spec;
 };
 
+// [LABEL=]NAME[:MODEL]. The label may itself hold '=' ("T=4=tstn:t4.pt"): the spec starts after
+// the first '=' that a registered method name follows.
 MethodSpec parse_method(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos) return {text.substr(0, text.find(':')), text};
-  if (eq == 0 || eq + 1 == text.size()) throw po::error("method \"" + text + "\" should read LABEL=NAME[:MODEL]");
-  return {text.substr(0, eq), text.substr(eq + 1)};
+  const auto names = method_names();
+  for (auto eq = text.find('='); eq != std::string::npos; eq = text.find('=', eq + 1)) {
+    const std::string rest = text.substr(eq + 1);
+    if (eq > 0 && std::find(names.begin(), names.end(), rest.substr(0, rest.find(':'))) != names.end()) {
+      return {text.substr(0, eq), rest};
+    }
+  }
+  if (text.find('=') != std::string::npos) {
+    throw po::error("method \"" + text + "\" should read LABEL=NAME[:MODEL] with NAME one of tstn, npt, dt, cpst");
+  }
+  return {text.substr(0, text.find(':')), text};
 }
 
 std::vector<Triple> pick_triples(const geometry::DatasetReader& reader, geometry::Split split, int count,
@@ -279,7 +289,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   }
   Evaluator evaluator(vm, context);
   bool failed = false;
-  const eval::ResultsTable table = evaluator.run("Table 1: shape and motion transfer", methods, failed);
+  const eval::ResultsTable table = evaluator.run(vm["title"].as<std::string>(), methods, failed);
   std::optional<eval::ResultsTable> ablation_table;
   if (!ablation.empty()) ablation_table = evaluator.run("Ablation", ablation, failed);
   if (vm.count("out")) {

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The benchmark protocol of docs/benchmark.md, end to end: generate the dataset, train every
+# configuration, evaluate, and write the tables. Resumable: a run cut short continues where it
+# stopped (datasets and tables are written atomically and skipped when present; training resumes
+# from its checkpoint, exactly).
+#
+#   scripts/benchmark.sh [--scale cpu|tiny] [--out DIR] [--tstn PATH] [--data SHARED_DATA]
+#
+# cpu: the MakeHuman body decimated to 2,000 vertices, the CMU clips, 18/9 identities, soft-tissue
+# dynamics, every configuration 36 epochs x 100 steps (under 20 minutes each on 2 cores).
+# tiny: the same pipeline in a minute on the procedural body, for CI (tests/CMakeLists.txt).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+scale=cpu
+out=benchmark-run
+tstn=$root/build/plugin/tstn
+shared=$root/../shared/data
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --scale) scale=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --tstn) tstn=$2; shift 2 ;;
+    --data) shared=$2; shift 2 ;;
+    *) echo "benchmark.sh: unknown argument $1 (see the header of $0)" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out/runs" "$out/tables"
+data=$out/data
+
+case "$scale" in
+  cpu)
+    if [ ! -d "$shared/makehuman" ]; then
+      echo "benchmark.sh: the cpu protocol needs $shared/makehuman and $shared/mocap/cmu (pass --data)" >&2
+      exit 1
+    fi
+    generate=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions "$shared/mocap/cmu" --frames 120 --skip 1)
+    schedule=(--epochs 36 --steps 100 --validation 64)
+    pairs=12
+    ;;
+  tiny)
+    generate=(--body procedural:600 --identities 2+2 --frames 8)
+    schedule=(--epochs 1 --steps 2 --validation 2)
+    pairs=1
+    ;;
+  *) echo "benchmark.sh: --scale is cpu or tiny, got $scale" >&2; exit 2 ;;
+esac
+network=(--width 128 --global-hidden 256 --lstm-hidden 128 --lstm-layers 2 --threads 2)
+
+[ -f "$data/manifest.json" ] || "$tstn" generate "${generate[@]}" --out "$data" -q
+
+# name: extra training options. "tstn_s1" is also the full-loss row of Table 2 and T = 4 of Table 3.
+configs=(
+  "tstn_s1:--window 4 --seed 1"
+  "tstn_s2:--window 4 --seed 2"
+  "npt_s1:--window 1 --temporal none --seed 1"
+  "npt_s2:--window 1 --temporal none --seed 2"
+  "rec:--window 4 --seed 1 --w-int 0 --w-ext 0 --w-adv 0"
+  "rec_adv:--window 4 --seed 1 --w-int 0 --w-ext 0"
+  "rec_adv_int:--window 4 --seed 1 --w-ext 0"
+  "T1:--window 1 --seed 1"
+  "T2:--window 2 --seed 1"
+  "T3:--window 3 --seed 1"
+  "T5:--window 5 --seed 1"
+)
+for config in "${configs[@]}"; do
+  name=${config%%:*}
+  read -r -a extra <<< "${config#*:}"
+  checkpoint=$out/runs/$name.pt
+  resume=()
+  [ -f "$checkpoint" ] && resume=(--resume)
+  echo "== train $name (${extra[*]})"
+  "$tstn" train --data "$data" --out "$checkpoint" "${network[@]}" "${schedule[@]}" "${extra[@]}" "${resume[@]}"
+done
+
+m() { echo "$1=tstn:$out/runs/$2.pt"; }
+# A table folder appears only once its evaluation has succeeded, so a rerun redoes a failed one.
+evaluate() {
+  local table=$1
+  shift
+  [ -f "$out/tables/$table/table.md" ] && return 0
+  rm -rf "$out/tables/$table.partial"
+  "$tstn" evaluate --data "$data" --pairs "$pairs" --out "$out/tables/$table.partial" --threads 2 "$@" \
+    > "$out/tables/$table.log"
+  rm -rf "$out/tables/$table"
+  mv "$out/tables/$table.partial" "$out/tables/$table"
+}
+evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" \
+  npt2=npt:"$out/runs/npt_s2.pt" dt cpst
+evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec rec)" "$(m +L_adv rec_adv)" "$(m +L_int rec_adv_int)" "$(m +L_ext tstn_s1)"
+evaluate table3 --title "Table 3: window length T (all losses)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
+echo "benchmark ($scale): tables in $out/tables/table{1,2,3}/table.md, commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
