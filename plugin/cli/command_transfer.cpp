@@ -1,5 +1,7 @@
 // tstn transfer: an identity takes a motion, with any registered method: the network (the shipped
 // model by default), the single-frame network, deformation transfer or contact-preserving transfer.
+#include <algorithm>
+
 #include "cli.h"
 #include "command.h"
 #include "input.h"
@@ -40,6 +42,10 @@ void describe(po::options_description& options, po::positional_options_descripti
 int run(const po::variables_map& vm, CommandContext& context) {
   network::configure_cpu_runtime(vm["threads"].as<int>());
   const std::string name = vm["method"].as<std::string>();
+  const auto known = method_names();
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    throw po::invalid_option_value("--method " + name + " (known: tstn, npt, dt, cpst)");
+  }
   const bool network = name == "tstn" || name == "npt";
   MethodOptions options;
   options.device = vm["device"].as<std::string>();
@@ -59,9 +65,9 @@ int run(const po::variables_map& vm, CommandContext& context) {
   }
   if (vm.count("body")) body_spec = vm["body"].as<std::string>();
   geometry::BodyModel::Ptr body;
-  auto need_body = [&]() -> const geometry::BodyModel& {
+  auto need_body = [&](const std::string& what) -> const geometry::BodyModel& {
     if (!body) {
-      if (body_spec.empty()) throw po::error("pass --body: the " + name + " method does not name one");
+      if (body_spec.empty()) throw po::error(what + ": pass --body (the " + name + " method does not name one)");
       body = geometry::load_body_model(body_spec, decimate);
     }
     return *body;
@@ -75,7 +81,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const bool posed = ext == ".bvh" || ext == ".npz" || !geometry::is_sequence_source(source) ||
                      !std::filesystem::exists(source);
   if (posed && !(ext == ".txt" || ext == ".lst" || source.find('%') != std::string::npos)) {
-    const geometry::BodyModel& b = need_body();
+    const geometry::BodyModel& b = need_body("posing the motion " + source);
     geometry::MotionSourceOptions m;
     m.max_frames = vm["frames"].as<int>();
     m.seconds = vm["seconds"].as<double>();
@@ -89,18 +95,20 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (vm.count("identity")) {
     identity = geometry::read_mesh(vm["identity"].as<std::string>());
   } else if (vm.count("identity-beta")) {
-    identity = need_body().rest_mesh(beta_from(vm["identity-beta"].as<std::string>()));
+    identity = need_body("--identity-beta").rest_mesh(beta_from(vm["identity-beta"].as<std::string>()));
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }
   if (name == "cpst") {
-    options.part_labels = need_body().part_labels();
-    options.part_parents = need_body().skeleton().parents;
+    const geometry::BodyModel& b = need_body("cpst needs the body's parts");
+    options.part_labels = b.part_labels();
+    options.part_parents = b.skeleton().parents;
   }
   const DeformationTransfer::Ptr method = create_method(name, options);
   if (method->needs_source_rest()) {
     method->set_source_rest(vm.count("source-rest") ? geometry::read_mesh(vm["source-rest"].as<std::string>())
-                                                    : need_body().rest_mesh(source_beta));
+                                                    : need_body(name + " needs the source's rest mesh (--source-rest MESH)")
+                                                          .rest_mesh(source_beta));
   }
   const TransferResult result = method->transfer(identity, motion);
   geometry::SequenceWriteOptions write;

@@ -312,5 +312,26 @@ TEST(Progress, PlainLinesCarryAPlausibleRate) {
   EXPECT_TRUE(contains(line, "(first)")) << line;
 }
 
+TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
+  TempDir dir;
+  for (const char* method : {"dt", "cpst"}) {
+    SCOPED_TRACE(method);
+    const Result r = tstn({"transfer", "--method", method, "--body", "procedural:600", "--identity-beta", "0,0,0,0,0,1",
+                           "--motion", "wave", "--seconds", "0.2", "--out", (dir / method).string()});
+    ASSERT_EQ(r.code, kSuccess) << r.err;
+    EXPECT_EQ(geometry::read_sequence((dir / method).string()).num_frames(), 6);
+  }
+  geometry::write_mesh(dir / "id.ply", geometry::read_sequence((dir / "dt").string()).frame(0));
+  const Result unknown = tstn({"transfer", "--method", "nope", "--identity", (dir / "id.ply").string(), "--motion",
+                               (dir / "dt").string(), "--out", (dir / "x").string()});
+  EXPECT_EQ(unknown.code, kBadArguments);
+  EXPECT_TRUE(contains(unknown.err, "known: tstn, npt, dt, cpst")) << unknown.err;
+  const Result no_rest = tstn({"transfer", "--method", "dt", "--identity", (dir / "id.ply").string(), "--motion",
+                               (dir / "dt").string(), "--out", (dir / "x").string()});
+  EXPECT_EQ(no_rest.code, kBadArguments);
+  EXPECT_TRUE(contains(no_rest.err, "--source-rest")) << no_rest.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
 }  // namespace
 }  // namespace tstn::cli
