@@ -85,7 +85,7 @@ evaluate() {
   mv "$out/tables/$table.partial" "$out/tables/$table"
 }
 evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" \
-  npt2=npt:"$out/runs/npt_s2.pt" dt cpst
+  npt2=npt:"$out/runs/npt_s2.pt" dt cpst truth
 evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec rec)" "$(m +L_adv rec_adv)" "$(m +L_int rec_adv_int)" "$(m +L_ext tstn_s1)"
 evaluate table3 --title "Table 3: window length T (all losses)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
 echo "benchmark ($scale): tables in $out/tables/table{1,2,3}/table.md, commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"

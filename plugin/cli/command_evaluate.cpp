@@ -29,7 +29,8 @@ void describe(po::options_description& options, po::positional_options_descripti
   options.add_options()
       ("data", po::value<std::string>()->required(), "dataset folder (tstn generate)")
       ("methods", po::value<std::vector<std::string>>()->multitoken(),
-       "methods as [LABEL=]NAME[:MODEL], e.g. tstn:model.pt npt:single.pt dt cpst (default: tstn dt cpst)")
+       "methods as [LABEL=]NAME[:MODEL], e.g. tstn:model.pt npt:single.pt dt cpst (default: tstn dt cpst); "
+       "truth adds the ground truth measured against itself, the reference for edge error and penetrations")
       ("ablation", po::value<std::vector<std::string>>()->multitoken(),
        "trained configurations as LABEL=tstn:MODEL...: a second table with one column each (Tables 2 and 3)")
       ("pairs", po::value<int>()->default_value(6), "(source, target, motion) triples evaluated per split")
@@ -58,7 +59,8 @@ struct MethodSpec {
 // [LABEL=]NAME[:MODEL]. The label may itself hold '=' ("T=4=tstn:t4.pt"): the spec starts after
 // the first '=' that a registered method name follows.
 MethodSpec parse_method(const std::string& text) {
-  const auto names = method_names();
+  auto names = method_names();
+  names.push_back("truth");
   for (auto eq = text.find('='); eq != std::string::npos; eq = text.find('=', eq + 1)) {
     const std::string rest = text.substr(eq + 1);
     if (eq > 0 && std::find(names.begin(), names.end(), rest.substr(0, rest.find(':'))) != names.end()) {
@@ -134,14 +136,17 @@ class Evaluator {
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
       const auto start = std::chrono::steady_clock::now();
       try {
-        const DeformationTransfer::Ptr method = create_method_from_spec(methods[mi].spec, options_);
-        method->prepare();
+        // "truth" is the ground truth measured against itself: the reference for rows the truth does
+        // not score perfectly (its own edge stretch from skinning and dynamics, its own penetrations).
+        const bool truth = methods[mi].spec == "truth";
+        const DeformationTransfer::Ptr method = truth ? nullptr : create_method_from_spec(methods[mi].spec, options_);
+        if (method) method->prepare();
         for (std::size_t si = 0; si < splits_.size(); ++si) {
           std::vector<eval::SequenceMetrics> metrics;
           std::vector<double> frame_seconds;
           for (const Triple& tr : triples_[si]) {
             progress.update(done++, total, methods[mi].label);
-            metrics.push_back(evaluate(*method, tr, frame_seconds, methods[mi].label, splits_[si]));
+            metrics.push_back(evaluate(method.get(), tr, frame_seconds, methods[mi].label, splits_[si]));
           }
           fill(table, mi, si, metrics, frame_seconds);
         }
@@ -177,14 +182,20 @@ class Evaluator {
     }
   }
 
-  eval::SequenceMetrics evaluate(DeformationTransfer& method, const Triple& tr, std::vector<double>& frame_seconds,
+  // method null: the truth itself.
+  eval::SequenceMetrics evaluate(DeformationTransfer* method, const Triple& tr, std::vector<double>& frame_seconds,
                                  const std::string& label, geometry::Split split) {
     const int frames = vm_["frames"].as<int>();
-    const geometry::MeshSequence motion = first_frames(reader_.sequence(tr.source, tr.motion), frames);
     const geometry::MeshSequence truth = first_frames(reader_.sequence(tr.target, tr.motion), frames);
     const geometry::Mesh identity = reader_.rest_mesh(tr.target);
-    if (method.needs_source_rest()) method.set_source_rest(reader_.rest_mesh(tr.source));
-    const TransferResult result = method.transfer(identity, motion);
+    TransferResult result;
+    if (method) {
+      const geometry::MeshSequence motion = first_frames(reader_.sequence(tr.source, tr.motion), frames);
+      if (method->needs_source_rest()) method->set_source_rest(reader_.rest_mesh(tr.source));
+      result = method->transfer(identity, motion);
+    } else {
+      result.sequence = truth;
+    }
     frame_seconds.insert(frame_seconds.end(), result.timings.frame_seconds.begin(), result.timings.frame_seconds.end());
     const eval::SequenceMetrics m =
         eval::sequence_metrics(truth, result.sequence, identity, parts_ ? &*parts_ : nullptr);

@@ -256,14 +256,14 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+2", "--frames", "6", "--out", data, "-q"}).code,
             kSuccess);
   const Result r = tstn({"evaluate", "--data", data, "--pairs", "1", "--out", (dir / "eval").string(), "-q", "dt",
-                         "cpst", "shipped=tstn"});
+                         "cpst", "shipped=tstn", "truth"});
   // The shipped model's template is not this 600-vertex body: that column fails with both counts,
   // the others are filled, and the exit code says something failed.
   EXPECT_EQ(r.code, kFailure);
   EXPECT_TRUE(contains(r.out, "shipped (tstn) failed")) << r.out;
   for (const char* ext : {".md", ".csv", ".json"}) EXPECT_TRUE(std::filesystem::exists(dir / "eval" / (std::string("table") + ext)));
   const auto j = nlohmann::json::parse(test::read_text(dir / "eval" / "table.json"));
-  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped"}));
+  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped", "truth"}));
   for (const auto& row : j["rows"]) {
     for (const char* method : {"dt", "cpst"}) {
       for (const char* split : {"Train", "Val"}) {
@@ -272,6 +272,10 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
       }
     }
     EXPECT_TRUE(row["values"]["shipped"]["Val"].is_null());
+    // The truth against itself: exact on every shape and motion row, all contacts kept.
+    const std::string metric = row["metric"];
+    if (metric == "HDF" || metric == "RMSD" || metric == "velocity L2") EXPECT_EQ(row["values"]["truth"]["Val"].get<double>(), 0.0);
+    if (metric == "contact F1") EXPECT_EQ(row["values"]["truth"]["Train"].get<double>(), 1.0);
   }
   EXPECT_FALSE(std::filesystem::is_empty(dir / "eval" / "heat_maps"));
   const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});
