@@ -8,6 +8,7 @@ tstn_module(tstn_eval ALIAS tstn::eval SOURCES
   src/hausdorff.cpp
   src/heat_map.cpp
   src/per_vertex_error.cpp
+  src/plot.cpp
   src/render.cpp
   src/rmsd.cpp
   src/sequence_metrics.cpp

@@ -43,6 +43,7 @@ add_library(tstn_cli STATIC
   cli/command_export.cpp
   cli/command_generate.cpp
   cli/command_info.cpp
+  cli/command_plot.cpp
   cli/input.cpp
   cli/launcher.cpp
   cli/progress.cpp

@@ -88,4 +88,9 @@ evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimis
   npt2=npt:"$out/runs/npt_s2.pt" dt cpst truth
 evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec rec)" "$(m +L_adv rec_adv)" "$(m +L_int rec_adv_int)" "$(m +L_ext tstn_s1)"
 evaluate table3 --title "Table 3: window length T (all losses)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
+# Training curves of every configuration.
+logs=()
+for config in "${configs[@]}"; do name=${config%%:*}; logs+=("$name=$out/runs/$name.pt.jsonl"); done
+"$tstn" plot "${logs[@]}" --metric val_rmsd --title "validation RMSD per epoch" --out "$out/tables/curves_val_rmsd.png" -q
+"$tstn" plot "${logs[@]}" --metric loss_g --log-y --title "generator loss per epoch" --out "$out/tables/curves_loss_g.png" -q
 echo "benchmark ($scale): tables in $out/tables/table{1,2,3}/table.md, commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"

@@ -16,5 +16,6 @@ for table in table1 table2 table3; do
     test -s "$out/tables/$table/table.$ext" || { echo "missing $out/tables/$table/table.$ext"; exit 1; }
   done
 done
+test -s "$out/tables/curves_val_rmsd.png"
 grep -q "Table 2: loss ablation" "$out/tables/table2/table.md"
 echo "protocol miniature: ok"

@@ -38,7 +38,7 @@ po::options_description full_description(const Command& command,
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       info_command(), convert_command(), body_command(), animate_command(), generate_command(),
-      export_command(), train_command(), transfer_command(), evaluate_command(), compare_command(), render_command(),
+      export_command(), train_command(), transfer_command(), evaluate_command(), compare_command(), render_command(), plot_command(),
       bench_command(), demo_command()};
   return all;
 }

@@ -43,5 +43,6 @@ Command train_command();
 Command transfer_command();
 Command evaluate_command();
 Command compare_command();
+Command plot_command();
 
 }  // namespace tstn::cli

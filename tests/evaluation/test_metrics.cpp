@@ -6,6 +6,7 @@
 #include "tstn/eval/contact_score.h"
 #include "tstn/eval/edge_error.h"
 #include "tstn/eval/heat_map.h"
+#include "tstn/eval/plot.h"
 #include "tstn/eval/velocity.h"
 #include "tstn/geometry/mesh_io.h"
 #include "tstn/geometry/primitives.h"
@@ -114,6 +115,30 @@ TEST(HeatMap, ColourScaleAndPly) {
   EXPECT_NE(text.find("property float quality"), std::string::npos);
   expect_error<InvalidInput>([&] { write_heat_map_ply(dir / "bad.ply", m, values.head(3)); }, {"3 values"});
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.ply"));
+}
+
+TEST(Plot, DrawsEverySeriesInItsColourAndRefusesNothingToDraw) {
+  Series a{"a", {1, 2, 3, 4}, {0.4, 0.2, 0.1, 0.05}}, b{"b", {1, 2, 3, 4}, {0.3, 0.3, std::nan(""), 0.2}};
+  PlotOptions o;
+  o.width = 400;
+  o.height = 300;
+  o.title = "curves";
+  o.log_y = true;
+  const Image image = plot_series({a, b}, o);
+  ASSERT_EQ(image.width, 400);
+  ASSERT_EQ(image.height, 300);
+  // The first two palette colours both appear (the lines and their legend swatches).
+  bool blue = false, orange = false;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      blue = blue || image.pixel(x, y) == Eigen::Vector3i(31, 119, 180);
+      orange = orange || image.pixel(x, y) == Eigen::Vector3i(255, 127, 14);
+    }
+  }
+  EXPECT_TRUE(blue);
+  EXPECT_TRUE(orange);
+  expect_error<InvalidInput>([] { plot_series({Series{"x", {1, 2}, {1}}}); }, {"series \"x\"", "2 x and 1 y"});
+  expect_error<InvalidInput>([] { plot_series({Series{"x", {1}, {std::nan("")}}}); }, {"nothing to plot"});
 }
 
 }  // namespace

@@ -337,5 +337,21 @@ TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
 }
 
+TEST(Cli, PlotDrawsTrainingLogsAndNamesABadLine) {
+  TempDir dir;
+  test::write_text(dir / "a.pt.jsonl", "{\"epoch\": 1, \"val_rmsd\": 0.2}\n{\"epoch\": 2, \"val_rmsd\": 0.1}\n");
+  const Result r = tstn({"plot", "run=" + (dir / "a.pt.jsonl").string(), "--out", (dir / "c.png").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "c.png"));
+  test::write_text(dir / "b.jsonl", "{\"epoch\": 1, \"val_rmsd\": 0.2}\nnot json\n");
+  const Result bad = tstn({"plot", (dir / "b.jsonl").string(), "--out", (dir / "d.png").string()});
+  EXPECT_EQ(bad.code, kFailure);
+  EXPECT_TRUE(contains(bad.err, "b.jsonl:2")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.png"));
+  const Result missing = tstn({"plot", (dir / "a.pt.jsonl").string(), "--metric", "nope", "--out", (dir / "e.png").string()});
+  EXPECT_EQ(missing.code, kFailure);
+  EXPECT_TRUE(contains(missing.err, "\"nope\"")) << missing.err;
+}
+
 }  // namespace
 }  // namespace tstn::cli

@@ -1,0 +1,78 @@
+// tstn plot: training curves from tstn train's JSONL logs, one series per log, as a PNG.
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "command.h"
+#include "tstn/error.h"
+#include "tstn/eval/plot.h"
+
+namespace tstn::cli {
+namespace {
+
+void describe(po::options_description& options, po::positional_options_description& positional) {
+  options.add_options()
+      ("logs", po::value<std::vector<std::string>>()->multitoken()->required(),
+       "training logs as [LABEL=]FILE.jsonl (tstn train writes MODEL.pt.jsonl)")
+      ("metric", po::value<std::string>()->default_value("val_rmsd"),
+       "the log field to draw: loss_rec, loss_int, loss_ext, loss_adv, loss_d, loss_g, val_rmsd, val_rec")
+      ("out,o", po::value<std::string>()->required(), "PNG file to write")
+      ("title", po::value<std::string>()->default_value(""), "title (default: the metric)")
+      ("log-y", "logarithmic y axis")
+      ("width", po::value<int>()->default_value(900), "image width in pixels")
+      ("height", po::value<int>()->default_value(540), "image height in pixels");
+  positional.add("logs", -1);
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  const std::string metric = vm["metric"].as<std::string>();
+  std::vector<eval::Series> series;
+  for (const std::string& item : vm["logs"].as<std::vector<std::string>>()) {
+    const auto eq = item.find('=');
+    const std::string path = eq == std::string::npos ? item : item.substr(eq + 1);
+    eval::Series s;
+    s.name = eq == std::string::npos ? std::filesystem::path(path).stem().stem().string() : item.substr(0, eq);
+    std::ifstream in(path);
+    if (!in) throw IoError("cannot open the training log", {path}, "pass the .jsonl that tstn train wrote");
+    std::string line;
+    long lineno = 0;
+    while (std::getline(in, line)) {
+      ++lineno;
+      if (line.empty()) continue;
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::exception& e) {
+        throw InvalidInput(std::string("not a JSON line: ") + e.what(), {path, lineno});
+      }
+      if (!j.contains(metric) || !j[metric].is_number() || !j.contains("epoch")) {
+        throw InvalidInput("the line has no number \"" + metric + "\" and \"epoch\"", {path, lineno},
+                           "--metric takes a field of tstn train's log");
+      }
+      s.x.push_back(j["epoch"].get<double>());
+      const double v = j[metric].get<double>();
+      s.y.push_back(v < 0 && metric.rfind("val_", 0) == 0 ? std::nan("") : v);  // -1: no validation
+    }
+    series.push_back(std::move(s));
+  }
+  eval::PlotOptions o;
+  o.title = vm["title"].as<std::string>().empty() ? metric : vm["title"].as<std::string>();
+  o.y_label = metric == "val_rmsd" ? "val_rmsd (m)" : metric;
+  o.log_y = vm.count("log-y") > 0;
+  o.width = vm["width"].as<int>();
+  o.height = vm["height"].as<int>();
+  const std::string out = vm["out"].as<std::string>();
+  eval::write_png(out, eval::plot_series(series, o));
+  context.out << "wrote " << out << " (" << series.size() << " curves of " << metric << ")\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+Command plot_command() {
+  return {"plot", "draw training curves from tstn train's JSONL logs to a PNG", describe, run,
+          "[LABEL=]LOG.jsonl... --out FILE.png [--metric val_rmsd --log-y]"};
+}
+
+}  // namespace tstn::cli
