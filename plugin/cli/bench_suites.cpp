@@ -71,11 +71,6 @@ void hausdorff_figures(std::ostream& out, const std::string& what, const geometr
       << (exact == brute && std::abs(flann - brute) < 1e-12 ? "agree" : "DIFFER") << " (" << exact << " m)\n";
 }
 
-struct Bodies {
-  geometry::BodyModel::Ptr body;
-  std::string name;
-};
-
 }  // namespace
 
 int evaluation_suite(const po::variables_map& vm, CommandContext& context) {

@@ -105,11 +105,6 @@ std::vector<eval::TableRow> table_rows() {
           {"penetrating vertices", "per frame", 1, true}, {"time", "ms/frame", 1, true}};
 }
 
-struct Evaluation {
-  std::vector<eval::ResultsTable> tables;
-  bool failed = false;
-};
-
 class Evaluator {
  public:
   Evaluator(const po::variables_map& vm, CommandContext& context)

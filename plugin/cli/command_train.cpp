@@ -88,7 +88,7 @@ std::string epoch_json(const network::EpochReport& r, std::int64_t step) {
 
 int run(const po::variables_map& vm, CommandContext& context) {
   if (const int nproc = vm["nproc"].as<int>(); nproc > 0) {
-    if (vm["world-size"].as<int>() != 1 || vm.count("rendezvous")) {
+    if (vm["world-size"].as<int>() != 1 || vm["rank"].as<int>() != 0 || vm.count("rendezvous")) {
       throw po::error("--nproc starts its own ranks: leave out --world-size, --rank and --rendezvous");
     }
     std::vector<std::string> args;
