@@ -30,7 +30,7 @@ ContactScore contact_score(const geometry::MeshSequence& truth, const geometry::
   std::int64_t penetrating = 0;
   double depth = 0.0;
   for (std::size_t t = 0; t < truth.frames.size(); ++t) {
-    try {
+    at_frame(static_cast<long>(t), [&] {
       const auto a = in_contact(truth.frames[t], parts, options.epsilon);
       const auto b = in_contact(prediction.frames[t], parts, options.epsilon);
       if (a.size() != b.size()) {
@@ -47,11 +47,7 @@ ContactScore contact_score(const geometry::MeshSequence& truth, const geometry::
         depth += p.depth;
         r.max_depth = std::max(r.max_depth, p.depth);
       }
-    } catch (const InvalidInput& e) {
-      ErrorLocation where = e.where();
-      where.frame = static_cast<long>(t);
-      throw InvalidInput(e.reason(), where, e.hint());
-    }
+    });
   }
   const auto ratio = [](std::int64_t num, std::int64_t den) {
     return den > 0 ? static_cast<double>(num) / static_cast<double>(den) : 1.0;

@@ -62,13 +62,7 @@ EdgeError edge_error(const geometry::Mesh& reference, const geometry::MeshSequen
   Eigen::VectorXd rest;
   Accumulator a = start(reference, E, rest);
   for (std::size_t t = 0; t < sequence.frames.size(); ++t) {
-    try {
-      check(reference, sequence.frames[t]);
-    } catch (const InvalidInput& e) {
-      ErrorLocation where = e.where();
-      where.frame = static_cast<Eigen::Index>(t);
-      throw InvalidInput(e.reason(), where, e.hint());
-    }
+    at_frame(static_cast<long>(t), [&] { check(reference, sequence.frames[t]); });
     a.add(E, rest, sequence.frames[t]);
   }
   return a.finish();

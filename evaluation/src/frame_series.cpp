@@ -16,13 +16,9 @@ FrameSeries per_frame(const geometry::MeshSequence& A, const geometry::MeshSeque
   FrameSeries r;
   r.per_frame.resize(A.num_frames());
   for (Eigen::Index t = 0; t < A.num_frames(); ++t) {
-    try {
-      r.per_frame(t) = metric(A.frames[static_cast<std::size_t>(t)], B.frames[static_cast<std::size_t>(t)]);
-    } catch (const InvalidInput& e) {
-      ErrorLocation where = e.where();
-      where.frame = t;
-      throw InvalidInput(e.reason(), where, e.hint());
-    }
+    r.per_frame(t) = at_frame(t, [&] {
+      return metric(A.frames[static_cast<std::size_t>(t)], B.frames[static_cast<std::size_t>(t)]);
+    });
     if (r.per_frame(t) > r.max || r.worst_frame < 0) {
       r.max = r.per_frame(t);
       r.worst_frame = t;

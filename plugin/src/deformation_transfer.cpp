@@ -4,15 +4,11 @@
 #include <string>
 
 #include "tstn/error.h"
+#include "tstn/internal/seconds_since.h"
 
 namespace tstn {
-namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using internal::seconds_since;
 
 DeformationTransfer::DeformationTransfer(std::string name) : name_(std::move(name)) {}
 DeformationTransfer::~DeformationTransfer() = default;

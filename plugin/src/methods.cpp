@@ -4,15 +4,14 @@
 #include <string>
 
 #include "tstn/error.h"
+#include "tstn/internal/seconds_since.h"
 #include "tstn/geometry/deformation_transfer.h"
 #include "tstn/internal/network_method.h"
 
 namespace tstn {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using internal::seconds_since;
 
 // What deformation transfer and its contact-preserving extension share: the source rest mesh, and
 // a system factorised per identity and reused while the identity stays the same.

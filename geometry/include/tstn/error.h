@@ -45,6 +45,19 @@ class ModelError : public Error {
   using Error::Error;
 };
 
+// Runs f(); an InvalidInput it throws is rethrown with `frame` added to where it happened, for
+// per-frame work over a sequence.
+template <typename F>
+decltype(auto) at_frame(long frame, F&& f) {
+  try {
+    return f();
+  } catch (const InvalidInput& e) {
+    ErrorLocation where = e.where();
+    where.frame = frame;
+    throw InvalidInput(e.reason(), where, e.hint());
+  }
+}
+
 namespace internal {
 // "file:line: frame N: reason. hint" with the unset parts left out.
 std::string format_error(const std::string& reason, const ErrorLocation& where,
