@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.18)
 project(tstn VERSION 0.1.0 DESCRIPTION "Temporal Shape Transfer Network" LANGUAGES C CXX)
 
 option(TSTN_NETWORK_ONLY
-  "Build only the geometry core and the network, with nothing but Eigen and libtorch (for a CUDA libtorch on a GPU machine)"
+  "Build only the targets that need nothing but Eigen and libtorch: geometry core and mesh, and the network model, inference, training and (with Gloo) distributed targets (for a CUDA libtorch on a GPU machine)"
   OFF)
 option(TSTN_BUILD_TESTS "Build the GoogleTest suite" ON)
 
@@ -21,6 +21,7 @@ add_subdirectory(network)
 if(NOT TSTN_NETWORK_ONLY)
   add_subdirectory(evaluation)
   add_subdirectory(plugin)
+  add_subdirectory(bench)
 endif()
 
 if(TSTN_BUILD_TESTS)

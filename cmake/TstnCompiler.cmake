@@ -23,15 +23,20 @@ endif()
 add_library(tstn_cxx INTERFACE)
 target_compile_features(tstn_cxx INTERFACE cxx_std_17)
 
-# tstn_module(<name> SOURCES ...): a module library with its public include folder.
+# tstn_module(<name> ALIAS <alias> SUBJECT <folder> SOURCES ...): one subject folder as one static
+# library. Its public headers are in the module's include/ tree (include/tstn/<module>/<folder>/),
+# its sources and private headers in src/<folder>/ (docs/design.md, Layout).
 function(tstn_module name)
-  cmake_parse_arguments(ARG "" "ALIAS" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "ALIAS;SUBJECT;EXPORT_NAME" "SOURCES" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND "src/${ARG_SUBJECT}/")
   add_library(${name} STATIC ${ARG_SOURCES})
   add_library(${ARG_ALIAS} ALIAS ${name})
-  target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>)
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${ARG_SUBJECT})
   # Warnings are the build's business, not a consumer's: kept out of the installed interface.
   target_link_libraries(${name} PUBLIC tstn_cxx PRIVATE $<BUILD_INTERFACE:tstn_warnings>)
-  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  string(REGEX REPLACE "^tstn::" "" export_name "${ARG_ALIAS}")
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${export_name})
+  set_property(GLOBAL APPEND PROPERTY TSTN_INSTALLED_TARGETS ${name})
 endfunction()

@@ -1,59 +1,49 @@
-# Core types, mesh and sequence I/O and topology. This core needs only Eigen, so that the network
-# can be built with nothing but Eigen and libtorch (TSTN_NETWORK_ONLY).
-tstn_module(tstn_geometry ALIAS tstn::geometry SOURCES
-  src/atomic_file.cpp
-  src/bounding_box.cpp
-  src/centroid.cpp
-  src/closest_point_on_triangle.cpp
-  src/deformation_transfer.cpp
-  src/edges.cpp
-  src/error.cpp
-  src/kd_tree.cpp
-  src/log.cpp
-  src/mesh_io.cpp
-  src/mesh_sequence.cpp
-  src/normals.cpp
-  src/obj_format.cpp
-  src/off_format.cpp
-  src/ply_format.cpp
-  src/primitives.cpp
-  src/read_file.cpp
-  src/sequence_io.cpp
-  src/topology_report.cpp
-  src/validate_mesh.cpp
-  src/vertex_adjacency.cpp
-)
-target_link_libraries(tstn_geometry PUBLIC Eigen3::Eigen Threads::Threads)
+# geometry: one static library per subject folder (docs/design.md, Layout). Dependencies point one
+# way, core <- mesh <- io <- bodies <- motion <- dataset, and baselines on bodies. core and mesh need
+# nothing but Eigen, so that TSTN_NETWORK_ONLY builds the network with Eigen and libtorch alone.
 
-# Skeletons, skinning and the body models. The CGAL parts stay in few translation units
-# (cgal_mesh_ops.cpp) and out of the public headers.
-target_sources(tstn_geometry PRIVATE
-  src/body_model.cpp
-  src/bvh.cpp
-  src/linear_blend_skinning.cpp
-  src/motion.cpp
-  src/motion_source.cpp
-  src/procedural_clips.cpp
-  src/retarget.cpp
-  src/skeleton.cpp
-)
-if(NOT TSTN_NETWORK_ONLY)
-  target_sources(tstn_geometry PRIVATE
-    src/amass.cpp
-    src/cgal_mesh_ops.cpp
-    src/contact_preserving_transfer.cpp
-    src/contacts.cpp
-    src/marching_tetrahedra.cpp
-    src/dataset.cpp
-    src/dataset_reader.cpp
-    src/load_body_model.cpp
-    src/makehuman_body.cpp
-    src/npz.cpp
-    src/read_gzip.cpp
-    src/smpl_body.cpp
-    src/soft_tissue.cpp
-    src/template_decimation.cpp
-    src/procedural_body.cpp
-  )
-  target_link_libraries(tstn_geometry PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ZLIB::ZLIB)
+# Errors, logging, atomic writes, seeded RNG, the version: std only.
+tstn_module(tstn_geometry_core ALIAS tstn::geometry_core SUBJECT core SOURCES
+  atomic_file.cpp error.cpp log.cpp read_file.cpp split.cpp version.cpp)
+target_link_libraries(tstn_geometry_core PUBLIC Threads::Threads)
+target_compile_definitions(tstn_geometry_core PRIVATE TSTN_VERSION="${PROJECT_VERSION}")
+
+# Mesh, MeshSequence and what is computed on them alone.
+tstn_module(tstn_geometry_mesh ALIAS tstn::geometry_mesh SUBJECT mesh SOURCES
+  bounding_box.cpp centroid.cpp closest_point_on_triangle.cpp edges.cpp kd_tree.cpp mesh_sequence.cpp
+  normals.cpp primitives.cpp topology_report.cpp validate_mesh.cpp vertex_adjacency.cpp)
+target_link_libraries(tstn_geometry_mesh PUBLIC tstn::geometry_core Eigen3::Eigen)
+
+if(TSTN_NETWORK_ONLY)
+  return()
 endif()
+
+# File formats: OBJ, PLY, OFF, sequences, NPY/NPZ.
+tstn_module(tstn_geometry_io ALIAS tstn::geometry_io SUBJECT io SOURCES
+  mesh_io.cpp npz.cpp obj_format.cpp off_format.cpp ply_format.cpp read_gzip.cpp sequence_io.cpp)
+target_link_libraries(tstn_geometry_io PUBLIC tstn::geometry_mesh PRIVATE ZLIB::ZLIB)
+
+# Skeletons, skinning, body models, decimation, soft tissue, contacts. CGAL stays in few
+# translation units (cgal_mesh_ops.cpp, contacts.cpp) and out of the public headers.
+tstn_module(tstn_geometry_bodies ALIAS tstn::geometry_bodies SUBJECT bodies SOURCES
+  body_model.cpp cgal_mesh_ops.cpp contacts.cpp linear_blend_skinning.cpp load_body_model.cpp
+  makehuman_body.cpp marching_tetrahedra.cpp procedural_body.cpp skeleton.cpp smpl_body.cpp soft_tissue.cpp
+  template_decimation.cpp)
+target_link_libraries(tstn_geometry_bodies PUBLIC tstn::geometry_io
+  PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+# Motions: Biovision files, AMASS, procedural clips, retargeting, posing a body.
+tstn_module(tstn_geometry_motion ALIAS tstn::geometry_motion SUBJECT motion SOURCES
+  amass.cpp biovision.cpp motion.cpp motion_source.cpp procedural_clips.cpp retarget.cpp)
+target_link_libraries(tstn_geometry_motion PUBLIC tstn::geometry_bodies)
+
+# Datasets: identities x motions on disk, with a manifest.
+tstn_module(tstn_geometry_dataset ALIAS tstn::geometry_dataset SUBJECT dataset SOURCES
+  dataset.cpp dataset_reader.cpp)
+target_link_libraries(tstn_geometry_dataset PUBLIC tstn::geometry_motion
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+# The optimisation baselines: deformation transfer and contact-preserving transfer.
+tstn_module(tstn_geometry_baselines ALIAS tstn::geometry_baselines SUBJECT baselines SOURCES
+  contact_preserving_transfer.cpp deformation_transfer.cpp)
+target_link_libraries(tstn_geometry_baselines PUBLIC tstn::geometry_bodies)

@@ -1,31 +1,45 @@
-# libtorch modules and everything that runs them. Uses the geometry core types only: no CGAL or PCL
-# headers, so that this module builds with nothing but Eigen and libtorch.
-tstn_module(tstn_network ALIAS tstn::network SOURCES
-  src/device.cpp
-  src/examples.cpp
-  src/flops.cpp
-  src/inference.cpp
-  src/losses.cpp
-  src/modules.cpp
-  src/options.cpp
-  src/runtime.cpp
-  src/tensor_convert.cpp
-  src/trainer.cpp
-)
-target_link_libraries(tstn_network PUBLIC tstn::geometry torch PRIVATE ${CMAKE_DL_LIBS})
-# Examples from dataset folders need the dataset reader, which is not part of the Eigen-only core.
-if(NOT TSTN_NETWORK_ONLY)
-  target_sources(tstn_network PRIVATE src/dataset_examples.cpp)
-endif()
+# network: the libtorch side, one static library per subject folder (docs/design.md, Layout). It uses
+# the geometry core and mesh only, never CGAL or PCL headers, so TSTN_NETWORK_ONLY builds it with
+# Eigen and libtorch alone (for the CUDA libtorch of a PyTorch wheel).
 
-# c10d's Gloo process group needs Gloo's headers (Debian: libgloo-dev; a PyTorch wheel bundles them)
-# and the flags libtorch was built with. Without them the build still works and data-parallel
-# training says why it is unavailable.
+# The modules (E_s, E_t, G, D), the losses, tensor conversion, devices, the CPU runtime, FLOP counts
+# and checkpoints.
+tstn_module(tstn_network_model ALIAS tstn::network_model SUBJECT model SOURCES
+  checkpoint.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp tensor_convert.cpp)
+target_link_libraries(tstn_network_model PUBLIC tstn::geometry_mesh torch PRIVATE ${CMAKE_DL_LIBS})
+
+# Inference over sequences of any length, with blended windows.
+tstn_module(tstn_network_inference ALIAS tstn::network_inference SUBJECT inference SOURCES inference.cpp)
+target_link_libraries(tstn_network_inference PUBLIC tstn::network_model)
+
+# Training: examples and the trainer.
+tstn_module(tstn_network_training ALIAS tstn::network_training SUBJECT training SOURCES
+  trainer.cpp training_examples.cpp)
+target_link_libraries(tstn_network_training PUBLIC tstn::network_model)
+
+# Data-parallel training over c10d's Gloo process group. It needs Gloo's headers (Debian:
+# libgloo-dev; a PyTorch wheel bundles them) and the flags libtorch was built with. The full build
+# requires them; a network-only build leaves this target out when they are missing.
 find_path(TSTN_GLOO_INCLUDE_DIR gloo/config.h HINTS ${TORCH_INCLUDE_DIRS})
 if(TSTN_GLOO_INCLUDE_DIR)
-  target_sources(tstn_network PRIVATE src/distributed.cpp)
-  set_source_files_properties(src/distributed.cpp PROPERTIES COMPILE_DEFINITIONS "USE_C10D_GLOO;USE_DISTRIBUTED")
+  tstn_module(tstn_network_distributed ALIAS tstn::network_distributed SUBJECT distributed SOURCES distributed.cpp)
+  target_link_libraries(tstn_network_distributed PUBLIC tstn::network_training)
+  target_compile_definitions(tstn_network_distributed PRIVATE USE_C10D_GLOO USE_DISTRIBUTED)
+elseif(NOT TSTN_NETWORK_ONLY)
+  message(FATAL_ERROR "tstn: no gloo/config.h found: install libgloo-dev (scripts/setup.sh does)")
 else()
-  message(WARNING "tstn: no gloo/config.h found: data-parallel training is left out (install libgloo-dev)")
-  target_sources(tstn_network PRIVATE src/distributed_unavailable.cpp)
+  message(STATUS "tstn: no gloo/config.h found: tstn_network_distributed is left out")
 endif()
+
+if(TSTN_NETWORK_ONLY)
+  return()
+endif()
+
+# Training examples read from a dataset folder.
+tstn_module(tstn_network_dataset ALIAS tstn::network_dataset SUBJECT dataset SOURCES dataset_examples.cpp)
+target_link_libraries(tstn_network_dataset PUBLIC tstn::network_training tstn::geometry_dataset)
+
+# A training session around the trainer: resume, the JSONL log, checkpoint cadence, the leader rank.
+tstn_module(tstn_network_session ALIAS tstn::network_session SUBJECT session SOURCES training_session.cpp)
+target_link_libraries(tstn_network_session PUBLIC tstn::network_training
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

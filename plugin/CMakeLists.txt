@@ -1,49 +1,65 @@
-# The plugin: what other projects link and call, and the tstn command line.
+# plugin: what other projects link and call (the transfer-method interface and its registry, the
+# CGAL and PCL adapters, the CMake package) and the tstn command line (docs/design.md, Layout).
 include(GNUInstallDirs)
-tstn_module(tstn_plugin ALIAS tstn::plugin SOURCES
-  src/default_model.cpp
-  src/deformation_transfer.cpp
-  src/methods.cpp
-  src/network_method.cpp
-  src/version.cpp
-)
-target_compile_definitions(tstn_plugin PRIVATE TSTN_VERSION="${PROJECT_VERSION}"
+
+# The TransferMethod interface, the registry of methods, the shipped model's location, and the
+# evaluation protocol over registered methods. libtorch stays in network_method.cpp.
+tstn_module(tstn_methods ALIAS tstn::methods SUBJECT methods SOURCES
+  default_model.cpp evaluate_methods.cpp network_method.cpp registry.cpp transfer_method.cpp)
+target_compile_definitions(tstn_methods PRIVATE
   TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
   TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
-target_link_libraries(tstn_plugin PUBLIC tstn::geometry tstn::network tstn::eval)
-set_target_properties(tstn_plugin PROPERTIES EXPORT_NAME tstn)
-add_library(tstn::tstn ALIAS tstn_plugin)
+target_link_libraries(tstn_methods
+  PUBLIC tstn::geometry_baselines tstn::evaluation_protocol
+  PRIVATE tstn::network_inference)
 
-# The CGAL adapter is header-only templates over the Surface_mesh's point type.
+# The CGAL adapter: header-only templates over the Surface_mesh's point type.
 add_library(tstn_cgal INTERFACE)
 add_library(tstn::cgal ALIAS tstn_cgal)
-target_link_libraries(tstn_cgal INTERFACE tstn_plugin CGAL::CGAL)
+target_link_libraries(tstn_cgal INTERFACE tstn_methods CGAL::CGAL)
 set_target_properties(tstn_cgal PROPERTIES EXPORT_NAME cgal)
 
 # The PCL adapter: one translation unit with PCL's headers.
-tstn_module(tstn_pcl ALIAS tstn::pcl SOURCES src/pcl_polygon_mesh.cpp)
+tstn_module(tstn_pcl ALIAS tstn::pcl SUBJECT pcl SOURCES polygon_mesh.cpp)
 target_include_directories(tstn_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(tstn_pcl PUBLIC tstn_plugin ${PCL_COMMON_LIBRARIES})
-set_target_properties(tstn_pcl PROPERTIES EXPORT_NAME pcl)
+target_link_libraries(tstn_pcl PUBLIC tstn_methods ${PCL_COMMON_LIBRARIES})
 
-# The commands live in a library so that tests drive the CLI in-process.
+# Umbrella targets for consumers: a module's targets together, and tstn::tstn for all of them.
+add_library(tstn_geometry INTERFACE)
+target_link_libraries(tstn_geometry INTERFACE tstn_geometry_core tstn_geometry_mesh tstn_geometry_io
+  tstn_geometry_bodies tstn_geometry_motion tstn_geometry_dataset tstn_geometry_baselines)
+add_library(tstn_network INTERFACE)
+target_link_libraries(tstn_network INTERFACE tstn_network_model tstn_network_inference tstn_network_training
+  tstn_network_session tstn_network_dataset tstn_network_distributed)
+add_library(tstn_evaluation INTERFACE)
+target_link_libraries(tstn_evaluation INTERFACE tstn_evaluation_metrics tstn_evaluation_report
+  tstn_evaluation_protocol)
+add_library(tstn_all INTERFACE)
+target_link_libraries(tstn_all INTERFACE tstn_geometry tstn_network tstn_evaluation tstn_methods)
+foreach(umbrella geometry network evaluation)
+  add_library(tstn::${umbrella} ALIAS tstn_${umbrella})
+  set_target_properties(tstn_${umbrella} PROPERTIES EXPORT_NAME ${umbrella})
+endforeach()
+add_library(tstn::tstn ALIAS tstn_all)
+set_target_properties(tstn_all PROPERTIES EXPORT_NAME tstn)
+
+# The commands live in a library so that tests drive the CLI in-process. Each command parses its
+# options, calls the library and prints.
 add_library(tstn_cli STATIC
-  cli/bench_suites.cpp
   cli/cli.cpp
   cli/command_animate.cpp
-  cli/command_bench.cpp
   cli/command_body.cpp
-  cli/command_render.cpp
-  cli/command_train.cpp
-  cli/command_transfer.cpp
-  cli/command_convert.cpp
   cli/command_compare.cpp
+  cli/command_convert.cpp
   cli/command_demo.cpp
   cli/command_evaluate.cpp
   cli/command_export.cpp
   cli/command_generate.cpp
   cli/command_info.cpp
   cli/command_plot.cpp
+  cli/command_render.cpp
+  cli/command_train.cpp
+  cli/command_transfer.cpp
   cli/input.cpp
   cli/launcher.cpp
   cli/progress.cpp
@@ -51,21 +67,19 @@ add_library(tstn_cli STATIC
 add_library(tstn::cli ALIAS tstn_cli)
 target_include_directories(tstn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(tstn_cli
-  PUBLIC tstn::plugin
-  PRIVATE Boost::program_options nlohmann_json::nlohmann_json flann::flann_cpp tstn_warnings)
+  PUBLIC tstn::tstn Boost::program_options
+  PRIVATE nlohmann_json::nlohmann_json tstn_warnings)
 
 add_executable(tstn cli/main.cpp)
 target_link_libraries(tstn PRIVATE tstn_cli tstn_warnings)
 
-# Installation: headers, libraries, the tstn binary, the shipped model and a CMake package, so that
-# a consumer writes find_package(tstn CONFIG REQUIRED) and links tstn::tstn, tstn::cgal, tstn::pcl.
+# Installation: headers, libraries, the tstn and tstn-bench binaries, the shipped model and a CMake
+# package, so that a consumer writes find_package(tstn CONFIG REQUIRED) and links tstn::tstn,
+# tstn::cgal, tstn::pcl or any module target.
 include(CMakePackageConfigHelpers)
-foreach(target tstn_geometry tstn_network tstn_eval)
-  string(REPLACE "tstn_" "" short ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${short})
-endforeach()
 set_target_properties(tstn_cxx PROPERTIES EXPORT_NAME cxx)
-install(TARGETS tstn_cxx tstn_geometry tstn_network tstn_eval tstn_plugin tstn_cgal tstn_pcl
+get_property(tstn_modules GLOBAL PROPERTY TSTN_INSTALLED_TARGETS)
+install(TARGETS tstn_cxx ${tstn_modules} tstn_cgal tstn_geometry tstn_network tstn_evaluation tstn_all
   EXPORT tstnTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -73,11 +73,18 @@ training() {
   for log in "$run"/runs/*.pt.jsonl; do
     [ -f "$log" ] || continue
     awk -v name="$(basename "$log" .pt.jsonl)" '
+      # The value after "KEY": with or without a space (the log is compact JSON, one object a line).
+      function value(key,   rest) {
+        if (!match($0, "\"" key "\": ?[0-9.eE+-]+")) return ""
+        rest = substr($0, RSTART, RLENGTH)
+        sub(/^"[a-z_]+": ?/, "", rest)
+        return rest
+      }
       {
-        if (match($0, /"seconds": [0-9.eE+-]+/)) s += substr($0, RSTART + 11, RLENGTH - 11)
-        if (match($0, /"epoch": [0-9]+/)) e = substr($0, RSTART + 9, RLENGTH - 9)
-        if (match($0, /"step": [0-9]+/)) st = substr($0, RSTART + 8, RLENGTH - 8)
-        if (match($0, /"val_rmsd": [0-9.eE+-]+/)) r = substr($0, RSTART + 12, RLENGTH - 12)
+        if ((v = value("seconds")) != "") s += v
+        if ((v = value("epoch")) != "") e = v
+        if ((v = value("step")) != "") st = v
+        if ((v = value("val_rmsd")) != "") r = v
       }
       END { printf "| %s | %d | %d | %.1f | %.2f |\n", name, e, st, s / 60, r * 100 }' "$log"
   done

@@ -13,7 +13,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${TSTN_BUILD_DIR:-$root/build}"
 
 # Every dependency comes from Debian 12. libopenblas0-pthread matters: without it libtorch runs on
-# the reference netlib BLAS, about ten times slower (DESIGN.md). libgloo-dev holds the headers of the
+# the reference netlib BLAS, about ten times slower (docs/design.md). libgloo-dev holds the headers of the
 # Gloo transport behind libtorch's c10d process groups (data-parallel training).
 packages=(
   build-essential cmake ninja-build ccache pkg-config

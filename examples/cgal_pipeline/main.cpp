@@ -14,7 +14,7 @@
 #include <iostream>
 
 #include "tstn/cgal/surface_mesh.h"
-#include "tstn/eval/hausdorff.h"
+#include "tstn/evaluation/metrics/hausdorff.h"
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;

@@ -8,8 +8,8 @@
 
 #include <pcl/PolygonMesh.h>
 
-#include "tstn/geometry/mesh_io.h"
-#include "tstn/geometry/sequence_io.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/sequence_io.h"
 #include "tstn/pcl/polygon_mesh.h"
 
 int main(int argc, char** argv) {

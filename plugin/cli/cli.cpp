@@ -1,15 +1,25 @@
 #include "cli.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "command.h"
-#include "tstn/error.h"
-#include "tstn/log.h"
-#include "tstn/plugin/version.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/core/version.h"
+
+extern char** environ;
 
 namespace tstn::cli {
 namespace {
+
+constexpr const char* kBenchCommand = "bench";
 
 void print_overview(std::ostream& out) {
   out << "tstn " << version() << ": transfer a body's shape identity onto a mesh motion sequence\n\n"
@@ -18,6 +28,8 @@ void print_overview(std::ostream& out) {
     out << "  " << c.name << std::string(10 - std::min<std::size_t>(9, std::string(c.name).size()), ' ')
         << c.summary << "\n";
   }
+  out << "  " << kBenchCommand << std::string(10 - std::string(kBenchCommand).size(), ' ')
+      << "print speed and memory figures (medians; runs tstn-bench)\n";
   out << "\n'tstn <command> --help' describes a command's options.\n";
 }
 
@@ -33,29 +45,44 @@ po::options_description full_description(const Command& command,
   return own;
 }
 
+// `tstn bench` runs tstn-bench, the executable beside this one (bench/), so that no other command
+// carries benchmark code or links FLANN.
+int run_bench_executable(const std::vector<std::string>& args, std::ostream& err) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path bench = self.parent_path() / "tstn-bench";
+  if (ec || !std::filesystem::exists(bench)) {
+    err << "tstn bench: error: " << bench.string() << " is missing: build the tstn-bench target (cmake --build build)\n";
+    return kFailure;
+  }
+  std::cout.flush();
+  std::vector<std::string> argv{bench.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> c;
+  for (auto& a : argv) c.push_back(a.data());
+  c.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, bench.c_str(), nullptr, nullptr, c.data(), environ) != 0) {
+    err << "tstn bench: error: cannot start " << bench.string() << "\n";
+    return kFailure;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : kFailure;
+}
+
 }  // namespace
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       info_command(), convert_command(), body_command(), animate_command(), generate_command(),
       export_command(), train_command(), transfer_command(), evaluate_command(), compare_command(), render_command(), plot_command(),
-      bench_command(), demo_command()};
+      demo_command()};
   return all;
 }
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  // Log messages of the library go to this run's error stream.
-  log::ScopedSink sink([&err](log::Level lvl, std::string_view message) {
-    err << "tstn: ";
-    if (lvl >= log::Level::kWarn) err << log::level_name(lvl) << ": ";
-    err << message << "\n";
-  });
-  const log::Level previous_level = log::level();
-  struct RestoreLevel {
-    log::Level level;
-    ~RestoreLevel() { log::set_level(level); }
-  } restore{previous_level};
-
   if (args.empty()) {
     print_overview(err);
     return kBadArguments;
@@ -69,6 +96,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     out << "tstn " << version() << "\n";
     return kSuccess;
   }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (first == kBenchCommand) return run_bench_executable(rest, err);
   const auto& all = commands();
   const auto it = std::find_if(all.begin(), all.end(),
                                [&first](const Command& c) { return first == c.name; });
@@ -77,13 +106,28 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     print_overview(err);
     return kBadArguments;
   }
+  return run_command(*it, rest, out, err);
+}
+
+int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  // Log messages of the library go to this run's error stream.
+  log::ScopedSink sink([&err](log::Level lvl, std::string_view message) {
+    err << "tstn: ";
+    if (lvl >= log::Level::kWarn) err << log::level_name(lvl) << ": ";
+    err << message << "\n";
+  });
+  const log::Level previous_level = log::level();
+  struct RestoreLevel {
+    log::Level level;
+    ~RestoreLevel() { log::set_level(level); }
+  } restore{previous_level};
+  const Command* it = &command;
 
   po::positional_options_description positional;
   const po::options_description description = full_description(*it, positional);
   po::variables_map vm;
   try {
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
-    po::store(po::command_line_parser(rest).options(description).positional(positional).run(), vm);
+    po::store(po::command_line_parser(args).options(description).positional(positional).run(), vm);
     if (vm.count("help")) {
       out << description << "\n";
       return kSuccess;
@@ -102,7 +146,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (vm.count("verbose")) log::set_level(log::Level::kDebug);
   if (vm.count("quiet")) log::set_level(log::Level::kError);
 
-  CommandContext context{out, err, std::vector<std::string>(args.begin() + 1, args.end())};
+  CommandContext context{out, err, args};
   try {
     return it->run(vm, context);
   } catch (const po::error& e) {

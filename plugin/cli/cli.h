@@ -11,7 +11,13 @@ namespace tstn::cli {
 
 enum ExitCode { kSuccess = 0, kFailure = 1, kBadArguments = 2 };
 
+struct Command;
+
 // args excludes the program name. Normal output goes to `out`; log messages and errors to `err`.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+// One command with its own arguments (after its name): options, -h/-v/-q, errors to exit codes.
+// tstn-bench's main calls it with the bench command.
+int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace tstn::cli

@@ -38,7 +38,6 @@ Command body_command();
 Command animate_command();
 Command generate_command();
 Command export_command();
-Command bench_command();
 Command train_command();
 Command transfer_command();
 Command evaluate_command();

@@ -2,10 +2,10 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/geometry/load_body_model.h"
-#include "tstn/geometry/motion_source.h"
-#include "tstn/geometry/sequence_io.h"
-#include "tstn/geometry/soft_tissue.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/bodies/soft_tissue.h"
+#include "tstn/geometry/io/sequence_io.h"
+#include "tstn/geometry/motion/motion_source.h"
 
 namespace tstn::cli {
 namespace {

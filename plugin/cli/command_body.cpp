@@ -2,8 +2,8 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/geometry/load_body_model.h"
-#include "tstn/geometry/mesh_io.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/io/mesh_io.h"
 
 namespace tstn::cli {
 namespace {

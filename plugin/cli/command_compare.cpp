@@ -7,8 +7,8 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/error.h"
-#include "tstn/eval/compare.h"
+#include "tstn/evaluation/metrics/compare.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn::cli {
 namespace {

@@ -2,8 +2,8 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/error.h"
-#include "tstn/log.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
 
 namespace tstn::cli {
 namespace {

@@ -8,20 +8,21 @@
 #include "cli.h"
 #include "command.h"
 #include "progress.h"
-#include "tstn/default_model.h"
-#include "tstn/eval/render.h"
-#include "tstn/error.h"
-#include "tstn/eval/rmsd.h"
-#include "tstn/geometry/load_body_model.h"
-#include "tstn/geometry/motion_source.h"
-#include "tstn/network/inference.h"
-#include "tstn/network/runtime.h"
-#include "tstn/network/trainer.h"
-#include "tstn/geometry/dataset.h"
-#include "tstn/geometry/dataset_reader.h"
-#include "tstn/geometry/sequence_io.h"
-#include "tstn/geometry/topology_report.h"
-#include "tstn/log.h"
+#include "tstn/evaluation/metrics/rmsd.h"
+#include "tstn/evaluation/report/render.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/dataset/dataset.h"
+#include "tstn/geometry/dataset/dataset_reader.h"
+#include "tstn/geometry/io/sequence_io.h"
+#include "tstn/geometry/mesh/centroid.h"
+#include "tstn/geometry/mesh/topology_report.h"
+#include "tstn/geometry/motion/motion_source.h"
+#include "tstn/methods/default_model.h"
+#include "tstn/methods/registry.h"
+#include "tstn/network/model/checkpoint.h"
+#include "tstn/network/model/runtime.h"
 
 namespace tstn::cli {
 namespace {
@@ -35,23 +36,9 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("model", po::value<std::string>(), "model for the transfer step (default: the shipped one)");
 }
 
-int run(const po::variables_map& vm, CommandContext& context) {
-  const int frames = vm["frames"].as<int>();
-  if (frames < 4 || frames > 10000) throw po::invalid_option_value("--frames (4 to 10000)");
-  const std::filesystem::path model_path =
-      vm.count("model") ? std::filesystem::path(vm["model"].as<std::string>()) : default_model_path();
-  std::optional<network::LoadedModel> model;
-  if (!model_path.empty() && (vm.count("model") || vm["vertices"].as<int>() == 0)) {
-    model = network::load_model(model_path);
-  }
-  int vertices = vm["vertices"].as<int>();
-  std::string body_spec = "procedural:" + std::to_string(vertices > 0 ? vertices : 2000);
-  if (model && vertices == 0) body_spec = model->info.body;
-  if (vertices != 0 && (vertices < 500 || vertices > 15000)) throw po::invalid_option_value("--vertices (500 to 15000)");
-  const std::filesystem::path out = vm["out"].as<std::string>();
-  std::filesystem::create_directories(out);
-  std::ostream& o = context.out;
-
+// A small dataset of the body: 3 training and 1 validation identities, walking and jumping.
+geometry::DatasetSpec write_demo_dataset(const std::string& body_spec, int frames, const std::filesystem::path& dataset,
+                                         CommandContext& context) {
   geometry::DatasetPlanOptions plan;
   plan.body = body_spec;
   plan.train_identities = 3;
@@ -60,29 +47,22 @@ int run(const po::variables_map& vm, CommandContext& context) {
   plan.frames_per_motion = frames;
   plan.seed = 2026;  // other identities than the shipped model's dataset (seed 1) holds
   const geometry::DatasetSpec spec = geometry::plan_dataset(plan);
-  const std::filesystem::path dataset = out / "dataset";
   Progress progress(context.err, "generate", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
   geometry::generate_dataset(spec, dataset, [&progress](const geometry::DatasetProgress& p) {
     progress.update(p.done, p.total, p.current);
   }, /*replace=*/true);
   progress.finish();
+  return spec;
+}
 
-  const geometry::DatasetReader reader(dataset);
-  reader.verify();
-  const auto topo = geometry::topology_report(reader.faces(), reader.num_vertices());
-  o << "tstn demo: built-in defaults, no data needed\n"
-    << "  body:      procedural, " << reader.num_vertices() << " vertices, " << reader.faces().rows()
-    << " triangles, watertight: " << (topo.is_watertight() ? "yes" : "no") << "\n"
-    << "  dataset:   " << dataset.string() << ": " << reader.num_identities() << " identities ("
-    << reader.identities(geometry::Split::kTrain).size() << " training), " << reader.num_motions()
-    << " motions of " << frames << " frames, with soft-tissue dynamics; checksums verified\n";
-
+// One sequence exported as meshes and the identities rendered; returns the jump's motion index.
+int export_and_preview(const geometry::DatasetReader& reader, const geometry::DatasetSpec& spec,
+                       const std::filesystem::path& out, std::ostream& o) {
   const std::string sequence = (out / "train00_jump").string();
   int jump = 0;
   while (spec.motions[static_cast<std::size_t>(jump)].name != "jump") ++jump;
   geometry::write_sequence(sequence, reader.sequence(0, jump));
   o << "  exported:  " << sequence << " (train00 jumping, PLY frames)\n";
-
   std::vector<eval::RenderItem> items;
   for (int i = 0; i < reader.num_identities(); ++i) items.push_back({reader.rest_mesh(i), {}});
   eval::RenderOptions render;
@@ -91,13 +71,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const std::filesystem::path png = out / "identities.png";
   eval::write_png(png, eval::render(items, render));
   o << "  preview:   " << png.string() << " (the identities at rest)\n";
+  return jump;
+}
 
-  if (!model) {
-    o << "  transfer:  skipped: no model found (train one, see the README, or pass --model)\n";
-    return kSuccess;
-  }
-  // The validation identity (a shape the shipped model has not seen) takes the first training
-  // identity's jump (a clip it has); the ground truth is that identity posed by the same motion.
+// The validation identity (a shape the shipped model has not seen) takes the first training
+// identity's jump (a clip it has) through the registry's tstn method; the ground truth is that
+// identity posed by the same motion. Scores are root-aligned, as the network sees frames.
+void transfer_step(const geometry::DatasetReader& reader, const geometry::DatasetSpec& spec, int jump, int frames,
+                   const std::string& body_spec, const std::filesystem::path& model_path,
+                   const std::filesystem::path& out, std::ostream& o) {
   network::configure_cpu_runtime(0);
   const auto body = geometry::load_body_model(body_spec);
   const int val = reader.identities(geometry::Split::kValidation).front();
@@ -109,27 +91,62 @@ int run(const po::variables_map& vm, CommandContext& context) {
   mo.seconds = frames / 30.0;
   const geometry::Motion clip = geometry::load_motion("jump", *body, mo);
   const geometry::MeshSequence truth = geometry::animate(*body, beta, geometry::body_poses(clip, *body, beta), 30.0);
+  MethodOptions tstn_options;
+  tstn_options.model = model_path.string();
   geometry::MeshSequence result;
   try {
-    result = network::transfer_sequence(model->generator, reader.rest_mesh(val).V, motion, {}, &model->faces);
+    result = create_method("tstn", tstn_options)->transfer(reader.rest_mesh(val), motion).sequence;
   } catch (const InvalidInput& e) {
     // A procedural template rebuilt on another machine could differ from the one the model knows.
     o << "  transfer:  skipped: " << e.what() << "\n";
-    return kSuccess;
+    return;
   }
   const std::string transferred = (out / "val00_takes_train00_jump").string();
   geometry::write_sequence(transferred, result);
-  // Scores without the root: each frame centred, as the network sees it.
-  auto centred = [](geometry::MeshSequence s) {
-    for (auto& V : s.frames) V.rowwise() -= V.colwise().mean();
-    return s;
-  };
   geometry::MeshSequence copy = truth;
   for (auto& V : copy.frames) V = reader.rest_mesh(val).V;
+  auto rmsd_cm = [&truth](const geometry::MeshSequence& s) {
+    return eval::rmsd(geometry::align_centroids(truth, s), truth).mean * 100;
+  };
   o << "  transfer:  " << transferred << " with " << model_path.string() << "\n"
-    << "             RMSD to the ground truth " << eval::rmsd(centred(result), centred(truth)).mean * 100
-    << " cm; identity copied " << eval::rmsd(centred(copy), centred(truth)).mean * 100 << " cm; pose copied "
-    << eval::rmsd(centred(motion), centred(truth)).mean * 100 << " cm\n";
+    << "             RMSD to the ground truth " << rmsd_cm(result) << " cm; identity copied " << rmsd_cm(copy)
+    << " cm; pose copied " << rmsd_cm(motion) << " cm\n";
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  const int frames = vm["frames"].as<int>();
+  if (frames < 4 || frames > 10000) throw po::invalid_option_value("--frames (4 to 10000)");
+  const std::filesystem::path model_path =
+      vm.count("model") ? std::filesystem::path(vm["model"].as<std::string>()) : default_model_path();
+  std::optional<network::CheckpointInfo> model;
+  if (!model_path.empty() && (vm.count("model") || vm["vertices"].as<int>() == 0)) {
+    model = network::load_model(model_path).info;
+  }
+  const int vertices = vm["vertices"].as<int>();
+  std::string body_spec = "procedural:" + std::to_string(vertices > 0 ? vertices : 2000);
+  if (model && vertices == 0) body_spec = model->body;
+  if (vertices != 0 && (vertices < 500 || vertices > 15000)) throw po::invalid_option_value("--vertices (500 to 15000)");
+  const std::filesystem::path out = vm["out"].as<std::string>();
+  std::filesystem::create_directories(out);
+  std::ostream& o = context.out;
+
+  const std::filesystem::path dataset = out / "dataset";
+  const geometry::DatasetSpec spec = write_demo_dataset(body_spec, frames, dataset, context);
+  const geometry::DatasetReader reader(dataset);
+  reader.verify();
+  const auto topo = geometry::topology_report(reader.faces(), reader.num_vertices());
+  o << "tstn demo: built-in defaults, no data needed\n"
+    << "  body:      procedural, " << reader.num_vertices() << " vertices, " << reader.faces().rows()
+    << " triangles, watertight: " << (topo.is_watertight() ? "yes" : "no") << "\n"
+    << "  dataset:   " << dataset.string() << ": " << reader.num_identities() << " identities ("
+    << reader.identities(geometry::Split::kTrain).size() << " training), " << reader.num_motions()
+    << " motions of " << frames << " frames, with soft-tissue dynamics; checksums verified\n";
+  const int jump = export_and_preview(reader, spec, out, o);
+  if (!model) {
+    o << "  transfer:  skipped: no model found (train one, see the README, or pass --model)\n";
+    return kSuccess;
+  }
+  transfer_step(reader, spec, jump, frames, body_spec, model_path, out, o);
   return kSuccess;
 }
 

@@ -1,10 +1,10 @@
 // tstn export: one sequence (or rest mesh) of a dataset as mesh files.
 #include "cli.h"
 #include "command.h"
-#include "tstn/error.h"
-#include "tstn/geometry/dataset_reader.h"
-#include "tstn/geometry/mesh_io.h"
-#include "tstn/geometry/sequence_io.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/dataset/dataset_reader.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/sequence_io.h"
 
 namespace tstn::cli {
 namespace {

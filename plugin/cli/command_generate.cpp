@@ -4,9 +4,9 @@
 #include "cli.h"
 #include "command.h"
 #include "progress.h"
-#include "tstn/geometry/dataset.h"
-#include "tstn/geometry/dataset_reader.h"
-#include "tstn/log.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/dataset/dataset.h"
+#include "tstn/geometry/dataset/dataset_reader.h"
 
 namespace tstn::cli {
 namespace {

@@ -6,8 +6,8 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/geometry/bounding_box.h"
-#include "tstn/geometry/topology_report.h"
+#include "tstn/geometry/mesh/bounding_box.h"
+#include "tstn/geometry/mesh/topology_report.h"
 
 namespace tstn::cli {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "cli.h"
 #include "command.h"
-#include "tstn/error.h"
-#include "tstn/eval/plot.h"
+#include "tstn/evaluation/report/plot.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn::cli {
 namespace {

@@ -4,10 +4,10 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/error.h"
-#include "tstn/eval/heat_map.h"
-#include "tstn/eval/render.h"
-#include "tstn/geometry/internal/text_parse.h"
+#include "tstn/evaluation/report/heat_map.h"
+#include "tstn/evaluation/report/render.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 
 namespace tstn::cli {
 namespace {

@@ -5,15 +5,15 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "tstn/default_model.h"
-#include "tstn/error.h"
-#include "tstn/geometry/load_body_model.h"
-#include "tstn/geometry/mesh_io.h"
-#include "tstn/geometry/motion_source.h"
-#include "tstn/geometry/sequence_io.h"
-#include "tstn/methods.h"
-#include "tstn/network/runtime.h"
-#include "tstn/network/trainer.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/sequence_io.h"
+#include "tstn/geometry/motion/motion_source.h"
+#include "tstn/methods/default_model.h"
+#include "tstn/methods/registry.h"
+#include "tstn/network/model/checkpoint.h"
+#include "tstn/network/model/runtime.h"
 
 namespace tstn::cli {
 namespace {
@@ -44,24 +44,24 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const std::string name = vm["method"].as<std::string>();
   const auto known = method_names();
   if (std::find(known.begin(), known.end(), name) == known.end()) {
-    throw po::invalid_option_value("--method " + name + " (known: tstn, npt, dt, cpst)");
+    throw po::invalid_option_value("--method " + name + " (known: " + method_name_list() + ")");
   }
-  const bool network = name == "tstn" || name == "npt";
+  const MethodInfo& info = method_info(name);
   MethodOptions options;
   options.device = vm["device"].as<std::string>();
   options.stride = vm["stride"].as<int>();
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
-  if (network) {
+  if (info.is_network) {
     options.model = vm.count("model") ? vm["model"].as<std::string>() : default_model_path().string();
     if (options.model.empty()) {
       throw IoError("no model was given and the shipped one was not found",
                     {std::string("data/models/") + kDefaultModelName}, "pass --model, set TSTN_MODEL, or train one (see the README)");
     }
     // The model names the body it was trained on: clips and identities default to it.
-    const network::CheckpointInfo info = network::load_model(options.model).info;
-    body_spec = info.body;
-    if (!vm.count("decimate")) decimate = info.decimate;
+    const network::CheckpointInfo checkpoint = network::load_model(options.model).info;
+    body_spec = checkpoint.body;
+    if (!vm.count("decimate")) decimate = checkpoint.decimate;
   }
   if (vm.count("body")) body_spec = vm["body"].as<std::string>();
   geometry::BodyModel::Ptr body;
@@ -73,23 +73,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
     return *body;
   };
 
-  // The motion: a mesh sequence, or a motion posed on the body.
   const std::string source = vm["motion"].as<std::string>();
   const Eigen::VectorXd source_beta = beta_from(vm["source-beta"].as<std::string>());
-  geometry::MeshSequence motion;
-  const std::string ext = std::filesystem::path(source).extension().string();
-  const bool posed = ext == ".bvh" || ext == ".npz" || !geometry::is_sequence_source(source) ||
-                     !std::filesystem::exists(source);
-  if (posed && !(ext == ".txt" || ext == ".lst" || source.find('%') != std::string::npos)) {
-    const geometry::BodyModel& b = need_body("posing the motion " + source);
-    geometry::MotionSourceOptions m;
-    m.max_frames = vm["frames"].as<int>();
-    m.seconds = vm["seconds"].as<double>();
-    const geometry::Motion mo = geometry::load_motion(source, b, m);
-    motion = geometry::animate(b, source_beta, geometry::body_poses(mo, b, source_beta), m.fps);
-  } else {
-    motion = geometry::read_sequence(source);
-  }
+  geometry::MotionSourceOptions motion_options;
+  motion_options.max_frames = vm["frames"].as<int>();
+  motion_options.seconds = vm["seconds"].as<double>();
+  const geometry::MeshSequence motion = geometry::load_motion_sequence(
+      source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); }, source_beta,
+      motion_options);
 
   geometry::Mesh identity;
   if (vm.count("identity")) {
@@ -99,12 +90,12 @@ int run(const po::variables_map& vm, CommandContext& context) {
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }
-  if (name == "cpst") {
-    const geometry::BodyModel& b = need_body("cpst needs the body's parts");
+  if (info.needs_body_parts) {
+    const geometry::BodyModel& b = need_body(name + " needs the body's parts");
     options.part_labels = b.part_labels();
     options.part_parents = b.skeleton().parents;
   }
-  const DeformationTransfer::Ptr method = create_method(name, options);
+  const TransferMethod::Ptr method = create_method(name, options);
   if (method->needs_source_rest()) {
     method->set_source_rest(vm.count("source-rest") ? geometry::read_mesh(vm["source-rest"].as<std::string>())
                                                     : need_body(name + " needs the source's rest mesh (--source-rest MESH)")
@@ -116,7 +107,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const std::string target = vm["out"].as<std::string>();
   const auto paths = geometry::write_sequence(target, result.sequence, write);
   context.out << "wrote " << paths.size() << " frames to " << target << " (" << name;
-  if (network) context.out << ", model " << options.model;
+  if (info.is_network) context.out << ", model " << options.model;
   context.out << ", " << result.timings.total_seconds << " s)\n";
   return kSuccess;
 }

@@ -1,6 +1,6 @@
 #include "input.h"
 
-#include "tstn/geometry/load_body_model.h"
+#include "tstn/geometry/bodies/load_body_model.h"
 
 namespace tstn::cli {
 

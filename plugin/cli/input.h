@@ -6,9 +6,9 @@
 
 #include <boost/program_options.hpp>
 
-#include "tstn/geometry/body_model.h"
-#include "tstn/geometry/mesh_io.h"
-#include "tstn/geometry/sequence_io.h"
+#include "tstn/geometry/bodies/body_model.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/sequence_io.h"
 
 namespace tstn::cli {
 

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "cli.h"
-#include "tstn/error.h"
+#include "tstn/geometry/core/error.h"
 
 extern char** environ;
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Geometry>
 
-#include "tstn/geometry/contacts.h"
-#include "tstn/geometry/procedural_body.h"
+#include "tstn/geometry/bodies/contacts.h"
+#include "tstn/geometry/bodies/procedural_body.h"
 
 namespace tstn::test {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tstn/error.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn::test {
 

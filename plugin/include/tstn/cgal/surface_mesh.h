@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "tstn/deformation_transfer.h"
-#include "tstn/error.h"
-#include "tstn/eval/per_vertex_error.h"
-#include "tstn/methods.h"
+#include "tstn/evaluation/metrics/per_vertex_error.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/methods/registry.h"
+#include "tstn/methods/transfer_method.h"
 
 namespace tstn::cgal {
 
@@ -132,10 +132,10 @@ class SurfaceMeshTransfer {
   }
 
   const TransferTimings& timings() const { return timings_; }
-  DeformationTransfer& method() { return *method_; }
+  TransferMethod& method() { return *method_; }
 
  private:
-  DeformationTransfer::Ptr method_;
+  TransferMethod::Ptr method_;
   TransferTimings timings_;
 };
 

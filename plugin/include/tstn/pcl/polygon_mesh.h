@@ -10,8 +10,8 @@
 
 #include <pcl/PolygonMesh.h>
 
-#include "tstn/deformation_transfer.h"
-#include "tstn/methods.h"
+#include "tstn/methods/registry.h"
+#include "tstn/methods/transfer_method.h"
 
 namespace tstn::pcl {
 
@@ -44,10 +44,10 @@ class ShapeTransfer {
   void compute(std::vector<::pcl::PolygonMesh>& output);
 
   const TransferTimings& getTimings() const { return timings_; }
-  DeformationTransfer& getMethod() { return *method_; }
+  TransferMethod& getMethod() { return *method_; }
 
  private:
-  DeformationTransfer::Ptr method_;
+  TransferMethod::Ptr method_;
   ::pcl::PolygonMesh::ConstPtr identity_;
   std::vector<::pcl::PolygonMesh::ConstPtr> motion_;
   TransferTimings timings_;

@@ -1,0 +1,222 @@
+#include "bench_suites.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <random>
+#include <regex>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <flann/flann.hpp>
+
+#include "cli.h"
+#include "tstn/evaluation/metrics/hausdorff.h"
+#include "tstn/evaluation/metrics/surface_hausdorff.h"
+#include "tstn/geometry/baselines/contact_preserving_transfer.h"
+#include "tstn/geometry/baselines/deformation_transfer.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/motion/motion_source.h"
+
+namespace tstn::cli {
+namespace {
+
+using Clock = BenchClock;
+namespace fs = std::filesystem;
+
+double ms_since(Clock::time_point t) { return 1e3 * seconds_since(t); }
+
+
+template <typename F>
+double median_ms(int repeats, F&& f) {
+  std::vector<double> t;
+  for (int k = 0; k < repeats; ++k) {
+    const auto s = Clock::now();
+    f();
+    t.push_back(ms_since(s));
+  }
+  return median(t);
+}
+
+// The symmetric vertex Hausdorff distance by FLANN's exact single kd-tree: both trees built, one
+// nearest-neighbour query per point each way.
+double flann_hausdorff(const geometry::Vertices& A, const geometry::Vertices& B) {
+  auto directed = [](const geometry::Vertices& P, const geometry::Vertices& Q) {
+    flann::Matrix<double> data(const_cast<double*>(Q.data()), static_cast<std::size_t>(Q.rows()), 3);
+    flann::Index<flann::L2_Simple<double>> index(data, flann::KDTreeSingleIndexParams(8));
+    index.buildIndex();
+    flann::Matrix<double> queries(const_cast<double*>(P.data()), static_cast<std::size_t>(P.rows()), 3);
+    std::vector<std::vector<std::size_t>> idx;
+    std::vector<std::vector<double>> dist;
+    flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED);
+    index.knnSearch(queries, idx, dist, 1, params);
+    double worst = 0.0;
+    for (const auto& d : dist) worst = std::max(worst, d[0]);
+    return std::sqrt(worst);
+  };
+  return std::max(directed(A, B), directed(B, A));
+}
+
+void hausdorff_figures(std::ostream& out, const std::string& what, const geometry::Vertices& A,
+                       const geometry::Vertices& B) {
+  double exact = 0.0, brute = 0.0, flann = 0.0;
+  const double t_brute = median_ms(3, [&] { brute = eval::vertex_hausdorff_brute_force(A, B).value; });
+  const double t_flann = median_ms(11, [&] { flann = flann_hausdorff(A, B); });
+  const double t_tstn = median_ms(51, [&] { exact = eval::vertex_hausdorff(A, B).value; });
+  out << "vertex HDF, " << what << " (" << A.rows() << " x " << B.rows() << "): tstn " << t_tstn << " ms, FLANN kd-tree "
+      << t_flann << " ms, brute force " << t_brute << " ms (" << t_brute / t_tstn << "x); values "
+      << (exact == brute && std::abs(flann - brute) < 1e-12 ? "agree" : "DIFFER") << " (" << exact << " m)\n";
+}
+
+}  // namespace
+
+int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
+  std::ostream& out = context.out;
+  out << std::fixed << std::setprecision(2);
+  // Vertex HDF on 6890-vertex sets: the evaluation's case (a prediction against its truth: two
+  // builds in the same pose, a few centimetres apart) and two independent random clouds.
+  {
+    const auto body = geometry::load_body_model("procedural:7200", 6890);
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(10), b = Eigen::VectorXd::Zero(10);
+    a(5) = 0.3;
+    b(0) = -0.2;
+    const auto motion = geometry::load_motion("walk", *body);
+    const auto poses = geometry::body_poses(motion, *body, b);
+    const geometry::Vertices A = body->posed_vertices(a, poses[3]), B = body->posed_vertices(b, poses[3]);
+    out << "procedural body decimated to " << body->num_vertices() << " vertices\n";
+    hausdorff_figures(out, "two builds in one pose", A, B);
+    std::mt19937 rng(1);
+    std::normal_distribution<double> d(0.0, 0.3);
+    geometry::Vertices R(A.rows(), 3), S(A.rows(), 3);
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      R.row(i) << d(rng), d(rng), d(rng);
+      S.row(i) << d(rng), d(rng), d(rng);
+    }
+    hausdorff_figures(out, "two random clouds", R, S);
+    out << "reference (docs/design.md, same machine): scipy directed_hausdorff both ways 67 ms, cKDTree 8.8 ms\n";
+    for (double bound : {1e-3, 1e-4}) {
+      eval::SurfaceHausdorffResult r;
+      const double t = median_ms(3, [&] {
+        r = eval::surface_hausdorff({A, body->faces()}, {B, body->faces()}, {bound});
+      });
+      out << "surface HDF (CGAL bounded error " << std::setprecision(4) << bound << " m): " << std::setprecision(2) << t
+          << " ms, " << r.value << " m\n";
+    }
+  }
+  // Deformation transfer and its contact-preserving extension on the MakeHuman body (13,380
+  // vertices), or the procedural body at that size without the shared data.
+  {
+    const fs::path data = vm["data"].as<std::string>();
+    std::error_code ec;
+    const bool makehuman = fs::is_directory(data / "makehuman", ec);
+    const auto body = geometry::load_body_model(makehuman ? "makehuman:" + (data / "makehuman").string() : "procedural:13380");
+    const std::string name = makehuman ? "MakeHuman" : "procedural (no ../shared/data)";
+    Eigen::VectorXd source = Eigen::VectorXd::Zero(body->num_shape_parameters()), target = source;
+    target(0) = 0.8;
+    if (target.size() > 1) target(1) = -0.6;
+    const geometry::Mesh rest = body->rest_mesh(source);
+    const auto motion = geometry::load_motion(makehuman ? (data / "mocap" / "cmu" / "01_01.bvh").string() : "walk", *body);
+    const auto poses = geometry::body_poses(motion, *body, source);
+    const auto factor_start = Clock::now();
+    const geometry::DeformationTransferSolver dt(rest, body->rest_vertices(target));
+    const double factor_ms = ms_since(factor_start);
+    const int frames = std::min<int>(20, static_cast<int>(poses.size()));
+    std::vector<geometry::Vertices> posed;
+    for (int k = 0; k < frames; ++k) posed.push_back(body->posed_vertices(source, poses[static_cast<std::size_t>(k)]));
+    std::vector<double> per_frame;
+    for (const auto& p : posed) {
+      const auto s = Clock::now();
+      const geometry::Vertices v = dt.transfer(p);
+      per_frame.push_back(ms_since(s));
+      if (v.rows() != p.rows()) throw Error("deformation transfer lost vertices");
+    }
+    out << "deformation transfer, " << name << " body (" << body->num_vertices() << " vertices, " << dt.num_unknowns()
+        << " unknowns): factorisation " << factor_ms << " ms, " << median(per_frame) << " ms/frame (median of "
+        << frames << "; target <= 50)\n";
+    const geometry::ContactPreservingTransfer cpst(rest, body->rest_vertices(target),
+                                                   geometry::BodyParts(body->part_labels(), body->skeleton().parents,
+                                                                       body->faces()));
+    std::vector<double> cp;
+    int contacts = 0, before = 0, after = 0;
+    for (const auto& p : posed) {
+      const auto s = Clock::now();
+      const auto r = cpst.transfer(p);
+      cp.push_back(ms_since(s));
+      contacts += r.contacts;
+      before += r.penetrations_before;
+      after += r.penetrations_after;
+    }
+    out << "contact-preserving transfer, same body: " << median(cp) << " ms/frame (median of " << frames << "); "
+        << contacts << " source contacts imposed, penetrating vertices " << before << " -> " << after
+        << " over the frames (the paper's CPST: 20 minutes a frame)\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace tstn::cli
+
+namespace tstn::cli {
+namespace {
+
+// Runs the tstn executable with `args` and returns what it printed; throws when it fails.
+std::string run_self(const std::string& args) {
+  const std::string command = "'" + tstn_executable() + "' " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw Error("cannot run " + command);
+  std::string out;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  if (pclose(pipe) != 0) throw Error("the benchmark's run failed: " + command + "\n" + out);
+  return out;
+}
+
+double figure(const std::string& text, const std::string& rank, const std::string& what) {
+  const std::regex pattern("rank " + rank + ": ([0-9.e+-]+) steps/s(, allreduce ([0-9.e+-]+) ms/step)?");
+  std::smatch m;
+  if (!std::regex_search(text, m, pattern)) throw Error("no figures in the run's output:\n" + text);
+  return what == "steps" ? std::stod(m[1]) : (m[3].matched ? std::stod(m[3]) : 0.0);
+}
+
+}  // namespace
+
+std::string tstn_executable() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("cannot find this executable (/proc/self/exe)");
+  const std::filesystem::path tstn = exe.parent_path() / "tstn";
+  if (!std::filesystem::exists(tstn)) throw Error("tstn-bench runs tstn, which is not beside it", {tstn.string()});
+  return tstn.string();
+}
+
+int distributed_suite(const po::variables_map& vm, CommandContext& context) {
+  (void)vm;
+  std::ostream& out = context.out;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-distributed-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{dir};
+  const std::string data = (dir / "data").string();
+  run_self("generate --body procedural:2000 --identities 4+2 --frames 20 --out '" + data + "' -q");
+  // The CPU protocol's network; a global batch of 2 windows a step either way.
+  const std::string common = "train --data '" + data + "' --epochs 1 --steps 20 --width 128 --global-hidden 256 "
+                             "--lstm-hidden 128 --lstm-layers 2 --validation 0 ";
+  const std::string one = run_self(common + "--out '" + (dir / "one.pt").string() + "' --batch 2 --threads 2");
+  const std::string two = run_self(common + "--out '" + (dir / "two.pt").string() + "' --batch 1 --threads 1 --nproc 2");
+  out << std::fixed << std::setprecision(2);
+  out << "training, procedural body 2000 vertices, width 128, global batch 2, 20 steps:\n"
+      << "  1 rank x 2 threads: " << figure(one, "0", "steps") << " steps/s\n"
+      << "  2 ranks x 1 thread (Gloo on loopback): " << figure(two, "0", "steps") << " steps/s, allreduce "
+      << figure(two, "0", "allreduce") << " ms/step (rank 0), " << figure(two, "1", "allreduce") << " ms/step (rank 1)\n";
+  return kSuccess;
+}
+
+}  // namespace tstn::cli

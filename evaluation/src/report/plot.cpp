@@ -1,0 +1,175 @@
+#include "tstn/evaluation/report/plot.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "tstn/geometry/core/error.h"
+
+namespace tstn::eval {
+namespace {
+
+using Glyph = std::array<unsigned char, 7>;  // rows top to bottom, 5 bits each, MSB left
+
+const std::map<char, Glyph>& font() {
+  static const std::map<char, Glyph> f = {
+      {'0', {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}}, {'1', {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+      {'2', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}}, {'3', {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E}},
+      {'4', {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}}, {'5', {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E}},
+      {'6', {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}}, {'7', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
+      {'8', {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}}, {'9', {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}},
+      {'.', {0, 0, 0, 0, 0, 0x0C, 0x0C}},               {'-', {0, 0, 0, 0x1F, 0, 0, 0}},
+      {'_', {0, 0, 0, 0, 0, 0, 0x1F}},                  {'=', {0, 0, 0x1F, 0, 0x1F, 0, 0}},
+      {':', {0, 0x0C, 0x0C, 0, 0x0C, 0x0C, 0}},         {'+', {0, 0x04, 0x04, 0x1F, 0x04, 0x04, 0}},
+      {'(', {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02}}, {')', {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08}},
+      {'/', {0, 0x01, 0x02, 0x04, 0x08, 0x10, 0}},      {',', {0, 0, 0, 0, 0x0C, 0x04, 0x08}},
+      {'%', {0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03}}, {' ', {0, 0, 0, 0, 0, 0, 0}},
+      {'a', {0, 0, 0x0E, 0x01, 0x0F, 0x11, 0x0F}},      {'b', {0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x1E}},
+      {'c', {0, 0, 0x0E, 0x10, 0x10, 0x11, 0x0E}},      {'d', {0x01, 0x01, 0x0D, 0x13, 0x11, 0x11, 0x0F}},
+      {'e', {0, 0, 0x0E, 0x11, 0x1F, 0x10, 0x0E}},      {'f', {0x06, 0x09, 0x08, 0x1C, 0x08, 0x08, 0x08}},
+      {'g', {0, 0x0F, 0x11, 0x11, 0x0F, 0x01, 0x0E}},   {'h', {0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x11}},
+      {'i', {0x04, 0, 0x0C, 0x04, 0x04, 0x04, 0x0E}},   {'j', {0x02, 0, 0x06, 0x02, 0x02, 0x12, 0x0C}},
+      {'k', {0x10, 0x10, 0x12, 0x14, 0x18, 0x14, 0x12}}, {'l', {0x0C, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+      {'m', {0, 0, 0x1A, 0x15, 0x15, 0x11, 0x11}},      {'n', {0, 0, 0x16, 0x19, 0x11, 0x11, 0x11}},
+      {'o', {0, 0, 0x0E, 0x11, 0x11, 0x11, 0x0E}},      {'p', {0, 0, 0x1E, 0x11, 0x1E, 0x10, 0x10}},
+      {'q', {0, 0, 0x0D, 0x13, 0x0F, 0x01, 0x01}},      {'r', {0, 0, 0x16, 0x19, 0x10, 0x10, 0x10}},
+      {'s', {0, 0, 0x0E, 0x10, 0x0E, 0x01, 0x1E}},      {'t', {0x08, 0x08, 0x1C, 0x08, 0x08, 0x09, 0x06}},
+      {'u', {0, 0, 0x11, 0x11, 0x11, 0x13, 0x0D}},      {'v', {0, 0, 0x11, 0x11, 0x11, 0x0A, 0x04}},
+      {'w', {0, 0, 0x11, 0x11, 0x15, 0x15, 0x0A}},      {'x', {0, 0, 0x11, 0x0A, 0x04, 0x0A, 0x11}},
+      {'y', {0, 0, 0x11, 0x11, 0x0F, 0x01, 0x0E}},      {'z', {0, 0, 0x1F, 0x02, 0x04, 0x08, 0x1F}},
+  };
+  return f;
+}
+
+struct Canvas {
+  Image image;
+  void set(int x, int y, const Eigen::Vector3i& c) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 3;
+    for (int k = 0; k < 3; ++k) image.rgb[i + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(c(k));
+  }
+  void line(double x0, double y0, double x1, double y1, const Eigen::Vector3i& c, int thickness = 1) {
+    const int steps = static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0))), y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
+      for (int dx = 0; dx < thickness; ++dx) {
+        for (int dy = 0; dy < thickness; ++dy) set(x + dx - thickness / 2, y + dy - thickness / 2, c);
+      }
+    }
+  }
+  // Text at (x, y) top-left, `scale` pixels per font pixel; returns the width drawn.
+  int text(int x, int y, const std::string& s, const Eigen::Vector3i& c, int scale = 2) {
+    int cx = x;
+    for (char ch : s) {
+      const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      const auto it = font().find(lower);
+      const Glyph box = {0x1F, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1F};
+      const Glyph& g = it != font().end() ? it->second : box;
+      for (int row = 0; row < 7; ++row) {
+        for (int col = 0; col < 5; ++col) {
+          if (!(g[static_cast<std::size_t>(row)] & (0x10 >> col))) continue;
+          for (int a = 0; a < scale; ++a) {
+            for (int b = 0; b < scale; ++b) set(cx + col * scale + a, y + row * scale + b, c);
+          }
+        }
+      }
+      cx += 6 * scale;
+    }
+    return cx - x;
+  }
+};
+
+std::string number(double v) {
+  char buffer[32];
+  if (v != 0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3)) {
+    std::snprintf(buffer, sizeof buffer, "%.1e", v);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  }
+  return buffer;
+}
+
+const Eigen::Vector3i kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+                                    {188, 189, 34}, {23, 190, 207}};
+
+}  // namespace
+
+Image plot_series(const std::vector<Series>& series, const PlotOptions& o) {
+  if (o.width < 200 || o.height < 200 || o.width > 4096 || o.height > 4096) {
+    throw InvalidInput("plot size " + std::to_string(o.width) + " x " + std::to_string(o.height) + " is outside [200, 4096]");
+  }
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  auto y_of = [&](double y) { return o.log_y ? std::log10(y) : y; };
+  for (const Series& s : series) {
+    if (s.x.size() != s.y.size()) {
+      throw InvalidInput("series \"" + s.name + "\" has " + std::to_string(s.x.size()) + " x and " +
+                         std::to_string(s.y.size()) + " y values");
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (o.log_y && !(s.y[i] > 0))) continue;
+      x_min = std::min(x_min, s.x[i]);
+      x_max = std::max(x_max, s.x[i]);
+      y_min = std::min(y_min, y_of(s.y[i]));
+      y_max = std::max(y_max, y_of(s.y[i]));
+    }
+  }
+  if (!std::isfinite(x_min) || !std::isfinite(y_min)) throw InvalidInput("nothing to plot: no finite point in any series");
+  if (x_max == x_min) x_max = x_min + 1;
+  if (y_max == y_min) y_max = y_min + (y_min == 0 ? 1 : std::abs(y_min) * 0.1);
+  const double pad = 0.05 * (y_max - y_min);
+  y_min -= pad;
+  y_max += pad;
+
+  Canvas c;
+  c.image.width = o.width;
+  c.image.height = o.height;
+  c.image.rgb.assign(static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height) * 3, 255);
+  const int left = 110, right = o.width - 20, top = 70, bottom = o.height - 60;
+  const Eigen::Vector3i black(0, 0, 0), grey(220, 220, 220);
+  auto px = [&](double x) { return left + (x - x_min) / (x_max - x_min) * (right - left); };
+  auto py = [&](double y) { return bottom - (y_of(y) - y_min) / (y_max - y_min) * (bottom - top); };
+  for (int k = 0; k <= 5; ++k) {
+    const double gx = left + k * (right - left) / 5.0, gy = bottom - k * (bottom - top) / 5.0;
+    c.line(gx, top, gx, bottom, grey);
+    c.line(left, gy, right, gy, grey);
+    const std::string xs = number(x_min + k * (x_max - x_min) / 5.0);
+    c.text(static_cast<int>(gx) - static_cast<int>(xs.size()) * 6, bottom + 8, xs, black);
+    const double yv = y_min + k * (y_max - y_min) / 5.0;
+    const std::string ys = number(o.log_y ? std::pow(10.0, yv) : yv);
+    c.text(left - 8 - static_cast<int>(ys.size()) * 12, static_cast<int>(gy) - 7, ys, black);
+  }
+  c.line(left, top, left, bottom, black, 2);
+  c.line(left, bottom, right, bottom, black, 2);
+  c.text(left, 10, o.title, black, 3);
+  c.text((left + right) / 2 - static_cast<int>(o.x_label.size()) * 6, o.height - 28, o.x_label, black);
+  c.text(8, top - 22, o.y_label + (o.log_y ? " (log)" : ""), black);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Eigen::Vector3i colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    const Series& s = series[k];
+    bool have = false;
+    double lx = 0, ly = 0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (o.log_y && !(s.y[i] > 0))) {
+        have = false;
+        continue;
+      }
+      const double x = px(s.x[i]), y = py(s.y[i]);
+      if (have) c.line(lx, ly, x, y, colour, 3);
+      lx = x;
+      ly = y;
+      have = true;
+    }
+    // Legend, top right.
+    const int ly0 = top + 10 + static_cast<int>(k) * 22, lx0 = right - 230;
+    c.line(lx0, ly0 + 7, lx0 + 30, ly0 + 7, colour, 3);
+    c.text(lx0 + 40, ly0, s.name, black);
+  }
+  return c.image;
+}
+
+}  // namespace tstn::eval

@@ -1,0 +1,21 @@
+// Creates a body model from a one-string description, as the command line takes it:
+//   procedural[:VERTICES]      the built-in body (default 2000 vertices)
+//   makehuman:FOLDER           a MakeHuman/MPFB2 asset folder
+//   smpl:FILE.npz              an SMPL-family model in the AMASS layout
+#pragma once
+
+#include <string>
+
+#include "tstn/geometry/bodies/body_model.h"
+
+namespace tstn::geometry {
+
+// decimate_to > 0 wraps the body in a DecimatedBody of that many vertices (at most).
+// Throws tstn::InvalidInput for an unknown kind (listing the known ones) and whatever the backend
+// throws for its data.
+BodyModel::Ptr load_body_model(const std::string& spec, int decimate_to = 0);
+
+// Parses "0.5,-1,2" into beta. Throws tstn::InvalidInput naming the bad entry.
+Eigen::VectorXd parse_beta(const std::string& text);
+
+}  // namespace tstn::geometry

@@ -1,0 +1,61 @@
+// Reading and writing mesh sequences. A sequence on disk is one of:
+//  - a folder: every .obj/.ply/.off file in it, in natural order (frame_2 before frame_10);
+//  - a printf pattern such as `walk/frame_%04d.obj`: frames 0, 1, 2, ... (or from `first_index`)
+//    until the first missing number;
+//  - a list file (.txt or .lst): one mesh path per line, relative to the list's folder; blank lines
+//    and lines starting with '#' are ignored, except a `# fps <rate>` line, which sets the rate.
+// Every frame must have the first frame's vertex count and faces; a frame that differs is refused
+// with an error naming the frame and its file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/mesh/mesh_sequence.h"
+
+namespace tstn::geometry {
+
+enum class SequenceSourceKind { kFolder, kPattern, kList };
+
+// Decides how a sequence path is meant: a pattern if it contains a '%' conversion, a list if it
+// ends in .txt or .lst, a folder otherwise.
+SequenceSourceKind sequence_source_kind(const std::string& source);
+// True when `source` names a sequence rather than a single mesh file.
+bool is_sequence_source(const std::string& source);
+
+struct SequenceReadOptions {
+  double fps = 30.0;        // frame rate when the source does not state one (frames per second)
+  int first_index = 0;      // pattern sources: the first frame number tried
+  MeshReadOptions mesh;     // applied to every frame
+};
+
+struct SequenceFile {
+  MeshSequence sequence;
+  std::vector<std::filesystem::path> frame_paths;  // the file each frame came from
+};
+
+SequenceFile read_sequence_file(const std::string& source, const SequenceReadOptions& options = {});
+MeshSequence read_sequence(const std::string& source, const SequenceReadOptions& options = {});
+
+struct SequenceWriteOptions {
+  // Folder and list targets: the file name pattern of the frames, inside the folder or beside the
+  // list. Its extension picks the format.
+  std::string frame_pattern = "frame_%04d.ply";
+  int first_index = 0;  // number given to the first frame
+  MeshWriteOptions mesh;
+};
+
+// Writes the frames (and, for a list target, the list with its `# fps` line) and returns the
+// frame paths. Each file is written atomically; if any frame fails, the files this call already
+// wrote are removed again, so a failed write leaves no partial sequence behind.
+std::vector<std::filesystem::path> write_sequence(const std::string& target,
+                                                  const MeshSequence& sequence,
+                                                  const SequenceWriteOptions& options = {});
+
+// Expands a printf pattern with one integer conversion (%d, %4d, %04d, ...). Throws
+// tstn::InvalidInput when the pattern has none, more than one, or another conversion.
+std::string format_frame_pattern(const std::string& pattern, long index);
+
+}  // namespace tstn::geometry

@@ -1,0 +1,40 @@
+// A motion: per-frame joint rotations and root translation at a frame rate, on the motion's own
+// skeleton (docs/design.md, Motion). Rest frames are world-aligned, so frame rotations are relative to
+// the rest pose that `offsets` describes, and a retargeted motion poses a BodyModel directly.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tstn/geometry/bodies/pose.h"
+#include "tstn/geometry/bodies/skeleton.h"
+
+namespace tstn::geometry {
+
+struct Motion {
+  Skeleton skeleton;
+  // #J by 3: each joint's rest offset from its parent, metres; the root's is its rest position.
+  JointPositions offsets;
+  // Per joint, the offset of its BVH "End Site" when it has one (leaf bones' tips), metres.
+  std::vector<std::optional<Eigen::Vector3d>> end_sites;
+  // frames[t].rotations are local rotations relative to rest; frames[t].translation is the root's
+  // displacement from its rest position, metres.
+  std::vector<Pose> frames;
+  double fps = 30.0;
+  std::string source;  // where it came from, for messages
+
+  int num_frames() const { return static_cast<int>(frames.size()); }
+  double duration() const { return frames.empty() ? 0.0 : (num_frames() - 1) / fps; }
+  // Rest positions of the joints: the offsets accumulated from the root.
+  JointPositions rest_joints() const;
+  // Throws tstn::InvalidInput when sizes disagree (naming the frame) or a value is not finite.
+  void validate() const;
+};
+
+// Resamples to `fps` frames per second: spherical interpolation of rotations, linear of the
+// translation; the first frame is kept and the last sample lies at or before the end.
+// Throws tstn::InvalidInput for a non-positive rate or an empty motion.
+Motion resample(const Motion& motion, double fps);
+
+}  // namespace tstn::geometry

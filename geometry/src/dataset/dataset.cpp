@@ -1,0 +1,387 @@
+#include "tstn/geometry/dataset/dataset.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <random>
+
+#include "tstn/geometry/core/atomic_file.h"
+#include "tstn/geometry/core/error.h"
+#include "dataset_format.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/bodies/soft_tissue.h"
+#include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/core/internal/text_parse.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/motion/motion_source.h"
+#include "tstn/geometry/motion/procedural_clips.h"
+
+namespace fs = std::filesystem;
+
+namespace tstn::geometry {
+
+namespace internal {
+
+std::string fnv1a64(std::string_view bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof(out), "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+nlohmann::json spec_to_json(const DatasetSpec& spec) {
+  nlohmann::ordered_json j;
+  j["body"] = spec.body;
+  j["decimate"] = spec.decimate;
+  j["fps"] = spec.fps;
+  j["frames_per_motion"] = spec.frames_per_motion;
+  j["dynamics"] = spec.dynamics;
+  j["seed"] = spec.seed;
+  j["identities"] = nlohmann::ordered_json::array();
+  for (const auto& i : spec.identities) {
+    j["identities"].push_back({{"name", i.name}, {"split", split_name(i.split)}, {"beta", i.beta}});
+  }
+  j["motions"] = nlohmann::ordered_json::array();
+  for (const auto& m : spec.motions) {
+    j["motions"].push_back({{"name", m.name}, {"split", split_name(m.split)}, {"source", m.source},
+                            {"speed", m.speed}, {"first_frame", m.first_frame}});
+  }
+  return nlohmann::json::parse(j.dump());
+}
+
+namespace {
+Split parse_split(const nlohmann::json& j, const std::string& file, const std::string& where) {
+  const std::string s = j.get<std::string>();
+  if (s == "train") return Split::kTrain;
+  if (s == "validation") return Split::kValidation;
+  throw InvalidInput(where + ".split is '" + s + "'", {file}, "use train or validation");
+}
+}  // namespace
+
+DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
+  DatasetSpec spec;
+  std::string key;
+  try {
+    key = "body"; spec.body = j.at("body").get<std::string>();
+    key = "decimate"; spec.decimate = j.at("decimate").get<int>();
+    key = "fps"; spec.fps = j.at("fps").get<double>();
+    key = "frames_per_motion"; spec.frames_per_motion = j.at("frames_per_motion").get<int>();
+    key = "dynamics"; spec.dynamics = j.at("dynamics").get<bool>();
+    key = "seed"; spec.seed = j.at("seed").get<std::uint64_t>();
+    key = "identities";
+    for (std::size_t k = 0; k < j.at("identities").size(); ++k) {
+      key = "identities[" + std::to_string(k) + "]";
+      const auto& e = j.at("identities").at(k);
+      IdentitySpec i;
+      i.name = e.at("name").get<std::string>();
+      i.split = parse_split(e.at("split"), file, key);
+      i.beta = e.at("beta").get<std::vector<double>>();
+      spec.identities.push_back(std::move(i));
+    }
+    key = "motions";
+    for (std::size_t k = 0; k < j.at("motions").size(); ++k) {
+      key = "motions[" + std::to_string(k) + "]";
+      const auto& e = j.at("motions").at(k);
+      MotionSpec m;
+      m.name = e.at("name").get<std::string>();
+      m.split = parse_split(e.at("split"), file, key);
+      m.source = e.at("source").get<std::string>();
+      m.speed = e.at("speed").get<double>();
+      m.first_frame = e.at("first_frame").get<int>();
+      spec.motions.push_back(std::move(m));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInput("the manifest's '" + key + "' is missing or malformed (" + e.what() + ")", {file},
+                       "regenerate the dataset with tstn generate");
+  }
+  if (!(spec.fps > 0) || spec.frames_per_motion < 1 || spec.identities.empty() || spec.motions.empty()) {
+    throw InvalidInput("the manifest needs a positive fps and frame count, identities and motions", {file});
+  }
+  return spec;
+}
+
+std::string rest_file(const IdentitySpec& identity) { return "rest/" + identity.name + ".f32"; }
+std::string sequence_file(const IdentitySpec& identity, const MotionSpec& motion) {
+  return "seq/" + identity.name + "_" + motion.name + ".f32";
+}
+
+}  // namespace internal
+
+namespace {
+
+// Uniform doubles from the raw engine output, the same with every standard library.
+double uniform(std::mt19937_64& g, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
+
+std::vector<double> sample_shape(const std::string& body, std::mt19937_64& g) {
+  std::vector<double> beta;
+  if (body.rfind("makehuman", 0) == 0) {
+    // Adults of either sex, from lean to heavy; offsets from MakeHuman's neutral sliders.
+    const double ranges[9][2] = {{-0.5, 0.5}, {-0.12, 0.25}, {-0.35, 0.35}, {-0.35, 0.4}, {-0.3, 0.3},
+                                 {-0.25, 0.25}, {-0.3, 0.3}, {-0.3, 0.3}, {-0.3, 0.3}};
+    for (const auto& r : ranges) beta.push_back(uniform(g, r[0], r[1]));
+  } else {
+    for (int k = 0; k < 10; ++k) {
+      const bool soft = k == 6 || k == 7;  // belly and chest grow more easily than they shrink
+      beta.push_back(soft ? uniform(g, -0.8, 1.8) : uniform(g, -1.5, 1.5));
+    }
+  }
+  return beta;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string motion_name(const std::string& source) {
+  std::string n = fs::path(source).stem().string();
+  for (char& c : n) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
+  }
+  return n;
+}
+
+template <typename T>
+std::string bytes_of(const T* data, std::size_t count) {
+  std::string out(count * sizeof(T), '\0');
+  std::memcpy(out.data(), data, out.size());
+  return out;
+}
+
+std::string float_bytes(const Vertices& V) {
+  std::vector<float> f(static_cast<std::size_t>(V.size()));
+  for (Eigen::Index i = 0; i < V.size(); ++i) f[static_cast<std::size_t>(i)] = static_cast<float>(V.data()[i]);
+  return bytes_of(f.data(), f.size());
+}
+
+}  // namespace
+
+DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
+  if (options.train_identities < 1 || options.validation_identities < 0) {
+    throw InvalidInput("a dataset needs at least one training identity");
+  }
+  if (options.frames_per_motion < 1 || !(options.fps > 0)) {
+    throw InvalidInput("frames per motion and fps must be positive");
+  }
+  DatasetSpec spec;
+  spec.body = options.body;
+  spec.decimate = options.decimate;
+  spec.fps = options.fps;
+  spec.frames_per_motion = options.frames_per_motion;
+  spec.dynamics = options.dynamics;
+  spec.seed = options.seed;
+  std::mt19937_64 g(options.seed);
+  for (int k = 0; k < options.train_identities + options.validation_identities; ++k) {
+    IdentitySpec i;
+    const bool train = k < options.train_identities;
+    char name[32];
+    std::snprintf(name, sizeof(name), "%s%02d", train ? "train" : "val", train ? k : k - options.train_identities);
+    i.name = name;
+    i.split = train ? Split::kTrain : Split::kValidation;
+    i.beta = sample_shape(options.body, g);
+    spec.identities.push_back(std::move(i));
+  }
+
+  // Expand folders into their .bvh files.
+  std::vector<std::string> clips, files;
+  const auto& names = procedural_clip_names();
+  std::vector<std::string> sources = options.motions;
+  if (sources.empty()) sources = names;
+  for (const auto& s : sources) {
+    if (std::find(names.begin(), names.end(), s) != names.end()) {
+      clips.push_back(s);
+      continue;
+    }
+    std::error_code ec;
+    if (fs::is_directory(s, ec)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(s)) {
+        if (e.is_regular_file() && lower(e.path().extension().string()) == ".bvh") found.push_back(e.path().string());
+      }
+      if (found.empty()) throw InvalidInput("the folder holds no .bvh files", {s});
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (lower(fs::path(s).extension().string()) == ".bvh") {
+      files.push_back(s);
+    } else {
+      throw InvalidInput("unknown motion source '" + s + "'", {}, "give procedural clip names, .bvh files or folders");
+    }
+  }
+  for (const auto& c : clips) {
+    spec.motions.push_back({c, Split::kTrain, c, 1.0, 0});
+    spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps))});
+  }
+  std::sort(files.begin(), files.end());
+  const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const Split split = (k % 3 == 1) ? Split::kValidation : Split::kTrain;
+    spec.motions.push_back({motion_name(files[k]), split, files[k], 1.0, skip});
+  }
+  std::map<std::string, int> seen;
+  for (auto& m : spec.motions) {
+    if (seen[m.name]++) m.name += "-" + std::to_string(seen[m.name]);
+  }
+  return spec;
+}
+
+namespace {
+
+// A dataset being written into a hidden folder beside its target: files with their checksums, then
+// the manifest, then one rename into place. Destroyed unfinished, it removes the partial folder.
+class DatasetWriter {
+ public:
+  explicit DatasetWriter(const fs::path& folder) : folder_(folder) {
+    std::error_code ec;
+    parent_ = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+    if (!fs::is_directory(parent_, ec)) {
+      throw IoError("cannot create the dataset: folder '" + parent_.string() + "' does not exist", {folder.string()});
+    }
+    partial_ = parent_ / ("." + folder.filename().string() + ".partial-" + std::to_string(::getpid()));
+    fs::remove_all(partial_, ec);
+    fs::create_directories(partial_ / "rest");
+    fs::create_directories(partial_ / "seq");
+  }
+  ~DatasetWriter() {
+    std::error_code ec;
+    if (!finished_) fs::remove_all(partial_, ec);
+  }
+  DatasetWriter(const DatasetWriter&) = delete;
+  DatasetWriter& operator=(const DatasetWriter&) = delete;
+
+  void put(const std::string& relative, const std::string& bytes) {
+    write_file_atomically(partial_ / relative, [&bytes](std::ostream& out) {
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    });
+    files_[relative] = {{"bytes", bytes.size()}, {"fnv1a64", internal::fnv1a64(bytes)}};
+  }
+
+  // Writes the manifest (with the files' checksums) and moves the folder into place, replacing an
+  // existing one.
+  void finish(nlohmann::ordered_json manifest) {
+    manifest["files"] = files_;
+    const std::string text = manifest.dump(1) + "\n";
+    write_file_atomically(partial_ / "manifest.json", [&text](std::ostream& out) { out << text; });
+    std::error_code ec;
+    if (fs::exists(folder_, ec)) {
+      const fs::path old = parent_ / ("." + folder_.filename().string() + ".old-" + std::to_string(::getpid()));
+      fs::rename(folder_, old);
+      fs::rename(partial_, folder_);
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(partial_, folder_);
+    }
+    finished_ = true;
+  }
+
+ private:
+  fs::path folder_, parent_, partial_;
+  nlohmann::ordered_json files_ = nlohmann::ordered_json::object();
+  bool finished_ = false;
+};
+
+// One identity performing one motion, with its soft tissue, as float32 frames. Motions are loaded
+// once and kept in `motions` by name.
+MeshSequence pose_sequence(const DatasetSpec& spec, const MotionSpec& m, const BodyModel& body,
+                           const Eigen::VectorXd& beta, const std::optional<SoftTissueModel>& soft,
+                           std::map<std::string, Motion>& motions) {
+  auto it = motions.find(m.name);
+  if (it == motions.end()) {
+    MotionSourceOptions o;
+    o.fps = spec.fps;
+    o.speed = m.speed;
+    o.first_frame = m.first_frame;
+    o.max_frames = spec.frames_per_motion;
+    o.seconds = (m.first_frame + spec.frames_per_motion) / spec.fps;
+    it = motions.emplace(m.name, load_motion(m.source, body, o)).first;
+  }
+  MeshSequence seq = animate(body, beta, body_poses(it->second, body, beta), spec.fps);
+  if (soft) seq = simulate_soft_tissue(*soft, seq);
+  return seq;
+}
+
+}  // namespace
+
+void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const ProgressCallback& progress,
+                      bool replace) {
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !replace) {
+    throw IoError("the dataset folder exists already", {folder.string()}, "choose another --out or pass --force");
+  }
+  const BodyModel::Ptr body = load_body_model(spec.body, spec.decimate);
+  DatasetWriter writer(folder);
+  const Faces& F = body->faces();
+  writer.put("faces.i32", bytes_of(F.data(), static_cast<std::size_t>(F.size())));
+
+  DatasetProgress state;
+  for (const auto& i : spec.identities) {
+    for (const auto& m : spec.motions) state.total += i.split == m.split;
+  }
+  nlohmann::ordered_json sequences = nlohmann::ordered_json::array();
+  std::map<std::string, Motion> motions;
+  for (std::size_t ii = 0; ii < spec.identities.size(); ++ii) {
+    const IdentitySpec& identity = spec.identities[ii];
+    const Eigen::VectorXd beta = Eigen::Map<const Eigen::VectorXd>(identity.beta.data(), static_cast<Eigen::Index>(identity.beta.size()));
+    writer.put(internal::rest_file(identity), float_bytes(body->rest_vertices(beta)));
+    std::optional<SoftTissueModel> soft;
+    if (spec.dynamics) {
+      SoftTissueOptions o;
+      o.seed = spec.seed + ii;
+      soft = soft_tissue_model(*body, beta, o);
+    }
+    for (const MotionSpec& m : spec.motions) {
+      if (m.split != identity.split) continue;
+      state.current = identity.name + " " + m.name;
+      if (progress) progress(state);
+      const MeshSequence seq = pose_sequence(spec, m, *body, beta, soft, motions);
+      std::string bytes;
+      bytes.reserve(static_cast<std::size_t>(seq.num_frames() * seq.num_vertices()) * 12);
+      for (const auto& V : seq.frames) bytes += float_bytes(V);
+      const std::string file = internal::sequence_file(identity, m);
+      writer.put(file, bytes);
+      sequences.push_back({{"identity", identity.name}, {"motion", m.name}, {"frames", seq.num_frames()}, {"file", file}});
+      ++state.done;
+      if (progress) progress(state);
+    }
+  }
+
+  nlohmann::ordered_json manifest;
+  manifest["schema"] = internal::kDatasetSchema;
+  manifest["spec"] = internal::spec_to_json(spec);
+  manifest["vertices"] = body->num_vertices();
+  manifest["faces"] = F.rows();
+  manifest["body_name"] = body->name();
+  manifest["joint_names"] = body->skeleton().names;
+  manifest["sequences"] = sequences;
+  writer.finish(std::move(manifest));
+}
+
+DatasetSpec read_dataset_spec(const fs::path& folder_or_manifest) {
+  std::error_code ec;
+  const fs::path file = fs::is_directory(folder_or_manifest, ec) ? folder_or_manifest / "manifest.json" : folder_or_manifest;
+  const std::string text = internal::read_file(file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InvalidInput("the manifest is not valid JSON", {file.string(), internal::line_of_offset(text, e.byte)},
+                       "regenerate the dataset");
+  }
+  if (!j.contains("schema") || j["schema"] != internal::kDatasetSchema) {
+    throw InvalidInput("not a tstn dataset manifest (schema " + (j.contains("schema") ? j["schema"].dump() : "missing") + ")",
+                       {file.string()}, std::string("expected ") + internal::kDatasetSchema);
+  }
+  if (!j.contains("spec")) throw InvalidInput("the manifest has no 'spec'", {file.string()});
+  return internal::spec_from_json(j["spec"], file.string());
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,247 @@
+#include "tstn/geometry/dataset/dataset_reader.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <map>
+
+#include "tstn/geometry/core/error.h"
+#include "dataset_format.h"
+#include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/core/random.h"
+
+namespace fs = std::filesystem;
+
+namespace tstn::geometry {
+namespace {
+
+// A read-only memory mapping of a whole file.
+class Mapping {
+ public:
+  explicit Mapping(const fs::path& path) : path_(path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) throw IoError("cannot open the dataset file", {path.string()}, "the dataset is incomplete; regenerate it");
+    struct stat st;
+    if (::fstat(fd, &st) != 0) {
+      ::close(fd);
+      throw IoError("cannot stat the dataset file", {path.string()});
+    }
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ > 0) {
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (p == MAP_FAILED) {
+        ::close(fd);
+        throw IoError("cannot map the dataset file", {path.string()});
+      }
+      data_ = p;
+    }
+    ::close(fd);
+  }
+  ~Mapping() {
+    if (data_) ::munmap(data_, size_);
+  }
+  Mapping(const Mapping&) = delete;
+  Mapping& operator=(const Mapping&) = delete;
+  const char* bytes() const { return static_cast<const char*>(data_); }
+  std::size_t size() const { return size_; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+std::uint64_t mix(std::uint64_t x) { return splitmix64(x); }
+
+}  // namespace
+
+struct DatasetReader::Data {
+  fs::path folder;
+  DatasetSpec spec;
+  Eigen::Index vertices = 0;
+  Faces faces;
+  std::vector<std::unique_ptr<Mapping>> rests;                  // per identity
+  std::map<std::pair<int, int>, std::unique_ptr<Mapping>> seqs;  // (identity, motion)
+  std::vector<int> frames;                                      // per motion
+  std::map<std::string, std::string> checksums;                  // relative path -> fnv1a64
+};
+
+DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Data>()) {
+  Data& d = *data_;
+  d.folder = folder;
+  const fs::path manifest_path = folder / "manifest.json";
+  d.spec = read_dataset_spec(manifest_path);
+  const nlohmann::json manifest = nlohmann::json::parse(internal::read_file(manifest_path));
+  const std::string mfile = manifest_path.string();
+  std::map<std::string, std::size_t> sizes;
+  try {
+    d.vertices = manifest.at("vertices").get<Eigen::Index>();
+    for (auto it = manifest.at("files").begin(); it != manifest.at("files").end(); ++it) {
+      sizes[it.key()] = it.value().at("bytes").get<std::size_t>();
+      d.checksums[it.key()] = it.value().at("fnv1a64").get<std::string>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelError(std::string("the manifest's vertices or files entry is malformed: ") + e.what(), {mfile});
+  }
+  auto open_checked = [&](const std::string& relative) {
+    const auto it = sizes.find(relative);
+    if (it == sizes.end()) throw ModelError("the manifest lists no file " + relative, {mfile});
+    auto m = std::make_unique<Mapping>(folder / relative);
+    if (m->size() != it->second) {
+      throw ModelError("the file has " + std::to_string(m->size()) + " bytes, the manifest says " +
+                           std::to_string(it->second), {(folder / relative).string()},
+                       "the dataset is damaged or incomplete; regenerate it with tstn generate");
+    }
+    return m;
+  };
+  const auto faces = open_checked("faces.i32");
+  if (faces->size() % (3 * sizeof(int32_t)) != 0) throw ModelError("faces.i32 is not #F x 3 int32", {faces->path().string()});
+  d.faces.resize(static_cast<Eigen::Index>(faces->size() / (3 * sizeof(int32_t))), 3);
+  std::memcpy(d.faces.data(), faces->bytes(), faces->size());
+  if (d.faces.size() > 0 && (d.faces.minCoeff() < 0 || d.faces.maxCoeff() >= d.vertices)) {
+    throw ModelError("a face index is outside the " + std::to_string(d.vertices) + " vertices", {faces->path().string()});
+  }
+  const std::size_t frame_bytes = static_cast<std::size_t>(d.vertices) * 3 * sizeof(float);
+  for (const auto& identity : d.spec.identities) {
+    d.rests.push_back(open_checked(internal::rest_file(identity)));
+    if (d.rests.back()->size() != frame_bytes) {
+      throw ModelError("the rest mesh is not " + std::to_string(d.vertices) + " x 3 floats", {d.rests.back()->path().string()});
+    }
+  }
+  d.frames.assign(d.spec.motions.size(), -1);
+  for (std::size_t i = 0; i < d.spec.identities.size(); ++i) {
+    for (std::size_t m = 0; m < d.spec.motions.size(); ++m) {
+      if (d.spec.identities[i].split != d.spec.motions[m].split) continue;
+      auto map = open_checked(internal::sequence_file(d.spec.identities[i], d.spec.motions[m]));
+      if (map->size() % frame_bytes != 0 || map->size() == 0) {
+        throw ModelError("the sequence is not a whole number of frames", {map->path().string()});
+      }
+      const int count = static_cast<int>(map->size() / frame_bytes);
+      if (d.frames[m] >= 0 && d.frames[m] != count) {
+        throw ModelError("the sequence has " + std::to_string(count) + " frames, others of this motion " +
+                         std::to_string(d.frames[m]), {map->path().string()});
+      }
+      d.frames[m] = count;
+      d.seqs.emplace(std::make_pair(static_cast<int>(i), static_cast<int>(m)), std::move(map));
+    }
+  }
+}
+
+DatasetReader::~DatasetReader() = default;
+
+const DatasetSpec& DatasetReader::spec() const { return data_->spec; }
+Eigen::Index DatasetReader::num_vertices() const { return data_->vertices; }
+const Faces& DatasetReader::faces() const { return data_->faces; }
+int DatasetReader::num_identities() const { return static_cast<int>(data_->spec.identities.size()); }
+int DatasetReader::num_motions() const { return static_cast<int>(data_->spec.motions.size()); }
+
+int DatasetReader::num_frames(int motion) const {
+  if (motion < 0 || motion >= num_motions()) throw InvalidInput("motion index " + std::to_string(motion) + " is out of range");
+  return data_->frames[static_cast<std::size_t>(motion)];
+}
+
+std::vector<int> DatasetReader::identities(Split split) const {
+  std::vector<int> out;
+  for (int i = 0; i < num_identities(); ++i) {
+    if (data_->spec.identities[static_cast<std::size_t>(i)].split == split) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<int> DatasetReader::motions(Split split) const {
+  std::vector<int> out;
+  for (int m = 0; m < num_motions(); ++m) {
+    if (data_->spec.motions[static_cast<std::size_t>(m)].split == split && data_->frames[static_cast<std::size_t>(m)] > 0) {
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+const float* DatasetReader::frames(int identity, int motion, int first_frame, int count) const {
+  const auto it = data_->seqs.find({identity, motion});
+  if (it == data_->seqs.end()) {
+    throw InvalidInput("identity " + std::to_string(identity) + " has no sequence of motion " + std::to_string(motion),
+                       {data_->folder.string()}, "identities only perform the motions of their own split");
+  }
+  const int total = data_->frames[static_cast<std::size_t>(motion)];
+  if (first_frame < 0 || count < 1 || first_frame + count > total) {
+    throw InvalidInput("frames [" + std::to_string(first_frame) + ", " + std::to_string(first_frame + count) +
+                       ") are outside the " + std::to_string(total) + "-frame sequence", {it->second->path().string()});
+  }
+  return reinterpret_cast<const float*>(it->second->bytes()) +
+         static_cast<std::size_t>(first_frame) * static_cast<std::size_t>(data_->vertices) * 3;
+}
+
+const float* DatasetReader::rest(int identity) const {
+  if (identity < 0 || identity >= num_identities()) throw InvalidInput("identity index " + std::to_string(identity) + " is out of range");
+  return reinterpret_cast<const float*>(data_->rests[static_cast<std::size_t>(identity)]->bytes());
+}
+
+MeshSequence DatasetReader::sequence(int identity, int motion) const {
+  MeshSequence seq;
+  seq.F = data_->faces;
+  seq.fps = data_->spec.fps;
+  const int T = num_frames(motion);
+  const float* p = frames(identity, motion, 0, T);
+  for (int t = 0; t < T; ++t) {
+    Vertices V(data_->vertices, 3);
+    for (Eigen::Index k = 0; k < V.size(); ++k) V.data()[k] = p[static_cast<std::size_t>(t) * static_cast<std::size_t>(V.size()) + static_cast<std::size_t>(k)];
+    seq.frames.push_back(std::move(V));
+  }
+  return seq;
+}
+
+Mesh DatasetReader::rest_mesh(int identity) const {
+  const float* p = rest(identity);
+  Mesh m;
+  m.F = data_->faces;
+  m.V.resize(data_->vertices, 3);
+  for (Eigen::Index k = 0; k < m.V.size(); ++k) m.V.data()[k] = p[k];
+  return m;
+}
+
+std::vector<WindowIndex> DatasetReader::windows(Split split, const WindowOptions& options) const {
+  if (options.length < 1 || options.stride < 1) throw InvalidInput("window length and stride must be positive");
+  const std::vector<int> ids = identities(split);
+  const std::vector<int> ms = motions(split);
+  std::vector<WindowIndex> out;
+  for (int s : ids) {
+    for (int t : ids) {
+      if (s == t && !options.include_same) continue;
+      for (int m : ms) {
+        const int T = data_->frames[static_cast<std::size_t>(m)];
+        for (int f = 0; f + options.length <= T; f += options.stride) {
+          WindowIndex w{s, t, m, f, -1, 0};
+          if (!options.rest_identity) {
+            // The identity's pose: a frame of one of the split's motions, from a hash of the window
+            // and the seed, so that any subset of windows is reproducible on its own.
+            std::uint64_t h = mix(options.seed);
+            for (int key : {s, t, m, f}) h = mix(h ^ static_cast<std::uint64_t>(key));
+            w.identity_motion = ms[static_cast<std::size_t>(h % ms.size())];
+            h = mix(h);
+            w.identity_frame = static_cast<int>(h % static_cast<std::uint64_t>(data_->frames[static_cast<std::size_t>(w.identity_motion)]));
+          }
+          out.push_back(w);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+void DatasetReader::verify() const {
+  for (const auto& [relative, expected] : data_->checksums) {
+    const std::string bytes = internal::read_file(data_->folder / relative);
+    if (internal::fnv1a64(bytes) != expected) {
+      throw ModelError("the file's checksum differs from the manifest's", {(data_->folder / relative).string()},
+                       "the dataset is damaged; regenerate it with tstn generate");
+    }
+  }
+}
+
+}  // namespace tstn::geometry

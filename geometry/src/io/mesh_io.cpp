@@ -1,0 +1,95 @@
+#include "tstn/geometry/io/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "tstn/geometry/core/atomic_file.h"
+#include "tstn/geometry/core/error.h"
+#include "mesh_formats.h"
+#include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/mesh/validate_mesh.h"
+
+namespace tstn::geometry {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+bool is_mesh_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".ply" || ext == ".off";
+}
+
+MeshFormat mesh_format_from_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".obj") return MeshFormat::kObj;
+  if (ext == ".ply") return MeshFormat::kPly;
+  if (ext == ".off") return MeshFormat::kOff;
+  throw InvalidInput("unsupported mesh format '" + (ext.empty() ? std::string("(none)") : ext) + "'",
+                     {path.string()}, "use a .obj, .ply or .off file");
+}
+
+MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions& options) {
+  const MeshFormat format = mesh_format_from_path(path);
+  const std::string file = path.string();
+  if (!options.group.empty() && format != MeshFormat::kObj) {
+    throw InvalidInput("group selection needs an OBJ file", {file},
+                       "PLY and OFF files have no groups; drop the group option");
+  }
+  const std::string bytes = internal::read_file(path);
+  MeshFile result;
+  switch (format) {
+    case MeshFormat::kObj: result = internal::parse_obj(bytes, file, options); break;
+    case MeshFormat::kPly: result = internal::parse_ply(bytes, file); break;
+    case MeshFormat::kOff: result = internal::parse_off(bytes, file); break;
+  }
+  result.degenerate_faces = validate_mesh(result.mesh, {file}).degenerate_faces;
+  return result;
+}
+
+Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options) {
+  return read_mesh_file(path, options).mesh;
+}
+
+namespace internal {
+std::string format_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
+  switch (format) {
+    case MeshFormat::kObj: return format_obj(mesh);
+    case MeshFormat::kPly: return format_ply(mesh, options);
+    case MeshFormat::kOff: return format_off(mesh);
+  }
+  return {};
+}
+}  // namespace internal
+
+void write_mesh(const std::filesystem::path& path, const Mesh& mesh,
+                const MeshWriteOptions& options) {
+  const MeshFormat format = mesh_format_from_path(path);
+  validate_mesh(mesh, {path.string()}, /*warn_degenerate=*/false);
+  const bool attributes = options.vertex_colours.rows() > 0 || !options.vertex_scalars.empty();
+  if (attributes && format != MeshFormat::kPly) {
+    throw InvalidInput("per-vertex colours and values are written to PLY only", {path.string()}, "write a .ply file");
+  }
+  if (options.vertex_colours.rows() > 0 && options.vertex_colours.rows() != mesh.V.rows()) {
+    throw InvalidInput("the mesh has " + std::to_string(mesh.V.rows()) + " vertices and " +
+                       std::to_string(options.vertex_colours.rows()) + " vertex colours", {path.string()});
+  }
+  for (const VertexScalar& s : options.vertex_scalars) {
+    if (s.values.size() != mesh.V.rows()) {
+      throw InvalidInput("the mesh has " + std::to_string(mesh.V.rows()) + " vertices and " +
+                         std::to_string(s.values.size()) + " values of '" + s.name + "'", {path.string()});
+    }
+  }
+  const std::string bytes = internal::format_mesh(mesh, format, options);
+  write_file_atomically(path, [&bytes](std::ostream& out) {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  });
+}
+
+}  // namespace tstn::geometry

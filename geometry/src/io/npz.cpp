@@ -1,0 +1,350 @@
+#include "tstn/geometry/io/npz.h"
+
+#include <zlib.h>
+
+#include <cstring>
+#include <map>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/read_file.h"
+
+namespace tstn::geometry {
+namespace {
+
+std::uint32_t le32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(k)]);
+  return v;
+}
+std::uint16_t le16(const std::string& b, std::size_t at) {
+  return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) | (static_cast<unsigned char>(b[at + 1]) << 8));
+}
+std::uint64_t le64(const std::string& b, std::size_t at) {
+  return static_cast<std::uint64_t>(le32(b, at)) | (static_cast<std::uint64_t>(le32(b, at + 4)) << 32);
+}
+
+// The value of `key` in a Python dict literal such as "{'descr': '<f8', 'shape': (3, 4), }".
+std::string dict_value(const std::string& header, const std::string& key, const std::string& where) {
+  const std::size_t k = header.find("'" + key + "'");
+  if (k == std::string::npos) throw InvalidInput("the .npy header has no '" + key + "'", {where});
+  std::size_t v = header.find(':', k);
+  if (v == std::string::npos) throw InvalidInput("malformed .npy header", {where});
+  ++v;
+  while (v < header.size() && header[v] == ' ') ++v;
+  std::size_t end = v;
+  if (header[v] == '\'') {
+    end = header.find('\'', v + 1);
+    return header.substr(v + 1, end - v - 1);
+  }
+  if (header[v] == '(') {
+    end = header.find(')', v);
+    return header.substr(v, end - v + 1);
+  }
+  while (end < header.size() && header[end] != ',' && header[end] != '}') ++end;
+  return header.substr(v, end - v);
+}
+
+}  // namespace
+
+std::int64_t NpyArray::size() const {
+  std::int64_t n = 1;
+  for (auto d : shape) n *= d;
+  return n;
+}
+
+std::string NpyArray::shape_string() const {
+  std::string s = "(";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + (shape.size() == 1 ? ",)" : ")");
+}
+
+namespace {
+
+// The header's dictionary text and where the data starts.
+struct NpyHeader {
+  std::string text;
+  std::size_t data = 0;
+};
+
+NpyHeader npy_header(const std::string& b, const std::string& where) {
+  if (b.size() < 10 || b.compare(0, 6, "\x93NUMPY") != 0) throw InvalidInput("not a .npy array (bad magic)", {where});
+  const int major = static_cast<unsigned char>(b[6]);
+  std::size_t header_len, header_start;
+  if (major == 1) {
+    header_len = le16(b, 8);
+    header_start = 10;
+  } else if (major == 2 || major == 3) {
+    if (b.size() < 12) throw InvalidInput("truncated .npy header", {where});
+    header_len = le32(b, 8);
+    header_start = 12;
+  } else {
+    throw InvalidInput(".npy version " + std::to_string(major) + " is not supported", {where});
+  }
+  if (header_start + header_len > b.size()) throw InvalidInput("truncated .npy header", {where});
+  return {b.substr(header_start, header_len), header_start + header_len};
+}
+
+// "(3, 4)" to {3, 4}.
+std::vector<std::int64_t> parse_shape(const std::string& shape, const std::string& where) {
+  std::vector<std::int64_t> out;
+  for (std::size_t i = 1; i < shape.size();) {
+    while (i < shape.size() && (shape[i] == ' ' || shape[i] == ',')) ++i;
+    if (i >= shape.size() || shape[i] == ')') break;
+    std::size_t j = i;
+    while (j < shape.size() && std::isdigit(static_cast<unsigned char>(shape[j]))) ++j;
+    if (j == i) throw InvalidInput("malformed .npy shape " + shape, {where});
+    out.push_back(std::stoll(shape.substr(i, j - i)));
+    i = j;
+  }
+  return out;
+}
+
+// One element of kind f, i, u or b and `width` bytes, in host order already.
+double element_value(char kind, int width, const unsigned char* raw) {
+  double v = 0;
+  switch (kind) {
+    case 'f': {
+      if (width == 4) { float f; std::memcpy(&f, raw, 4); v = f; }
+      else { std::memcpy(&v, raw, 8); }
+      break;
+    }
+    case 'i': {
+      if (width == 1) { int8_t x; std::memcpy(&x, raw, 1); v = x; }
+      else if (width == 2) { int16_t x; std::memcpy(&x, raw, 2); v = x; }
+      else if (width == 4) { int32_t x; std::memcpy(&x, raw, 4); v = x; }
+      else { int64_t x; std::memcpy(&x, raw, 8); v = static_cast<double>(x); }
+      break;
+    }
+    case 'u': {
+      if (width == 1) v = raw[0];
+      else if (width == 2) { uint16_t x; std::memcpy(&x, raw, 2); v = x; }
+      else if (width == 4) { uint32_t x; std::memcpy(&x, raw, 4); v = x; }
+      else { uint64_t x; std::memcpy(&x, raw, 8); v = static_cast<double>(x); }
+      break;
+    }
+    default: v = raw[0] ? 1.0 : 0.0;
+  }
+  return v;
+}
+
+// Column-major values into row-major order.
+void fortran_to_c_order(NpyArray& a) {
+  const std::int64_t n = a.size();
+  std::vector<double> c(a.values.size());
+  const std::size_t dims = a.shape.size();
+  std::vector<std::int64_t> idx(dims, 0);
+  for (std::int64_t f = 0; f < n; ++f) {
+    // idx is the multi-index of Fortran position f (first index fastest).
+    std::int64_t row_major = 0;
+    for (std::size_t d = 0; d < dims; ++d) row_major = row_major * a.shape[d] + idx[d];
+    c[static_cast<std::size_t>(row_major)] = a.values[static_cast<std::size_t>(f)];
+    for (std::size_t d = 0; d < dims; ++d) {
+      if (++idx[d] < a.shape[d]) break;
+      idx[d] = 0;
+    }
+  }
+  a.values.swap(c);
+}
+
+}  // namespace
+
+NpyArray parse_npy(const std::string& b, const std::string& where) {
+  const NpyHeader header = npy_header(b, where);
+  NpyArray a;
+  a.dtype = dict_value(header.text, "descr", where);
+  const bool fortran = dict_value(header.text, "fortran_order", where).find("True") != std::string::npos;
+  a.shape = parse_shape(dict_value(header.text, "shape", where), where);
+  if (a.dtype.size() < 3) throw InvalidInput("malformed dtype '" + a.dtype + "'", {where});
+  const char order = a.dtype[0];
+  const char kind = a.dtype[1];
+  const int width = std::atoi(a.dtype.c_str() + 2);
+  if (kind == 'U' || kind == 'S' || kind == 'O') {
+    throw InvalidInput("dtype '" + a.dtype + "' (strings or Python objects) is not numeric", {where},
+                       "save the array with a numeric dtype");
+  }
+  const bool ok = (kind == 'f' && (width == 4 || width == 8)) || ((kind == 'i' || kind == 'u') &&
+                  (width == 1 || width == 2 || width == 4 || width == 8)) || (kind == 'b' && width == 1);
+  if (!ok) throw InvalidInput("unsupported dtype '" + a.dtype + "'", {where});
+  const bool big = order == '>';
+  const std::int64_t n = a.size();
+  const std::size_t data = header.data;
+  if (data + static_cast<std::size_t>(n) * static_cast<std::size_t>(width) > b.size()) {
+    throw InvalidInput("the array data is shorter than its shape " + a.shape_string() + " needs", {where},
+                       "the file is truncated");
+  }
+  a.values.resize(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) {
+    unsigned char raw[8];
+    std::memcpy(raw, b.data() + data + static_cast<std::size_t>(i * width), static_cast<std::size_t>(width));
+    if (big) {
+      for (int k = 0; k < width / 2; ++k) std::swap(raw[k], raw[width - 1 - k]);
+    }
+    a.values[static_cast<std::size_t>(i)] = element_value(kind, width, raw);
+  }
+  if (fortran && a.shape.size() > 1) fortran_to_c_order(a);
+  return a;
+}
+
+struct NpzFile::Data {
+  std::filesystem::path path;
+  std::string bytes;
+  struct Entry {
+    std::uint16_t method;
+    std::uint64_t compressed, uncompressed, local_offset;
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Entry> entries;
+};
+
+NpzFile::NpzFile(const std::filesystem::path& path) : data_(std::make_unique<Data>()) {
+  Data& d = *data_;
+  d.path = path;
+  d.bytes = internal::read_file(path);
+  const std::string& b = d.bytes;
+  const std::string file = path.string();
+  // The end-of-central-directory record is in the last 64 KiB + 22 bytes.
+  std::size_t eocd = std::string::npos;
+  if (b.size() >= 22) {
+    const std::size_t lowest = b.size() > 22 + 65535 ? b.size() - 22 - 65535 : 0;
+    for (std::size_t i = b.size() - 22 + 1; i-- > lowest;) {
+      if (le32(b, i) == 0x06054b50) {
+        eocd = i;
+        break;
+      }
+    }
+  }
+  if (eocd == std::string::npos) {
+    throw InvalidInput("not a zip archive (no end-of-directory record)", {file},
+                       "an .npz file is a zip of .npy arrays; the file may be truncated");
+  }
+  std::uint64_t count = le16(b, eocd + 10);
+  std::uint64_t dir = le32(b, eocd + 16);
+  // Zip64: the locator sits just before the record.
+  if ((count == 0xFFFF || dir == 0xFFFFFFFF) && eocd >= 20 && le32(b, eocd - 20) == 0x07064b50) {
+    const std::uint64_t z64 = le64(b, eocd - 20 + 8);
+    if (z64 + 56 <= b.size() && le32(b, z64) == 0x06064b50) {
+      count = le64(b, z64 + 32);
+      dir = le64(b, z64 + 48);
+    }
+  }
+  std::size_t p = static_cast<std::size_t>(dir);
+  for (std::uint64_t k = 0; k < count; ++k) {
+    if (p + 46 > b.size() || le32(b, p) != 0x02014b50) {
+      throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k), {file});
+    }
+    Data::Entry e;
+    e.method = le16(b, p + 10);
+    e.compressed = le32(b, p + 20);
+    e.uncompressed = le32(b, p + 24);
+    const std::uint16_t name_len = le16(b, p + 28), extra_len = le16(b, p + 30), comment_len = le16(b, p + 32);
+    e.local_offset = le32(b, p + 42);
+    std::string name = b.substr(p + 46, name_len);
+    // Zip64 extended sizes, in the order the 32-bit fields overflowed.
+    std::size_t x = p + 46 + name_len;
+    const std::size_t x_end = x + extra_len;
+    while (x + 4 <= x_end) {
+      const std::uint16_t id = le16(b, x), size = le16(b, x + 2);
+      if (id == 0x0001) {
+        std::size_t f = x + 4;
+        if (e.uncompressed == 0xFFFFFFFF) { e.uncompressed = le64(b, f); f += 8; }
+        if (e.compressed == 0xFFFFFFFF) { e.compressed = le64(b, f); f += 8; }
+        if (e.local_offset == 0xFFFFFFFF) { e.local_offset = le64(b, f); }
+      }
+      x += 4 + size;
+    }
+    p = x_end + comment_len;
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
+    d.order.push_back(name);
+    d.entries[name] = e;
+  }
+}
+
+NpzFile::~NpzFile() = default;
+
+const std::filesystem::path& NpzFile::path() const { return data_->path; }
+std::vector<std::string> NpzFile::keys() const { return data_->order; }
+bool NpzFile::contains(const std::string& key) const { return data_->entries.count(key) > 0; }
+
+NpyArray NpzFile::array(const std::string& key) const {
+  const Data& d = *data_;
+  const std::string file = d.path.string();
+  const auto it = d.entries.find(key);
+  if (it == d.entries.end()) {
+    std::string have;
+    for (const auto& k : d.order) have += (have.empty() ? "" : ", ") + k;
+    throw InvalidInput("the archive has no key '" + key + "'", {file}, "its keys are: " + have);
+  }
+  const auto& e = it->second;
+  const std::string& b = d.bytes;
+  const std::size_t local = static_cast<std::size_t>(e.local_offset);
+  if (local + 30 > b.size() || le32(b, local) != 0x04034b50) {
+    throw InvalidInput("the entry '" + key + "' is corrupt (bad local header)", {file});
+  }
+  const std::size_t start = local + 30 + le16(b, local + 26) + le16(b, local + 28);
+  if (start + e.compressed > b.size()) throw InvalidInput("the entry '" + key + "' is truncated", {file});
+  std::string raw;
+  if (e.method == 0) {
+    raw = b.substr(start, static_cast<std::size_t>(e.compressed));
+  } else if (e.method == 8) {
+    raw.resize(static_cast<std::size_t>(e.uncompressed));
+    z_stream z{};
+    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw InvalidInput("zlib could not start", {file});
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(b.data() + start));
+    z.avail_in = static_cast<uInt>(e.compressed);
+    z.next_out = reinterpret_cast<Bytef*>(raw.data());
+    z.avail_out = static_cast<uInt>(raw.size());
+    const int rc = inflate(&z, Z_FINISH);
+    inflateEnd(&z);
+    if (rc != Z_STREAM_END || z.total_out != e.uncompressed) {
+      throw InvalidInput("the entry '" + key + "' does not inflate (corrupt deflate data)", {file});
+    }
+  } else {
+    throw InvalidInput("the entry '" + key + "' uses zip compression method " + std::to_string(e.method), {file},
+                       "only stored and deflated entries are supported");
+  }
+  return parse_npy(raw, file + ":" + key);
+}
+
+namespace {
+std::string expected_shape(std::initializer_list<Eigen::Index> dims) {
+  std::string s = "(";
+  bool first = true;
+  for (auto d : dims) {
+    s += (first ? "" : ", ") + (d < 0 ? std::string("any") : std::to_string(d));
+    first = false;
+  }
+  return s + ")";
+}
+}  // namespace
+
+Eigen::MatrixXd NpzFile::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
+  const NpyArray a = array(key);
+  const Eigen::Index r = a.shape.empty() ? 1 : a.shape[0];
+  const Eigen::Index c = a.shape.size() < 2 ? 1 : a.shape[1];
+  if (a.shape.size() > 2 || (rows >= 0 && r != rows) || (cols >= 0 && c != cols)) {
+    throw InvalidInput("'" + key + "' has shape " + a.shape_string() + ", expected " + expected_shape({rows, cols}),
+                       {data_->path.string()});
+  }
+  Eigen::MatrixXd m(r, c);
+  for (Eigen::Index i = 0; i < r; ++i) {
+    for (Eigen::Index j = 0; j < c; ++j) m(i, j) = a.values[static_cast<std::size_t>(i * c + j)];
+  }
+  return m;
+}
+
+Eigen::MatrixXd NpzFile::tensor3(const std::string& key, Eigen::Index d0, Eigen::Index d1, Eigen::Index d2) const {
+  const NpyArray a = array(key);
+  if (a.shape.size() != 3 || (d0 >= 0 && a.shape[0] != d0) || (d1 >= 0 && a.shape[1] != d1) ||
+      (d2 >= 0 && a.shape[2] != d2)) {
+    throw InvalidInput("'" + key + "' has shape " + a.shape_string() + ", expected " + expected_shape({d0, d1, d2}),
+                       {data_->path.string()});
+  }
+  const Eigen::Index rows = a.shape[0] * a.shape[1], cols = a.shape[2];
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = a.values[static_cast<std::size_t>(i * cols + j)];
+  }
+  return m;
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,95 @@
+#include "tstn/geometry/motion/amass.h"
+
+#include <Eigen/Geometry>
+
+#include "tstn/geometry/bodies/smpl_body.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/io/npz.h"
+
+namespace tstn::geometry {
+namespace {
+
+// The SMPL kinematic tree: the 22 body joints, then hands or fingers.
+std::vector<int> smpl_parents(int J) {
+  std::vector<int> p = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19};
+  if (J == 24) {
+    p.push_back(20);
+    p.push_back(21);
+  } else if (J == 52 || J == 55) {
+    if (J == 55) p.insert(p.end(), {15, 15, 15});  // jaw and eyes on the head
+    for (int wrist : {20, 21}) {
+      for (int finger = 0; finger < 5; ++finger) {
+        const int base = static_cast<int>(p.size());
+        p.push_back(wrist);
+        p.push_back(base);
+        p.push_back(base + 1);
+      }
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& options) {
+  const NpzFile npz(path);
+  const std::string file = path.string();
+  const Eigen::MatrixXd poses = npz.matrix("poses", -1, -1);
+  if (poses.cols() % 3 != 0 || poses.cols() < 66) {
+    throw InvalidInput("'poses' has " + std::to_string(poses.cols()) + " columns, expected 3 per joint (72, 156 or 165)",
+                       {file});
+  }
+  const Eigen::Index T = poses.rows();
+  const Eigen::MatrixXd trans = npz.matrix("trans", T, 3);
+  const Eigen::MatrixXd rate = npz.matrix("mocap_framerate", 1, 1);
+  int J = static_cast<int>(poses.cols() / 3);
+  Motion m;
+  m.source = file;
+  m.fps = rate(0, 0);
+  if (!(m.fps > 0)) throw InvalidInput("'mocap_framerate' must be positive", {file});
+  const std::vector<int> parents = smpl_parents(J);
+  if (static_cast<int>(parents.size()) != J) {
+    throw InvalidInput("'poses' has " + std::to_string(J) + " joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)", {file});
+  }
+  m.skeleton.names = smpl_joint_names(J);
+  m.skeleton.parents = parents;
+  m.offsets = JointPositions::Zero(J, 3);
+  m.end_sites.assign(static_cast<std::size_t>(J), std::nullopt);
+  if (options.body) {
+    if (options.body->skeleton().size() != J) {
+      throw InvalidInput("the motion has " + std::to_string(J) + " joints but the body model " +
+                         std::to_string(options.body->skeleton().size()), {file});
+    }
+    Eigen::VectorXd beta;
+    if (npz.contains("betas")) {
+      const Eigen::MatrixXd b = npz.matrix("betas", -1, 1);
+      beta = b.col(0).head(std::min<Eigen::Index>(b.rows(), options.body->num_shape_parameters()));
+    }
+    const JointPositions P = options.body->joints(beta);
+    for (int j = 0; j < J; ++j) {
+      m.offsets.row(j) = parents[static_cast<std::size_t>(j)] < 0 ? Eigen::RowVector3d(P.row(j))
+                                                                  : Eigen::RowVector3d(P.row(j) - P.row(parents[static_cast<std::size_t>(j)]));
+    }
+  }
+  const Eigen::Matrix3d up = options.z_up ? Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix()
+                                          : Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d root = m.offsets.row(0).transpose();
+  for (Eigen::Index t = 0; t < T; ++t) {
+    Pose p = Pose::identity(J);
+    for (int j = 0; j < J; ++j) {
+      const Eigen::Vector3d aa = poses.row(t).segment<3>(3 * j).transpose();
+      const double angle = aa.norm();
+      p.rotations[static_cast<std::size_t>(j)] =
+          angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, aa / angle)) : Eigen::Quaterniond::Identity();
+    }
+    // Turning the whole posed body about the origin: R (x - P0) about the root, and the root itself
+    // moved to R (P0 + t).
+    p.rotations[0] = Eigen::Quaterniond(up) * p.rotations[0];
+    p.translation = up * (root + trans.row(t).transpose()) - root;
+    m.frames.push_back(std::move(p));
+  }
+  m.validate();
+  return m;
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,272 @@
+#include "tstn/geometry/motion/biovision.h"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tstn/geometry/core/atomic_file.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/core/internal/text_parse.h"
+#include "tstn/geometry/core/log.h"
+
+namespace tstn::geometry {
+namespace {
+
+enum class Channel { kXpos, kYpos, kZpos, kXrot, kYrot, kZrot };
+
+struct BvhJoint {
+  std::vector<Channel> channels;
+};
+
+// Tokens of the whole file with their line numbers; braces are tokens of their own.
+class Tokens {
+ public:
+  Tokens(std::string_view text, std::string file) : file_(std::move(file)) {
+    internal::LineReader reader(text);
+    std::string_view line;
+    std::vector<std::string_view> parts;
+    while (reader.next(line)) {
+      internal::split_tokens(line, parts);
+      for (auto p : parts) items_.push_back({p, reader.line_number()});
+    }
+  }
+  bool done() const { return pos_ >= items_.size(); }
+  long line() const {
+    return done() ? (items_.empty() ? 1 : items_.back().line) : items_[pos_].line;
+  }
+  std::string_view peek() const { return done() ? std::string_view() : items_[pos_].text; }
+  std::string_view next(const char* what) {
+    if (done()) fail(std::string("the file ends where ") + what + " was expected", "the file is truncated");
+    return items_[pos_++].text;
+  }
+  void expect(std::string_view token) {
+    const std::string_view got = next(std::string(token).c_str());
+    if (got != token) {
+      --pos_;
+      fail("expected '" + std::string(token) + "', found '" + std::string(got) + "'");
+    }
+  }
+  double number(const char* what) {
+    const std::string_view t = next(what);
+    double v;
+    if (!internal::parse_double(t, v)) {
+      --pos_;
+      fail(std::string("expected ") + what + ", found '" + std::string(t) + "'");
+    }
+    if (!std::isfinite(v)) {
+      --pos_;
+      fail(std::string(what) + " is NaN or infinite");
+    }
+    return v;
+  }
+  // The remaining tokens of the current token's line.
+  std::size_t tokens_left_on_line() const {
+    if (done()) return 0;
+    const long l = items_[pos_].line;
+    std::size_t n = 0;
+    for (std::size_t i = pos_; i < items_.size() && items_[i].line == l; ++i) ++n;
+    return n;
+  }
+  [[noreturn]] void fail(const std::string& what, const std::string& hint = "") const {
+    throw InvalidInput(what, {file_, line()}, hint);
+  }
+
+ private:
+  struct Item {
+    std::string_view text;
+    long line;
+  };
+  std::vector<Item> items_;
+  std::size_t pos_ = 0;
+  std::string file_;
+};
+
+Channel parse_channel(Tokens& tokens) {
+  const std::string_view t = tokens.next("a channel name");
+  if (t == "Xposition") return Channel::kXpos;
+  if (t == "Yposition") return Channel::kYpos;
+  if (t == "Zposition") return Channel::kZpos;
+  if (t == "Xrotation") return Channel::kXrot;
+  if (t == "Yrotation") return Channel::kYrot;
+  if (t == "Zrotation") return Channel::kZrot;
+  tokens.fail("unknown channel '" + std::string(t) + "'", "channels are [XYZ]position and [XYZ]rotation");
+}
+
+void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vector<BvhJoint>& joints) {
+  const std::string name(tokens.next("a joint name"));
+  if (m.skeleton.find(name) >= 0) tokens.fail("joint name '" + name + "' repeats");
+  const int id = m.skeleton.size();
+  m.skeleton.names.push_back(name);
+  m.skeleton.parents.push_back(parent);
+  m.end_sites.emplace_back();
+  joints.emplace_back();
+  tokens.expect("{");
+  tokens.expect("OFFSET");
+  Eigen::Vector3d offset;
+  for (int k = 0; k < 3; ++k) offset(k) = scale * tokens.number("an OFFSET value");
+  m.offsets.conservativeResize(id + 1, 3);
+  m.offsets.row(id) = offset.transpose();
+  tokens.expect("CHANNELS");
+  const double n = tokens.number("the channel count");
+  if (n < 0 || n > 6 || n != std::floor(n)) tokens.fail("a joint has 0 to 6 channels");
+  for (int k = 0; k < static_cast<int>(n); ++k) joints[static_cast<std::size_t>(id)].channels.push_back(parse_channel(tokens));
+  while (true) {
+    const std::string_view t = tokens.next("JOINT, End Site or '}'");
+    if (t == "}") return;
+    if (t == "JOINT") {
+      parse_joint(tokens, id, scale, m, joints);
+    } else if (t == "End") {
+      tokens.expect("Site");
+      tokens.expect("{");
+      tokens.expect("OFFSET");
+      Eigen::Vector3d end;
+      for (int k = 0; k < 3; ++k) end(k) = scale * tokens.number("an OFFSET value");
+      tokens.expect("}");
+      m.end_sites[static_cast<std::size_t>(id)] = end;
+    } else {
+      tokens.fail("expected JOINT, End Site or '}', found '" + std::string(t) + "'");
+    }
+  }
+}
+
+Eigen::Quaterniond axis_rotation(Channel c, double degrees) {
+  const double a = degrees * M_PI / 180.0;
+  switch (c) {
+    case Channel::kXrot: return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()));
+    case Channel::kYrot: return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()));
+    default: return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()));
+  }
+}
+
+}  // namespace
+
+Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOptions& options) {
+  const std::string text = internal::read_file(path);
+  const std::string file = path.string();
+  Tokens tokens(text, file);
+  Motion m;
+  m.source = file;
+  m.offsets.resize(0, 3);
+  std::vector<BvhJoint> joints;
+  tokens.expect("HIERARCHY");
+  tokens.expect("ROOT");
+  parse_joint(tokens, -1, options.metres_per_unit, m, joints);
+  if (tokens.peek() == "ROOT") tokens.fail("a second ROOT is not supported");
+  tokens.expect("MOTION");
+  tokens.expect("Frames:");
+  const double frames = tokens.number("the frame count");
+  if (frames < 0 || frames != std::floor(frames)) tokens.fail("the frame count must be a whole number");
+  tokens.expect("Frame");
+  tokens.expect("Time:");
+  const double dt = tokens.number("the frame time");
+  if (!(dt > 0)) tokens.fail("the frame time must be positive");
+  m.fps = 1.0 / dt;
+
+  std::size_t channels = 0;
+  for (const auto& j : joints) channels += j.channels.size();
+  const Eigen::Vector3d root_rest = m.offsets.row(0).transpose();
+  bool warned = false;
+  for (long t = 0; t < static_cast<long>(frames); ++t) {
+    if (tokens.done()) {
+      throw InvalidInput("the file ends after " + std::to_string(t) + " of " +
+                             std::to_string(static_cast<long>(frames)) + " frames",
+                         {file, tokens.line()}, "the file is truncated");
+    }
+    const std::size_t on_line = tokens.tokens_left_on_line();
+    if (on_line != channels) {
+      tokens.fail("frame " + std::to_string(t) + " has " + std::to_string(on_line) +
+                  " values, the hierarchy has " + std::to_string(channels) + " channels");
+    }
+    Pose pose = Pose::identity(m.skeleton.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+      Eigen::Vector3d position = j == 0 ? root_rest : Eigen::Vector3d::Zero();
+      for (Channel c : joints[j].channels) {
+        const double v = tokens.number("a channel value");
+        switch (c) {
+          case Channel::kXpos: position.x() = options.metres_per_unit * v; break;
+          case Channel::kYpos: position.y() = options.metres_per_unit * v; break;
+          case Channel::kZpos: position.z() = options.metres_per_unit * v; break;
+          default: q = q * axis_rotation(c, v); break;  // channels compose in listed order
+        }
+      }
+      pose.rotations[j] = q;
+      if (j == 0) {
+        pose.translation = position - root_rest;
+      } else if (!warned && position != Eigen::Vector3d::Zero()) {
+        log::debug(file, ": position channels of non-root joints are ignored");
+        warned = true;
+      }
+    }
+    m.frames.push_back(std::move(pose));
+  }
+  if (!tokens.done()) {
+    tokens.fail("there is more data than the " + std::to_string(static_cast<long>(frames)) +
+                " frames the header states");
+  }
+  m.validate();
+  return m;
+}
+
+void write_biovision(const std::filesystem::path& path, const Motion& motion, const BiovisionWriteOptions& options) {
+  motion.validate();
+  const double unit = 1.0 / options.metres_per_unit;
+  std::string out = "HIERARCHY\n";
+  auto num = [&out](double v) { internal::append_double(out, v); };
+  const auto children = [&motion](int j) { return motion.skeleton.children(j); };
+  std::function<void(int, int)> joint = [&](int j, int depth) {
+    const std::string indent(static_cast<std::size_t>(depth), '\t');
+    out += indent + (j == 0 ? "ROOT " : "JOINT ") + motion.skeleton.names[static_cast<std::size_t>(j)] + "\n";
+    out += indent + "{\n" + indent + "\tOFFSET";
+    for (int k = 0; k < 3; ++k) {
+      out += ' ';
+      num(unit * motion.offsets(j, k));
+    }
+    out += "\n" + indent + "\tCHANNELS ";
+    out += j == 0 ? "6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                  : "3 Zrotation Yrotation Xrotation\n";
+    for (int c : children(j)) joint(c, depth + 1);
+    if (const auto& end = motion.end_sites[static_cast<std::size_t>(j)]) {
+      out += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\tOFFSET";
+      for (int k = 0; k < 3; ++k) {
+        out += ' ';
+        num(unit * (*end)(k));
+      }
+      out += "\n" + indent + "\t}\n";
+    }
+    out += indent + "}\n";
+  };
+  joint(0, 0);
+  out += "MOTION\nFrames: " + std::to_string(motion.num_frames()) + "\nFrame Time: ";
+  num(1.0 / motion.fps);
+  out += "\n";
+  // Depth-first order, as the hierarchy lists the joints.
+  std::vector<int> order;
+  std::function<void(int)> visit = [&](int j) {
+    order.push_back(j);
+    for (int c : children(j)) visit(c);
+  };
+  visit(0);
+  for (const Pose& p : motion.frames) {
+    const Eigen::Vector3d root = motion.offsets.row(0).transpose() + p.translation;
+    for (int k = 0; k < 3; ++k) {
+      num(unit * root(k));
+      out += ' ';
+    }
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      // R = Rz(a) Ry(b) Rx(c), as the ZYX channel order composes.
+      const Eigen::Vector3d zyx =
+          p.rotations[static_cast<std::size_t>(order[i])].normalized().toRotationMatrix().eulerAngles(2, 1, 0);
+      for (int k = 0; k < 3; ++k) {
+        num(zyx(k) * 180.0 / M_PI);
+        out += (i + 1 == order.size() && k == 2) ? '\n' : ' ';
+      }
+    }
+  }
+  write_file_atomically(path, [&out](std::ostream& s) { s.write(out.data(), static_cast<std::streamsize>(out.size())); });
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,72 @@
+#include "tstn/geometry/motion/motion.h"
+
+#include <cmath>
+#include <string>
+
+#include "tstn/geometry/core/error.h"
+
+namespace tstn::geometry {
+
+JointPositions Motion::rest_joints() const {
+  JointPositions P(offsets.rows(), 3);
+  for (Eigen::Index j = 0; j < offsets.rows(); ++j) {
+    const int p = skeleton.parents[static_cast<std::size_t>(j)];
+    P.row(j) = offsets.row(j);
+    if (p >= 0) P.row(j) += P.row(p);
+  }
+  return P;
+}
+
+void Motion::validate() const {
+  skeleton.validate(source.empty() ? "motion" : source);
+  const int J = skeleton.size();
+  if (offsets.rows() != J) {
+    throw InvalidInput("the motion has " + std::to_string(offsets.rows()) + " offsets for " +
+                       std::to_string(J) + " joints", {source});
+  }
+  if (!(fps > 0) || !std::isfinite(fps)) {
+    throw InvalidInput("the frame rate must be positive, got " + std::to_string(fps), {source});
+  }
+  for (int t = 0; t < num_frames(); ++t) {
+    const Pose& p = frames[static_cast<std::size_t>(t)];
+    if (static_cast<int>(p.rotations.size()) != J) {
+      throw InvalidInput("frame has " + std::to_string(p.rotations.size()) + " rotations for " +
+                         std::to_string(J) + " joints", {source, -1, t});
+    }
+    bool finite = p.translation.allFinite();
+    for (const auto& q : p.rotations) finite = finite && q.coeffs().allFinite();
+    if (!finite) throw InvalidInput("frame has a NaN or infinite value", {source, -1, t});
+  }
+}
+
+Motion resample(const Motion& motion, double fps) {
+  if (!(fps > 0) || !std::isfinite(fps)) {
+    throw InvalidInput("the target frame rate must be positive, got " + std::to_string(fps),
+                       {motion.source});
+  }
+  if (motion.frames.empty()) throw InvalidInput("cannot resample an empty motion", {motion.source});
+  Motion out = motion;
+  out.fps = fps;
+  out.frames.clear();
+  const double duration = motion.duration();
+  const int count = static_cast<int>(std::floor(duration * fps + 1e-9)) + 1;
+  const int last = motion.num_frames() - 1;
+  for (int k = 0; k < count; ++k) {
+    const double position = k * motion.fps / fps;  // in source frames
+    const int i = std::min(static_cast<int>(std::floor(position)), last);
+    const int j = std::min(i + 1, last);
+    const double a = position - i;
+    const Pose& p = motion.frames[static_cast<std::size_t>(i)];
+    const Pose& q = motion.frames[static_cast<std::size_t>(j)];
+    Pose r;
+    r.translation = (1.0 - a) * p.translation + a * q.translation;
+    r.rotations.resize(p.rotations.size());
+    for (std::size_t n = 0; n < p.rotations.size(); ++n) {
+      r.rotations[n] = p.rotations[n].slerp(a, q.rotations[n]);
+    }
+    out.frames.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,87 @@
+#include "tstn/geometry/motion/motion_source.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/io/sequence_io.h"
+#include "tstn/geometry/motion/amass.h"
+#include "tstn/geometry/motion/biovision.h"
+#include "tstn/geometry/motion/procedural_clips.h"
+#include "tstn/geometry/motion/retarget.h"
+
+namespace tstn::geometry {
+
+Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options) {
+  Motion m;
+  const auto& clips = procedural_clip_names();
+  if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
+    ClipOptions clip;
+    clip.seconds = options.seconds;
+    clip.fps = options.fps;
+    clip.speed = options.speed;
+    m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
+  } else {
+    std::string ext = std::filesystem::path(source).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".npz") {
+      AmassReadOptions amass;
+      // A SMPL-family body is the skeleton the motion was captured on.
+      if (body.name() == "smpl") amass.body = &body;
+      m = resample(read_amass(source, amass), options.fps);
+    } else if (ext != ".bvh") {
+      std::string known;
+      for (const auto& c : clips) known += c + ", ";
+      throw InvalidInput("unknown motion source '" + source + "'", {},
+                         "use a procedural clip (" + known + "), a .bvh file or an AMASS .npz");
+    } else {
+      BiovisionReadOptions bvh;
+      bvh.metres_per_unit = options.bvh_unit;
+      m = resample(read_biovision(source, bvh), options.fps);
+    }
+  }
+  if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {
+    throw InvalidInput("the motion has " + std::to_string(m.num_frames()) + " frames at " +
+                       std::to_string(options.fps) + " fps; the first frame " +
+                       std::to_string(options.first_frame) + " leaves none", {source});
+  }
+  m.frames.erase(m.frames.begin(), m.frames.begin() + options.first_frame);
+  if (options.max_frames > 0 && m.num_frames() > options.max_frames) m.frames.resize(static_cast<std::size_t>(options.max_frames));
+  return m;
+}
+
+std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta) {
+  if (motion.skeleton.names == body.skeleton().names && motion.skeleton.parents == body.skeleton().parents) {
+    return motion.frames;
+  }
+  RetargetOptions options;
+  options.body_name = body.name();
+  return retarget(motion, body.skeleton(), body.joints(beta), options);
+}
+
+MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const std::vector<Pose>& poses,
+                     double fps) {
+  MeshSequence seq;
+  seq.F = body.faces();
+  seq.fps = fps;
+  seq.frames.reserve(poses.size());
+  // Through the model's own posing, so that pose blend shapes and decimation maps apply.
+  for (const Pose& pose : poses) seq.frames.push_back(body.posed_vertices(beta, pose));
+  return seq;
+}
+
+bool is_motion_to_pose(const std::string& source) {
+  const std::string ext = std::filesystem::path(source).extension().string();
+  if (ext == ".txt" || ext == ".lst" || source.find('%') != std::string::npos) return false;
+  return ext == ".bvh" || ext == ".npz" || !is_sequence_source(source) || !std::filesystem::exists(source);
+}
+
+MeshSequence load_motion_sequence(const std::string& source, const std::function<const BodyModel&()>& body,
+                                  const Eigen::VectorXd& beta, const MotionSourceOptions& options) {
+  if (!is_motion_to_pose(source)) return read_sequence(source);
+  const BodyModel& b = body();
+  const Motion motion = load_motion(source, b, options);
+  return animate(b, beta, body_poses(motion, b, beta), options.fps);
+}
+
+}  // namespace tstn::geometry

@@ -1,0 +1,25 @@
+// The checkpoint file's archive, shared by the model's load_model/save_model and the trainer's
+// save/resume so that both write and check the same metadata. torch's serialisation errors come
+// back as tstn::ModelError naming the file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <torch/serialize/archive.h>
+
+#include "tstn/network/model/checkpoint.h"
+
+namespace tstn::network::internal {
+
+inline constexpr int kCheckpointSchema = 1;
+
+// Writes the metadata ("meta") and the template's faces ("faces").
+void write_checkpoint_header(torch::serialize::OutputArchive& archive, const CheckpointInfo& info,
+                             const geometry::Faces& faces);
+// Throws tstn::IoError when the file is missing and tstn::ModelError when it cannot be read.
+torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path);
+// Throws tstn::ModelError without tstn metadata, with malformed metadata or with another schema.
+CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, const std::string& file);
+
+}  // namespace tstn::network::internal

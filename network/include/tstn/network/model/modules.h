@@ -1,0 +1,134 @@
+// The modules of the Temporal Shape Transfer Network (Regateiro and Boyer, 3DV 2022): the spatial
+// encoder E_s, the temporal encoder E_t, the SPAdaIN decoder G and the discriminator D.
+// The public forwards take and return channels-last windows [B, T, N, 3]. Inside, per-vertex
+// features are channels-first [B, C, N] and the pointwise layers are 1x1 convolutions, which
+// libtorch runs through oneDNN, faster than a Linear layer on [B N, C] (`tstn bench network`
+// measures both; docs/design.md, Network). Their parameters keep a Linear layer's names and shapes.
+// Submodule names are the checkpoint format: never rename one.
+#pragma once
+
+#include <torch/nn/module.h>
+#include <torch/nn/modules/container/sequential.h>
+#include <torch/nn/modules/linear.h>
+#include <torch/nn/modules/rnn.h>
+#include <torch/nn/pimpl.h>
+
+#include "tstn/network/model/options.h"
+
+namespace tstn::network {
+
+// Instance normalisation over the vertices of each channel, without affine parameters:
+// x [B, C, N] -> (x - mean_N) / sqrt(var_N + eps), with the biased variance.
+torch::Tensor instance_norm(const torch::Tensor& x, double eps = 1e-5);
+
+// A pointwise (1x1 convolution) layer on channels-first features: [B, in, N] -> [B, out, N].
+// Parameters "weight" [out, in] and "bias" [out], initialised as torch::nn::Linear does.
+class PointwiseImpl : public torch::nn::Module {
+ public:
+  PointwiseImpl(int in, int out);
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  torch::Tensor weight_, bias_;
+};
+TORCH_MODULE(Pointwise);
+
+// E_s: pointwise 3 -> 64 -> 128 -> width with leaky ReLU; one feature per vertex and frame.
+class SpatialEncoderImpl : public torch::nn::Module {
+ public:
+  explicit SpatialEncoderImpl(int width);
+  torch::Tensor forward(const torch::Tensor& x);  // [B, 3, N] -> [B, width, N]
+
+ private:
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
+};
+TORCH_MODULE(SpatialEncoder);
+
+// E_t. global: the whole frame flattened (3N) through Linear -> ReLU -> LSTM over the window's
+// frames -> Linear -> tanh, three channels per vertex. pointwise: an LSTM over each vertex's
+// feature trajectory, shared across vertices. none: no module (forward is never called).
+class TemporalEncoderImpl : public torch::nn::Module {
+ public:
+  explicit TemporalEncoderImpl(const NetworkOptions& options);
+  // pose [B, T, N, 3] (halved), features [B T, width, M] (M = N, or 1 when pooled)
+  // -> [B T, 3, N or M]
+  torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& features);
+
+ private:
+  NetworkOptions options_;
+  torch::nn::Linear global_in_{nullptr}, out_{nullptr};
+  Pointwise pointwise_in_{nullptr};
+  torch::nn::LSTM lstm_{nullptr};
+};
+TORCH_MODULE(TemporalEncoder);
+
+// AdaIN conditioned on the identity: instance-normalises x and applies a per-vertex scale and bias
+// computed from the identity's xyz by two pointwise layers. x [B, C, N], identity [B, 3, N].
+class AdaINImpl : public torch::nn::Module {
+ public:
+  explicit AdaINImpl(int channels);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& identity);
+
+ private:
+  Pointwise scale_{nullptr}, bias_{nullptr};
+};
+TORCH_MODULE(AdaIN);
+
+// SPAdaIN residual block: main path AdaIN -> ReLU -> fc -> AdaIN -> ReLU -> fc, plus a residual
+// path AdaIN -> ReLU -> fc, added.
+class SpadainBlockImpl : public torch::nn::Module {
+ public:
+  explicit SpadainBlockImpl(int channels);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& identity);
+
+ private:
+  AdaIN norm1_{nullptr}, norm2_{nullptr}, norm_skip_{nullptr};
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc_skip_{nullptr};
+};
+TORCH_MODULE(SpadainBlock);
+
+// G: fc C -> C, IN, SPAdaIN; fc -> C/2, IN, SPAdaIN; fc -> C/4, IN, SPAdaIN; fc -> 3, 2 tanh.
+class DecoderImpl : public torch::nn::Module {
+ public:
+  explicit DecoderImpl(int channels);
+  torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& identity);  // [B, C, N], [B, 3, N]
+
+ private:
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr}, fc4_{nullptr};
+  SpadainBlock block1_{nullptr}, block2_{nullptr}, block3_{nullptr};
+};
+TORCH_MODULE(Decoder);
+
+// E_s, E_t and G together: the identity takes the pose window's motion.
+class GeneratorImpl : public torch::nn::Module {
+ public:
+  explicit GeneratorImpl(const NetworkOptions& options);
+  // pose [B, T, N, 3] and identity [B, N_id, 3], metres, centred; returns [B, T, N_id, 3] metres.
+  // N_id must equal N unless pose_pool=max. Throws tstn::InvalidInput for other shapes.
+  torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& identity);
+  const NetworkOptions& options() const { return options_; }
+
+ private:
+  NetworkOptions options_;
+  SpatialEncoder spatial_{nullptr};
+  TemporalEncoder temporal_{nullptr};
+  Decoder decoder_{nullptr};
+};
+TORCH_MODULE(Generator);
+
+// D: the paper's MLP on the flattened frame (3N -> 512 -> 128 -> 1, ReLU, sigmoid), or a
+// vertex-count-independent pooled variant (pointwise 3 -> 64 -> 128, max over vertices, 128 -> 1).
+class DiscriminatorImpl : public torch::nn::Module {
+ public:
+  explicit DiscriminatorImpl(const NetworkOptions& options);
+  torch::Tensor forward(const torch::Tensor& frames);  // [B, N, 3] -> [B, 1], probability of real
+
+ private:
+  NetworkOptions options_;
+  torch::nn::Linear fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr};
+};
+TORCH_MODULE(Discriminator);
+
+std::int64_t count_parameters(const torch::nn::Module& module);
+
+}  // namespace tstn::network

@@ -1,0 +1,79 @@
+#include "tstn/network/inference/inference.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/network/model/device.h"
+#include "tstn/network/model/tensor_convert.h"
+
+namespace tstn::network {
+
+geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Vertices& identity,
+                                         const geometry::MeshSequence& motion, const InferenceOptions& options,
+                                         const geometry::Faces* template_faces) {
+  const NetworkOptions& o = generator->options();
+  const int T = o.window;
+  const int64_t F = motion.num_frames();
+  if (F == 0) throw InvalidInput("the motion has no frames");
+  if (o.num_vertices > 0 && o.pose_pool == PosePool::kNone && motion.num_vertices() != o.num_vertices) {
+    throw InvalidInput("the motion has " + std::to_string(motion.num_vertices()) + " vertices but the model's template has " +
+                       std::to_string(o.num_vertices), {}, "the motion must have the template's connectivity");
+  }
+  if (o.pose_pool == PosePool::kNone && identity.rows() != motion.num_vertices()) {
+    throw InvalidInput("the identity has " + std::to_string(identity.rows()) + " vertices and the motion " +
+                       std::to_string(motion.num_vertices()), {}, "both need the template's connectivity");
+  }
+  if (template_faces && (motion.F.rows() != template_faces->rows() || motion.F != *template_faces)) {
+    throw InvalidInput("the motion's faces differ from the model's template (" + std::to_string(motion.F.rows()) +
+                       " and " + std::to_string(template_faces->rows()) + " triangles)", {},
+                       "the motion must have the template's connectivity");
+  }
+  const torch::Device device = select_device(options.device);
+  const int stride = options.stride > 0 ? options.stride : std::max(1, T / 2);
+  torch::NoGradGuard no_grad;
+  generator->eval();
+
+  // Frames, padded with the last one up to a whole window.
+  torch::Tensor frames = to_tensor(motion, torch::kFloat32);  // [F, N, 3]
+  const torch::Tensor centroids = frames.mean(1, true);       // [F, 1, 3]
+  frames = frames - centroids;
+  if (F < T) frames = torch::cat({frames, frames.slice(0, F - 1, F).expand({T - F, frames.size(1), 3})});
+  const int64_t padded = frames.size(0);
+  const torch::Tensor id = centre_frames(to_tensor(identity, torch::kFloat32)).unsqueeze(0).to(device);
+
+  std::vector<int64_t> starts;
+  for (int64_t s = 0; s + T <= padded; s += stride) starts.push_back(s);
+  if (starts.back() + T < padded) starts.push_back(padded - T);
+
+  // sin^2 weights, never zero, largest mid-window: each frame leans on the windows where it sits
+  // in the middle, and a frame's weight changes smoothly from one window to the next.
+  std::vector<float> w(static_cast<std::size_t>(T));
+  for (int k = 0; k < T; ++k) w[static_cast<std::size_t>(k)] = static_cast<float>(std::pow(std::sin(M_PI * (k + 0.5) / T), 2));
+  const torch::Tensor weights = torch::tensor(w).reshape({T, 1, 1});
+  const int64_t Nid = identity.rows();
+  torch::Tensor sum = torch::zeros({padded, Nid, 3});
+  torch::Tensor total = torch::zeros({padded, 1, 1});
+  const int per_batch = std::max(1, options.windows_per_batch);
+  for (std::size_t b = 0; b < starts.size(); b += static_cast<std::size_t>(per_batch)) {
+    std::vector<torch::Tensor> batch;
+    const std::size_t end = std::min(starts.size(), b + static_cast<std::size_t>(per_batch));
+    for (std::size_t k = b; k < end; ++k) batch.push_back(frames.slice(0, starts[k], starts[k] + T));
+    const auto pose = torch::stack(batch).to(device);
+    const auto pred = generator->forward(pose, id.expand({pose.size(0), Nid, 3})).to(torch::kCPU);
+    for (std::size_t k = b; k < end; ++k) {
+      const auto s = starts[k];
+      sum.slice(0, s, s + T) += pred[static_cast<int64_t>(k - b)] * weights;
+      total.slice(0, s, s + T) += weights;
+    }
+  }
+  const torch::Tensor out = (sum / total).slice(0, 0, F) + centroids;
+  geometry::MeshSequence result;
+  result.fps = motion.fps;
+  result.F = o.pose_pool == PosePool::kNone ? motion.F : geometry::Faces();
+  result.frames = to_frames(out);
+  return result;
+}
+
+}  // namespace tstn::network

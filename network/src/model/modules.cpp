@@ -1,0 +1,189 @@
+#include "tstn/network/model/modules.h"
+
+#include <cmath>
+
+#include <torch/torch.h>
+
+#include "tstn/geometry/core/error.h"
+#include "shape_string.h"
+
+namespace tstn::network {
+torch::Tensor instance_norm(const torch::Tensor& x, double eps) {
+  // at::instance_norm fuses the statistics and the normalisation (one pass, one saved tensor)
+  // where the textbook expression keeps four full-size intermediates for the backward pass.
+  return at::instance_norm(x, /*weight=*/{}, /*bias=*/{}, /*running_mean=*/{}, /*running_var=*/{},
+                           /*use_input_stats=*/true, /*momentum=*/0.0, eps, /*cudnn_enabled=*/false);
+}
+
+PointwiseImpl::PointwiseImpl(int in, int out) {
+  weight_ = register_parameter("weight", torch::empty({out, in}));
+  bias_ = register_parameter("bias", torch::empty({out}));
+  // torch::nn::Linear's initialisation, in its order, so seeded runs start where they used to.
+  torch::NoGradGuard no_grad;
+  torch::nn::init::kaiming_uniform_(weight_, std::sqrt(5.0));
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+  bias_.uniform_(-bound, bound);
+}
+
+torch::Tensor PointwiseImpl::forward(const torch::Tensor& x) {
+  return torch::conv1d(x, weight_.unsqueeze(2), bias_);
+}
+
+SpatialEncoderImpl::SpatialEncoderImpl(int width)
+    : fc1_(register_module("fc1", Pointwise(3, 64))),
+      fc2_(register_module("fc2", Pointwise(64, 128))),
+      fc3_(register_module("fc3", Pointwise(128, width))) {}
+
+torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& x) {
+  auto h = torch::leaky_relu(fc1_->forward(x), 0.2);
+  h = torch::leaky_relu(fc2_->forward(h), 0.2);
+  return torch::leaky_relu(fc3_->forward(h), 0.2);
+}
+
+TemporalEncoderImpl::TemporalEncoderImpl(const NetworkOptions& options) : options_(options) {
+  if (options.temporal == Temporal::kGlobal) {
+    const int flat = 3 * options.num_vertices;
+    global_in_ = register_module("project_in", torch::nn::Linear(flat, options.global_hidden));
+    lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.global_hidden, options.lstm_hidden)
+                                                        .num_layers(options.lstm_layers)));
+    out_ = register_module("project_out", torch::nn::Linear(options.lstm_hidden, flat));
+  } else if (options.temporal == Temporal::kPointwise) {
+    pointwise_in_ = register_module("project_in", Pointwise(options.width, options.pointwise_hidden));
+    lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.pointwise_hidden, options.pointwise_hidden)));
+    out_ = register_module("project_out", torch::nn::Linear(options.pointwise_hidden, 3));
+  }
+}
+
+torch::Tensor TemporalEncoderImpl::forward(const torch::Tensor& pose, const torch::Tensor& features) {
+  const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
+  if (options_.temporal == Temporal::kGlobal) {
+    auto h = torch::relu(global_in_->forward(pose.reshape({B, T, 3 * N})));  // [B, T, H]
+    auto seq = std::get<0>(lstm_->forward(h.transpose(0, 1)));                // [T, B, hidden]
+    auto y = torch::tanh(out_->forward(seq.transpose(0, 1))).reshape({B, T, N, 3});
+    return y.permute({0, 1, 3, 2}).reshape({B * T, 3, N});
+  }
+  // Pointwise: every vertex's trajectory is one LSTM sequence, M vertices (or 1 pooled code).
+  const int64_t M = features.size(2), P = options_.pointwise_hidden;
+  auto h = torch::relu(pointwise_in_->forward(features));                         // [B T, P, M]
+  auto seq = h.reshape({B, T, P, M}).permute({1, 0, 3, 2}).reshape({T, B * M, P});  // [T, B M, P]
+  auto y = torch::tanh(out_->forward(std::get<0>(lstm_->forward(seq))));            // [T, B M, 3]
+  return y.reshape({T, B, M, 3}).permute({1, 0, 3, 2}).reshape({B * T, 3, M});
+}
+
+AdaINImpl::AdaINImpl(int channels)
+    : scale_(register_module("scale", Pointwise(3, channels))),
+      bias_(register_module("bias", Pointwise(3, channels))) {}
+
+torch::Tensor AdaINImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
+  return instance_norm(x) * scale_->forward(identity) + bias_->forward(identity);
+}
+
+SpadainBlockImpl::SpadainBlockImpl(int c)
+    : norm1_(register_module("norm1", AdaIN(c))), norm2_(register_module("norm2", AdaIN(c))),
+      norm_skip_(register_module("norm_skip", AdaIN(c))),
+      fc1_(register_module("fc1", Pointwise(c, c))), fc2_(register_module("fc2", Pointwise(c, c))),
+      fc_skip_(register_module("fc_skip", Pointwise(c, c))) {}
+
+torch::Tensor SpadainBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
+  auto h = fc1_->forward(torch::relu(norm1_->forward(x, identity)));
+  h = fc2_->forward(torch::relu(norm2_->forward(h, identity)));
+  const auto skip = fc_skip_->forward(torch::relu(norm_skip_->forward(x, identity)));
+  return h + skip;
+}
+
+DecoderImpl::DecoderImpl(int c)
+    : fc1_(register_module("fc1", Pointwise(c, c))),
+      fc2_(register_module("fc2", Pointwise(c, c / 2))),
+      fc3_(register_module("fc3", Pointwise(c / 2, c / 4))),
+      fc4_(register_module("fc4", Pointwise(c / 4, 3))),
+      block1_(register_module("block1", SpadainBlock(c))),
+      block2_(register_module("block2", SpadainBlock(c / 2))),
+      block3_(register_module("block3", SpadainBlock(c / 4))) {}
+
+torch::Tensor DecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& identity) {
+  auto h = block1_->forward(instance_norm(fc1_->forward(z)), identity);
+  h = block2_->forward(instance_norm(fc2_->forward(h)), identity);
+  h = block3_->forward(instance_norm(fc3_->forward(h)), identity);
+  return 2.0 * torch::tanh(fc4_->forward(h));
+}
+
+GeneratorImpl::GeneratorImpl(const NetworkOptions& options) : options_(options) {
+  options.validate();
+  spatial_ = register_module("spatial", SpatialEncoder(options.width));
+  if (options.temporal != Temporal::kNone) temporal_ = register_module("temporal", TemporalEncoder(options));
+  decoder_ = register_module("decoder", Decoder(options.decoder_channels()));
+}
+
+torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
+  if (pose_in.dim() != 4 || pose_in.size(3) != 3 || identity_in.dim() != 3 || identity_in.size(2) != 3 ||
+      pose_in.size(0) != identity_in.size(0)) {
+    throw InvalidInput("the generator takes a pose window [B, T, N, 3] and an identity [B, N, 3], got " +
+                       internal::shape_string(pose_in) + " and " + internal::shape_string(identity_in));
+  }
+  const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
+  if (T != options_.window) {
+    throw InvalidInput("the window has " + std::to_string(T) + " frames, the model was built for T = " +
+                       std::to_string(options_.window));
+  }
+  if (options_.pose_pool == PosePool::kNone && N != Nid) {
+    throw InvalidInput("the pose has " + std::to_string(N) + " vertices and the identity " + std::to_string(Nid) +
+                       "; they must match unless pose_pool=max");
+  }
+  if (options_.temporal == Temporal::kGlobal && N != options_.num_vertices) {
+    throw InvalidInput("the pose has " + std::to_string(N) + " vertices, the model's template " +
+                       std::to_string(options_.num_vertices));
+  }
+  // Coordinates are halved before the network; the decoder's 2 tanh spans the result.
+  const auto pose = 0.5 * pose_in;
+  const auto frames = pose.reshape({B * T, N, 3}).transpose(1, 2);  // [B T, 3, N]
+  const auto id = (0.5 * identity_in).transpose(1, 2).unsqueeze(1).expand({B, T, 3, Nid}).reshape({B * T, 3, Nid});
+  auto features = spatial_->forward(frames);  // [B T, W, N]
+  if (options_.pose_pool == PosePool::kMax) features = std::get<0>(features.max(2, /*keepdim=*/true));  // [B T, W, 1]
+  std::vector<torch::Tensor> parts;
+  parts.push_back(features.expand({B * T, options_.width, Nid}));
+  if (options_.temporal != Temporal::kNone) {
+    parts.push_back(temporal_->forward(pose, features).expand({B * T, 3, Nid}));
+  }
+  parts.push_back(id);
+  const auto z = torch::cat(parts, 1);  // [B T, C, N_id]
+  return decoder_->forward(z, id).reshape({B, T, 3, Nid}).transpose(2, 3);
+}
+
+DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(options) {
+  if (options.pooled_discriminator) {
+    fc1_ = register_module("fc1", torch::nn::Linear(3, 64));
+    fc2_ = register_module("fc2", torch::nn::Linear(64, 128));
+    fc3_ = register_module("fc3", torch::nn::Linear(128, 1));
+  } else {
+    if (options.num_vertices <= 0) throw InvalidInput("the MLP discriminator needs the vertex count");
+    fc1_ = register_module("fc1", torch::nn::Linear(3 * options.num_vertices, 512));
+    fc2_ = register_module("fc2", torch::nn::Linear(512, 128));
+    fc3_ = register_module("fc3", torch::nn::Linear(128, 1));
+  }
+}
+
+torch::Tensor DiscriminatorImpl::forward(const torch::Tensor& frames_in) {
+  if (frames_in.dim() != 3 || frames_in.size(2) != 3) {
+    throw InvalidInput("the discriminator takes frames [B, N, 3], got " + internal::shape_string(frames_in));
+  }
+  const auto frames = 0.5 * frames_in;
+  if (options_.pooled_discriminator) {
+    auto h = torch::relu(fc2_->forward(torch::relu(fc1_->forward(frames))));
+    return torch::sigmoid(fc3_->forward(std::get<0>(h.max(1))));
+  }
+  if (frames.size(1) != options_.num_vertices) {
+    throw InvalidInput("the discriminator was built for " + std::to_string(options_.num_vertices) +
+                       " vertices, got " + std::to_string(frames.size(1)));
+  }
+  auto h = torch::relu(fc1_->forward(frames.reshape({frames.size(0), -1})));
+  h = torch::relu(fc2_->forward(h));
+  return torch::sigmoid(fc3_->forward(h));
+}
+
+std::int64_t count_parameters(const torch::nn::Module& module) {
+  std::int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+}  // namespace tstn::network

@@ -1,0 +1,56 @@
+#include "tstn/network/model/options.h"
+
+#include "tstn/geometry/core/error.h"
+
+namespace tstn::network {
+
+void NetworkOptions::validate() const {
+  if (window < 1 || window > 8) throw InvalidInput("the window T must lie in [1, 8], got " + std::to_string(window));
+  if (width < 8) throw InvalidInput("the width must be at least 8, got " + std::to_string(width));
+  if (num_vertices < 0) throw InvalidInput("the vertex count cannot be negative");
+  if (temporal == Temporal::kGlobal && num_vertices == 0) {
+    throw InvalidInput("temporal=global flattens whole frames, so it needs the template's vertex count");
+  }
+  if (temporal == Temporal::kGlobal && pose_pool == PosePool::kMax) {
+    throw InvalidInput("temporal=global depends on the vertex count, which pose_pool=max is meant to avoid",
+                       {}, "use temporal=pointwise or none with pose_pool=max");
+  }
+  if (!pooled_discriminator && num_vertices == 0) {
+    throw InvalidInput("the MLP discriminator needs the template's vertex count", {}, "or use the pooled discriminator");
+  }
+  if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
+    throw InvalidInput("hidden sizes and layer counts must be positive");
+  }
+}
+
+int NetworkOptions::decoder_channels() const { return width + (temporal == Temporal::kNone ? 0 : 3) + 3; }
+
+NetworkOptions single_frame_options(int num_vertices, int width) {
+  NetworkOptions o;
+  o.num_vertices = num_vertices;
+  o.window = 1;
+  o.width = width;
+  o.temporal = Temporal::kNone;
+  return o;
+}
+
+Temporal parse_temporal(const std::string& name) {
+  if (name == "global") return Temporal::kGlobal;
+  if (name == "pointwise") return Temporal::kPointwise;
+  if (name == "none") return Temporal::kNone;
+  throw InvalidInput("unknown temporal encoder '" + name + "'", {}, "use global, pointwise or none");
+}
+
+std::string to_string(Temporal t) {
+  return t == Temporal::kGlobal ? "global" : t == Temporal::kPointwise ? "pointwise" : "none";
+}
+
+PosePool parse_pose_pool(const std::string& name) {
+  if (name == "none") return PosePool::kNone;
+  if (name == "max") return PosePool::kMax;
+  throw InvalidInput("unknown pose pooling '" + name + "'", {}, "use none or max");
+}
+
+std::string to_string(PosePool p) { return p == PosePool::kMax ? "max" : "none"; }
+
+}  // namespace tstn::network

@@ -1,0 +1,266 @@
+#include "tstn/network/training/trainer.h"
+
+#include "tstn/network/training/process_group.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <sstream>
+
+#include "tstn/geometry/core/atomic_file.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/random.h"
+#include "tstn/geometry/mesh/edges.h"
+#include "tstn/network/model/device.h"
+#include "tstn/network/model/internal/checkpoint_archive.h"
+#include "tstn/network/model/tensor_convert.h"
+
+namespace tstn::network {
+namespace {
+
+std::uint64_t mix(std::uint64_t x) { return geometry::splitmix64(x); }
+
+std::uint64_t key(std::uint64_t seed, std::int64_t step, std::uint64_t salt) {
+  return mix(mix(mix(seed) ^ static_cast<std::uint64_t>(step)) ^ salt);
+}
+
+// Names the first architecture option that differs.
+void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::string& file) {
+  auto differ = [&](const char* what, const std::string& x, const std::string& y) {
+    throw ModelError("the checkpoint was trained with " + std::string(what) + " " + x + ", this run asks for " + y,
+                     {file}, "use the same architecture options, or start a new run");
+  };
+  if (a.num_vertices != b.num_vertices) differ("a template of vertex count", std::to_string(a.num_vertices), std::to_string(b.num_vertices));
+  if (a.window != b.window) differ("window", std::to_string(a.window), std::to_string(b.window));
+  if (a.width != b.width) differ("width", std::to_string(a.width), std::to_string(b.width));
+  if (a.temporal != b.temporal) differ("temporal", to_string(a.temporal), to_string(b.temporal));
+  if (a.pose_pool != b.pose_pool) differ("pose_pool", to_string(a.pose_pool), to_string(b.pose_pool));
+  if (a.global_hidden != b.global_hidden || a.lstm_hidden != b.lstm_hidden || a.lstm_layers != b.lstm_layers ||
+      a.pointwise_hidden != b.pointwise_hidden || a.pooled_discriminator != b.pooled_discriminator) {
+    differ("other hidden sizes", "", "different ones");
+  }
+}
+
+torch::Tensor stack(const std::vector<torch::Tensor>& v, const torch::Device& d) { return torch::stack(v).to(d); }
+
+}  // namespace
+
+Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std::shared_ptr<const ExampleSource> source)
+    : network_(network), options_(options), source_(std::move(source)), device_(select_device(options.device)) {
+  if (!source_) throw InvalidInput("the trainer needs examples");
+  if (network_.num_vertices == 0) network_.num_vertices = static_cast<int>(source_->num_vertices());
+  network_.validate();
+  if (network_.num_vertices != source_->num_vertices()) {
+    throw InvalidInput("the model is for " + std::to_string(network_.num_vertices) + " vertices, the data has " +
+                       std::to_string(source_->num_vertices()));
+  }
+  if (network_.window != source_->window()) {
+    throw InvalidInput("the model's window is " + std::to_string(network_.window) + " frames, the data's " +
+                       std::to_string(source_->window()));
+  }
+  if (source_->size(geometry::Split::kTrain) == 0) throw InvalidInput("there are no training windows");
+  if (options_.batch < 1 || options_.steps_per_epoch < 1 || options_.epochs < 0) {
+    throw InvalidInput("batch and steps per epoch must be positive");
+  }
+  torch::manual_seed(options_.seed);
+  generator_ = Generator(network_);
+  discriminator_ = Discriminator(network_);
+  generator_->to(device_);
+  discriminator_->to(device_);
+  const auto adam = torch::optim::AdamOptions(options_.learning_rate).betas({0.9, 0.999});
+  g_optimizer_ = std::make_unique<torch::optim::Adam>(generator_->parameters(), adam);
+  // D has its own optimiser over its own parameters (the reference's D never trains).
+  d_optimizer_ = std::make_unique<torch::optim::Adam>(discriminator_->parameters(), adam);
+  edges_ = to_tensor(geometry::edges(source_->faces()), device_);
+}
+
+Trainer::~Trainer() = default;
+
+void Trainer::set_process_group(std::shared_ptr<ProcessGroup> group) {
+  group_ = std::move(group);
+  if (!group_) return;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> all = generator_->parameters();
+  for (const auto& p : discriminator_->parameters()) all.push_back(p);
+  group_->broadcast(all);
+}
+
+StepLosses Trainer::step() {
+  const std::size_t n = source_->size(geometry::Split::kTrain);
+  std::vector<torch::Tensor> poses, identities, targets;
+  const std::uint64_t first = group_ ? static_cast<std::uint64_t>(group_->rank()) * static_cast<std::uint64_t>(options_.batch) : 0;
+  for (int b = 0; b < options_.batch; ++b) {
+    const Example e = source_->get(geometry::Split::kTrain, key(options_.seed, step_, first + static_cast<std::uint64_t>(b)) % n);
+    poses.push_back(e.pose);
+    identities.push_back(e.identity);
+    targets.push_back(e.target);
+  }
+  const auto pose = stack(poses, device_), identity = stack(identities, device_), target = stack(targets, device_);
+  const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
+  StepLosses out;
+  generator_->train();
+  discriminator_->train();
+  const bool adversarial = options_.weights.adversarial > 0;
+  if (adversarial) {
+    torch::Tensor fake;
+    {
+      torch::NoGradGuard no_grad;
+      fake = generator_->forward(pose, identity).reshape({B * T, N, 3});
+    }
+    d_optimizer_->zero_grad();
+    const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
+                                         discriminator_->forward(fake));
+    loss.backward();
+    if (group_) group_->average_gradients(discriminator_->parameters());
+    d_optimizer_->step();
+    out.discriminator = loss.item<double>();
+  }
+  g_optimizer_->zero_grad();
+  const auto pred = generator_->forward(pose, identity);
+  torch::Tensor total = torch::zeros({}, pred.options());
+  const LossWeights& w = options_.weights;
+  if (w.reconstruction > 0) {
+    const auto l = reconstruction_loss(pred, target);
+    out.reconstruction = l.item<double>();
+    total = total + w.reconstruction * l;
+  }
+  if (w.intrinsic > 0) {
+    const auto l = intrinsic_loss(pred, identity, edges_);
+    out.intrinsic = l.item<double>();
+    total = total + w.intrinsic * l;
+  }
+  if (w.extrinsic > 0) {
+    torch::Generator subset = at::detail::createCPUGenerator(key(options_.seed, step_, 0xE27u));
+    const auto l = extrinsic_loss(pred, target, options_.extrinsic_budget, &subset);
+    out.extrinsic = l.item<double>();
+    total = total + w.extrinsic * l;
+  }
+  if (adversarial) {
+    const auto l = generator_adversarial_loss(discriminator_->forward(pred.reshape({B * T, N, 3})));
+    out.adversarial = l.item<double>();
+    total = total + w.adversarial * l;
+  }
+  total.backward();
+  if (group_) group_->average_gradients(generator_->parameters());
+  g_optimizer_->step();
+  out.generator_total = total.item<double>();
+  if (group_) {
+    const auto mean = group_->average({out.reconstruction, out.intrinsic, out.extrinsic, out.adversarial,
+                                       out.discriminator, out.generator_total});
+    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5]};
+  }
+  ++step_;
+  return out;
+}
+
+std::pair<double, double> Trainer::validate(int count) {
+  const std::size_t n = source_->size(geometry::Split::kValidation);
+  if (count <= 0 || n == 0) return {-1.0, -1.0};
+  torch::NoGradGuard no_grad;
+  generator_->eval();
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(count), n);
+  double rmsd = 0, rec = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Example e = source_->get(geometry::Split::kValidation, i * n / k);
+    const auto pred = generator_->forward(e.pose.unsqueeze(0).to(device_), e.identity.unsqueeze(0).to(device_));
+    const auto target = e.target.unsqueeze(0).to(device_);
+    rec += reconstruction_loss(pred, target).item<double>();
+    rmsd += (pred - target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
+  }
+  return {rmsd / static_cast<double>(k), rec / static_cast<double>(k)};
+}
+
+void Trainer::run(const std::function<void(int, const StepLosses&)>& on_step,
+                  const std::function<void(const EpochReport&)>& on_epoch) {
+  while (epoch_ < options_.epochs) {
+    const auto start = std::chrono::steady_clock::now();
+    EpochReport report;
+    report.epoch = epoch_ + 1;
+    for (int s = 0; s < options_.steps_per_epoch; ++s) {
+      const StepLosses l = step();
+      report.mean.reconstruction += l.reconstruction / options_.steps_per_epoch;
+      report.mean.intrinsic += l.intrinsic / options_.steps_per_epoch;
+      report.mean.extrinsic += l.extrinsic / options_.steps_per_epoch;
+      report.mean.adversarial += l.adversarial / options_.steps_per_epoch;
+      report.mean.discriminator += l.discriminator / options_.steps_per_epoch;
+      report.mean.generator_total += l.generator_total / options_.steps_per_epoch;
+      if (on_step) on_step(s + 1, l);
+    }
+    std::tie(report.validation_rmsd, report.validation_rec) = validate(options_.validation_examples);
+    ++epoch_;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (on_epoch) on_epoch(report);
+  }
+}
+
+std::string Trainer::parameter_checksum() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&h](const torch::Tensor& t) {
+    const auto c = t.detach().to(torch::kCPU).contiguous();
+    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(c.nbytes()); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  };
+  for (const auto& p : generator_->parameters()) add(p);
+  for (const auto& p : discriminator_->parameters()) add(p);
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+void Trainer::save(const std::filesystem::path& path) const {
+  torch::serialize::OutputArchive archive;
+  CheckpointInfo info;
+  info.schema = internal::kCheckpointSchema;
+  info.network = network_;
+  info.step = step_;
+  info.epoch = epoch_;
+  info.seed = options_.seed;
+  info.body = options_.body;
+  info.decimate = options_.decimate;
+  internal::write_checkpoint_header(archive, info, source_->faces());
+  torch::serialize::OutputArchive g, d, go, dopt;
+  generator_->save(g);
+  discriminator_->save(d);
+  g_optimizer_->save(go);
+  d_optimizer_->save(dopt);
+  archive.write("generator", g);
+  archive.write("discriminator", d);
+  archive.write("g_optimizer", go);
+  archive.write("d_optimizer", dopt);
+  geometry::write_file_atomically(path, [&archive](std::ostream& out) { archive.save_to(out); });
+}
+
+void Trainer::resume(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  auto archive = internal::open_checkpoint(path);
+  const CheckpointInfo info = internal::read_checkpoint_info(archive, file);
+  require_same(info.network, network_, file);
+  {
+    torch::serialize::InputArchive probe;
+    try {
+      archive.read("g_optimizer", probe);
+    } catch (const std::exception&) {
+      throw ModelError("the file is an inference-only model, without the optimiser state a resume needs", {file},
+                       "resume from the training checkpoint instead");
+    }
+  }
+  try {
+    torch::serialize::InputArchive g, d, go, dopt;
+    archive.read("generator", g);
+    archive.read("discriminator", d);
+    archive.read("g_optimizer", go);
+    archive.read("d_optimizer", dopt);
+    generator_->load(g);
+    discriminator_->load(d);
+    g_optimizer_->load(go);
+    d_optimizer_->load(dopt);
+  } catch (const std::exception&) {
+    throw ModelError("the checkpoint's modules or optimiser state do not load", {file}, "it is damaged; train again");
+  }
+  generator_->to(device_);
+  discriminator_->to(device_);
+  step_ = info.step;
+  epoch_ = info.epoch;
+}
+
+}  // namespace tstn::network

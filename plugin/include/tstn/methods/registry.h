@@ -1,0 +1,55 @@
+// The registry of shape-transfer methods (docs/design.md, Plugin interface): each is created by name
+// with one options struct for all, and each entry carries the metadata that callers need, so that
+// no caller compares method names. "tstn" is the temporal network (the shipped model by default),
+// "npt" the single-frame network baseline (a model trained with --window 1 --temporal none), "dt"
+// deformation transfer and "cpst" contact-preserving transfer
+// (tstn/geometry/baselines/deformation_transfer.h and contact_preserving_transfer.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tstn/geometry/baselines/contact_preserving_transfer.h"
+#include "tstn/methods/transfer_method.h"
+
+namespace tstn {
+
+struct MethodOptions {
+  std::string model;            // networks: checkpoint file (tstn: empty means the shipped model)
+  std::string device = "cpu";   // networks: cpu, cuda, cuda:N or auto
+  int stride = 0;               // networks: frames between windows (0: half a window)
+  // needs_body_parts: the template's body parts (BodyModel::part_labels and the skeleton's parents).
+  std::vector<int> part_labels;
+  std::vector<int> part_parents;
+  geometry::ContactPreservingOptions cpst;
+};
+
+// What a registered method is and needs.
+struct MethodInfo {
+  std::string name;              // the registry name
+  std::string summary;           // one line, for --help and listings
+  bool is_network = false;       // a learned model: takes MethodOptions::model, device and stride
+  bool has_default_model = false;  // is_network: the shipped model serves when no model is given
+  bool needs_body_parts = false; // MethodOptions::part_labels and part_parents must be set
+  bool needs_source_rest = false;  // set_source_rest() before transfer()
+  bool needs_rest_identity = false;  // the identity must be at rest (else: any pose)
+  bool in_default_table = false; // evaluated by `tstn evaluate` when no method is named
+};
+
+// Every registered method, in registry order.
+const std::vector<MethodInfo>& registered_methods();
+// The known names, in registry order.
+std::vector<std::string> method_names();
+// "tstn, npt, dt, cpst": the names for messages.
+std::string method_name_list();
+// The entry of `name`. Throws tstn::InvalidInput for an unknown name, listing the known ones.
+const MethodInfo& method_info(const std::string& name);
+
+// Creates a method. Throws tstn::InvalidInput for an unknown name, listing the known ones.
+TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& options = {});
+
+// "name" or "name:model-file" (as `tstn evaluate` takes methods): the name, and the model in
+// options.model when given.
+TransferMethod::Ptr create_method_from_spec(const std::string& spec, MethodOptions options = {});
+
+}  // namespace tstn

@@ -1,0 +1,74 @@
+// The network behind TransferMethod: the only plugin translation unit with libtorch.
+#include <chrono>
+
+#include <torch/torch.h>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/methods/default_model.h"
+#include "network_method.h"
+#include "tstn/network/inference/inference.h"
+#include "tstn/network/model/checkpoint.h"
+
+namespace tstn::internal {
+namespace {
+
+class NetworkMethod final : public TransferMethod {
+ public:
+  NetworkMethod(bool single_frame, const MethodOptions& options)
+      : TransferMethod(single_frame ? "npt" : "tstn"), single_frame_(single_frame), options_(options) {}
+
+ protected:
+  void do_prepare() override {
+    std::filesystem::path path = options_.model;
+    if (path.empty() && !single_frame_) path = default_model_path();
+    if (path.empty()) {
+      throw InvalidInput(name() + " needs a model file", {},
+                         single_frame_ ? "train one with tstn train --window 1 --temporal none and pass npt:FILE.pt"
+                                       : "pass tstn:FILE.pt, set TSTN_MODEL, or install the shipped model");
+    }
+    model_ = network::load_model(path, options_.device);
+    const auto& o = model_.info.network;
+    if (single_frame_ && (o.window != 1 || o.temporal != network::Temporal::kNone)) {
+      throw ModelError("npt is the single-frame baseline, but this model has window " + std::to_string(o.window) +
+                           " and temporal=" + network::to_string(o.temporal),
+                       {path.string()}, "use tstn:" + path.string() + ", or train with --window 1 --temporal none");
+    }
+    path_ = path;
+  }
+
+  bool accepts_other_topology() const override {
+    return prepared() && model_.info.network.pose_pool == network::PosePool::kMax;
+  }
+
+  geometry::MeshSequence do_transfer(const geometry::Mesh& identity, const geometry::MeshSequence& motion,
+                                     TransferTimings& timings) override {
+    const auto start = std::chrono::steady_clock::now();
+    network::InferenceOptions inference;
+    inference.stride = options_.stride;
+    inference.device = options_.device;
+    geometry::MeshSequence out;
+    try {
+      out = network::transfer_sequence(model_.generator, identity.V, motion, inference, &model_.faces);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(e.reason() + " (model " + path_.string() + ")", e.where(), e.hint());
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    timings.frame_seconds.assign(static_cast<std::size_t>(out.num_frames()),
+                                 seconds / static_cast<double>(std::max<Eigen::Index>(1, out.num_frames())));
+    return out;
+  }
+
+ private:
+  bool single_frame_;
+  MethodOptions options_;
+  network::LoadedModel model_;
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+TransferMethod::Ptr make_network_method(bool single_frame, const MethodOptions& options) {
+  return std::make_unique<NetworkMethod>(single_frame, options);
+}
+
+}  // namespace tstn::internal

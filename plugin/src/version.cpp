@@ -1,7 +1,0 @@
-#include "tstn/plugin/version.h"
-
-namespace tstn {
-
-std::string_view version() { return TSTN_VERSION; }
-
-}  // namespace tstn

@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/dataset/dataset.h"
+#include "tstn/geometry/dataset/dataset_reader.h"
+#include "tstn/geometry/motion/motion_source.h"
+#include "test_support.h"
+
+namespace tstn::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expect_error;
+using test::TempDir;
+
+DatasetPlanOptions tiny() {
+  DatasetPlanOptions o;
+  o.body = "procedural:600";
+  o.train_identities = 2;
+  o.validation_identities = 1;
+  o.motions = {"walk", "squat"};
+  o.frames_per_motion = 8;
+  return o;
+}
+
+// One generated dataset shared by the tests that only read it.
+const fs::path& tiny_dataset() {
+  static TempDir dir;
+  static const fs::path path = [] {
+    generate_dataset(plan_dataset(tiny()), dir / "ds");
+    return dir / "ds";
+  }();
+  return path;
+}
+
+TEST(DatasetPlan, SplitsIdentitiesAndMotions) {
+  const DatasetSpec spec = plan_dataset(tiny());
+  ASSERT_EQ(spec.identities.size(), 3u);
+  EXPECT_EQ(spec.identities[0].split, Split::kTrain);
+  EXPECT_EQ(spec.identities[2].split, Split::kValidation);
+  EXPECT_NE(spec.identities[0].beta, spec.identities[1].beta);
+  ASSERT_EQ(spec.motions.size(), 4u);
+  std::set<std::string> names;
+  for (const auto& m : spec.motions) names.insert(m.name);
+  EXPECT_EQ(names.size(), 4u);
+  // The default paper split.
+  DatasetPlanOptions paper;
+  const DatasetSpec p = plan_dataset(paper);
+  int train = 0;
+  for (const auto& i : p.identities) train += i.split == Split::kTrain;
+  EXPECT_EQ(train, 18);
+  EXPECT_EQ(p.identities.size(), 27u);
+  DatasetPlanOptions bad = tiny();
+  bad.motions = {"moonwalk"};
+  EXPECT_THROW(plan_dataset(bad), InvalidInput);
+}
+
+TEST(DatasetPlan, MocapFilesSplitDisjointly) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  DatasetPlanOptions o = tiny();
+  o.motions = {(data / "mocap" / "cmu").string()};
+  const DatasetSpec spec = plan_dataset(o);
+  ASSERT_EQ(spec.motions.size(), 5u);
+  std::set<std::string> train, val;
+  for (const auto& m : spec.motions) (m.split == Split::kTrain ? train : val).insert(m.source);
+  EXPECT_EQ(train.size(), 3u);
+  EXPECT_EQ(val.size(), 2u);
+  for (const auto& s : val) EXPECT_EQ(train.count(s), 0u);
+}
+
+TEST(Dataset, ReaderSeesWhatWasGenerated) {
+  const DatasetReader r(tiny_dataset());
+  EXPECT_EQ(r.num_identities(), 3);
+  EXPECT_EQ(r.num_motions(), 4);
+  EXPECT_EQ(r.identities(Split::kTrain), (std::vector<int>{0, 1}));
+  EXPECT_EQ(r.identities(Split::kValidation), (std::vector<int>{2}));
+  for (int m = 0; m < 4; ++m) EXPECT_EQ(r.num_frames(m), 8);
+  EXPECT_NO_THROW(r.verify());
+  // Identities only perform their own split's motions.
+  EXPECT_THROW(r.frames(2, r.motions(Split::kTrain)[0], 0, 4), InvalidInput);
+  EXPECT_THROW(r.frames(0, 0, 6, 4), InvalidInput);
+}
+
+TEST(Dataset, FramesAreTheBodyPosedByTheMotion) {
+  const DatasetReader r(tiny_dataset());
+  const DatasetSpec& spec = r.spec();
+  const auto body = load_body_model(spec.body);
+  const Eigen::VectorXd beta = Eigen::Map<const Eigen::VectorXd>(spec.identities[1].beta.data(), 10);
+  // Rest meshes are float32 copies of the shaped body.
+  const Mesh rest = r.rest_mesh(1);
+  EXPECT_LT((rest.V - body->rest_vertices(beta)).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(rest.F, body->faces());
+  // Without dynamics the frames are exactly the posed body (to float precision); dynamics only
+  // adds a small secondary offset.
+  MotionSourceOptions o;
+  o.max_frames = 8;
+  o.seconds = 8 / 30.0;
+  const Motion walk = load_motion("walk", *body, o);
+  const MeshSequence expected = animate(*body, beta, body_poses(walk, *body, beta), 30.0);
+  const MeshSequence got = r.sequence(1, 0);
+  ASSERT_EQ(got.num_frames(), 8);
+  for (int t = 0; t < 8; ++t) {
+    const double d = (got.frames[t] - expected.frames[t]).rowwise().norm().maxCoeff();
+    EXPECT_LT(d, 0.04) << t;  // the clamp of the secondary motion
+  }
+  EXPECT_LT((got.frames[0] - expected.frames[0]).cwiseAbs().maxCoeff(), 1e-6);  // starts at rest
+}
+
+TEST(Dataset, WindowsCoverPairsMotionsAndStarts) {
+  const DatasetReader r(tiny_dataset());
+  WindowOptions o;
+  o.length = 4;
+  o.stride = 2;
+  const auto train = r.windows(Split::kTrain, o);
+  // 2 identities -> 2 ordered pairs, 2 motions, starts 0, 2, 4.
+  EXPECT_EQ(train.size(), 2u * 2u * 3u);
+  for (const auto& w : train) {
+    EXPECT_NE(w.source, w.target);
+    EXPECT_LE(w.first_frame + 4, 8);
+    EXPECT_GE(w.identity_motion, 0);
+    EXPECT_EQ(r.spec().motions[static_cast<std::size_t>(w.identity_motion)].split, Split::kTrain);
+  }
+  EXPECT_TRUE(r.windows(Split::kValidation, o).empty());  // one validation identity: no pairs
+  o.include_same = true;
+  EXPECT_EQ(r.windows(Split::kValidation, o).size(), 2u * 3u);
+  // Deterministic, and seeded.
+  const auto again = r.windows(Split::kTrain, WindowOptions{4, 2});
+  for (std::size_t k = 0; k < train.size(); ++k) EXPECT_EQ(train[k].identity_frame, again[k].identity_frame);
+  o.include_same = false;
+  o.rest_identity = true;
+  for (const auto& w : r.windows(Split::kTrain, o)) EXPECT_EQ(w.identity_motion, -1);
+}
+
+TEST(Dataset, RegenerationFromTheManifestIsBitIdentical) {
+  TempDir dir;
+  generate_dataset(read_dataset_spec(tiny_dataset()), dir / "again");
+  for (const auto& e : fs::recursive_directory_iterator(tiny_dataset())) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), tiny_dataset());
+    EXPECT_EQ(test::read_text(e.path()), test::read_text(dir / "again" / rel)) << rel;
+  }
+}
+
+TEST(Dataset, DamageIsReportedWithTheFile) {
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  const fs::path seq = dir / "ds" / "seq" / "train00_walk.f32";
+  std::string bytes = test::read_text(seq);
+  bytes[100] = static_cast<char>(bytes[100] ^ 0x40);
+  test::write_text(seq, bytes);
+  const DatasetReader flipped(dir / "ds");
+  expect_error<ModelError>([&] { flipped.verify(); }, {"train00_walk.f32", "checksum"});
+  test::write_text(seq, bytes.substr(0, bytes.size() - 12));
+  expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"train00_walk.f32", "bytes", "manifest"});
+  fs::remove(seq);
+  expect_error<IoError>([&] { DatasetReader r(dir / "ds"); }, {"train00_walk.f32"});
+  test::write_text(dir / "ds" / "manifest.json", "{\"schema\": \"tstn-dataset/1\", \"spec\": {\"body\": 3}}");
+  expect_error<InvalidInput>([&] { read_dataset_spec(dir / "ds"); }, {"manifest.json", "'body'"});
+  test::write_text(dir / "ds" / "manifest.json", "{\"schema\": ");
+  expect_error<InvalidInput>([&] { read_dataset_spec(dir / "ds"); }, {"manifest.json:1:", "JSON"});
+}
+
+TEST(Dataset, FailedOrRefusedGenerationLeavesNothing) {
+  TempDir dir;
+  expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), tiny_dataset()); }, {"exists"});
+  DatasetSpec bad = plan_dataset(tiny());
+  bad.motions[3].source = (dir / "missing.bvh").string();
+  EXPECT_THROW(generate_dataset(bad, dir / "ds"), IoError);
+  EXPECT_TRUE(dir.entries().empty());  // no dataset and no partial folder
+}
+
+}  // namespace
+}  // namespace tstn::geometry

@@ -1,0 +1,242 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "tstn/geometry/bodies/linear_blend_skinning.h"
+#include "tstn/geometry/bodies/procedural_body.h"
+#include "tstn/geometry/motion/biovision.h"
+#include "tstn/geometry/motion/motion.h"
+#include "tstn/geometry/motion/motion_source.h"
+#include "tstn/geometry/motion/procedural_clips.h"
+#include "tstn/geometry/motion/retarget.h"
+#include "test_support.h"
+
+namespace tstn::geometry {
+namespace {
+
+using test::expect_error;
+using test::TempDir;
+using test::write_text;
+
+const ProceduralBody& body() {
+  static const ProceduralBody b(ProceduralBodyOptions{600});
+  return b;
+}
+
+double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b);
+}
+
+// A small three-joint motion with arbitrary rotations, in metres.
+Motion small_motion() {
+  Motion m;
+  m.skeleton.names = {"root", "knee", "foot"};
+  m.skeleton.parents = {-1, 0, 1};
+  m.offsets.resize(3, 3);
+  m.offsets << 0.1, 0.9, -0.2, 0.0, -0.45, 0.02, 0.0, -0.42, 0.0;
+  m.end_sites = {std::nullopt, std::nullopt, Eigen::Vector3d(0, -0.05, 0.12)};
+  m.fps = 120.0;
+  for (int t = 0; t < 9; ++t) {
+    Pose p = Pose::identity(3);
+    p.rotations[0] = Eigen::AngleAxisd(0.1 * t, Eigen::Vector3d(0.3, 1, 0.2).normalized());
+    p.rotations[1] = Eigen::AngleAxisd(-0.2 * t, Eigen::Vector3d::UnitX());
+    p.rotations[2] = Eigen::AngleAxisd(0.05 * t, Eigen::Vector3d(1, 0, 1).normalized());
+    p.translation = Eigen::Vector3d(0.01 * t, 0.002 * t * t, -0.03 * t);
+    m.frames.push_back(p);
+  }
+  return m;
+}
+
+TEST(Bvh, RoundTripOfAKnownMotion) {
+  TempDir dir;
+  const Motion m = small_motion();
+  BiovisionWriteOptions write;
+  write.metres_per_unit = kCmuUnit;  // written in CMU units, read back in metres
+  write_biovision(dir / "m.bvh", m, write);
+  BiovisionReadOptions read;
+  read.metres_per_unit = kCmuUnit;
+  const Motion back = read_biovision(dir / "m.bvh", read);
+  EXPECT_EQ(back.skeleton.names, m.skeleton.names);
+  EXPECT_EQ(back.skeleton.parents, m.skeleton.parents);
+  EXPECT_NEAR(back.fps, 120.0, 1e-9);
+  ASSERT_EQ(back.num_frames(), m.num_frames());
+  EXPECT_LT((back.offsets - m.offsets).cwiseAbs().maxCoeff(), 1e-12);
+  ASSERT_TRUE(back.end_sites[2].has_value());
+  EXPECT_LT((*back.end_sites[2] - *m.end_sites[2]).norm(), 1e-12);
+  for (int t = 0; t < m.num_frames(); ++t) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LT(angle_between(back.frames[t].rotations[j], m.frames[t].rotations[j]), 1e-9) << t << " " << j;
+    }
+    EXPECT_LT((back.frames[t].translation - m.frames[t].translation).norm(), 1e-12);
+  }
+}
+
+TEST(Bvh, ChannelOrderIsHonoured) {
+  TempDir dir;
+  write_text(dir / "o.bvh",
+             "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\n"
+             " JOINT B\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Yrotation Xrotation Zrotation\n"
+             "  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n"
+             "1 2 3 10 20 30 40 50 60\n");
+  const Motion m = read_biovision(dir / "o.bvh");
+  auto R = [](double deg, const Eigen::Vector3d& axis) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180, axis));
+  };
+  const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
+  EXPECT_LT(angle_between(m.frames[0].rotations[0], R(10, X) * R(20, Y) * R(30, Z)), 1e-12);
+  EXPECT_LT(angle_between(m.frames[0].rotations[1], R(40, Y) * R(50, X) * R(60, Z)), 1e-12);
+  EXPECT_EQ(m.frames[0].translation, Eigen::Vector3d(1, 2, 3));
+  EXPECT_NEAR(m.fps, 25.0, 1e-9);
+}
+
+TEST(Bvh, SyntaxErrorsNameTheLine) {
+  TempDir dir;
+  const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Yrotation Xrotation\n";
+  write_text(dir / "a.bvh", head + " JOINT B\n {\n  OFFSET 0 x 0\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "a.bvh"); }, {"a.bvh:8:", "'x'"});
+  write_text(dir / "b.bvh", head + " Joint B\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "b.bvh"); }, {"b.bvh:6:", "Joint"});
+  write_text(dir / "c.bvh", head + " CHANNELS 3 Zrotation Qrotation Xrotation\n");
+  write_text(dir / "c.bvh", "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Qrotation Xrotation\n}\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "c.bvh"); }, {"c.bvh:5:", "Qrotation"});
+  const std::string ok = head + "}\nMOTION\nFrames: 3\nFrame Time: 0.1\n";  // MOTION on line 7
+  write_text(dir / "d.bvh", ok + "1 2 3\n4 5\n7 8 9\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "d.bvh"); }, {"d.bvh:11:", "frame 1 has 2 values", "3 channels"});
+  write_text(dir / "e.bvh", ok + "1 2 3\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "e.bvh"); }, {"e.bvh", "1 of 3 frames", "truncated"});
+  write_text(dir / "f.bvh", ok + "1 2 3\n1 2 3\n1 2 3\n1 2 3\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "f.bvh"); }, {"f.bvh:13:", "more data"});
+  write_text(dir / "g.bvh", ok + "1 nan 3\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "g.bvh"); }, {"g.bvh:10:", "NaN"});
+  write_text(dir / "h.bvh", head);
+  expect_error<InvalidInput>([&] { read_biovision(dir / "h.bvh"); }, {"h.bvh", "ends", "truncated"});
+  expect_error<IoError>([&] { read_biovision(dir / "none.bvh"); }, {"none.bvh", "no such file"});
+}
+
+TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  for (const char* name : {"01_01.bvh", "131_03.bvh"}) {
+    SCOPED_TRACE(name);
+    BiovisionReadOptions options;
+    options.metres_per_unit = kCmuUnit;
+    const Motion m = read_biovision(data / "mocap" / "cmu" / name, options);
+    EXPECT_EQ(m.skeleton.size(), 31);
+    EXPECT_NEAR(m.fps, 120.0, 0.01);
+    // A CMU thigh is about 7.2 units, 0.41 m.
+    const Skeleton canon = canonical_cmu_skeleton(m.skeleton);
+    const int thigh = canon.find("LeftLeg");
+    ASSERT_GE(thigh, 0);
+    EXPECT_NEAR(m.offsets.row(thigh).norm(), 0.41, 0.05);
+  }
+}
+
+TEST(Motion, ResampleKeepsExactSamplesAndInterpolates) {
+  const Motion m = small_motion();  // 9 frames at 120 fps
+  const Motion r = resample(m, 30.0);
+  ASSERT_EQ(r.num_frames(), 3);  // t = 0, 1/30, 2/30 s
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(angle_between(r.frames[k].rotations[1], m.frames[4 * k].rotations[1]), 1e-12);
+    EXPECT_LT((r.frames[k].translation - m.frames[4 * k].translation).norm(), 1e-12);
+  }
+  const Motion up = resample(m, 240.0);
+  ASSERT_EQ(up.num_frames(), 17);
+  EXPECT_LT((up.frames[1].translation - 0.5 * (m.frames[0].translation + m.frames[1].translation)).norm(), 1e-12);
+  EXPECT_THROW(resample(m, 0.0), InvalidInput);
+}
+
+// The procedural body's motion, renamed to CMU names: retargeting it back must give the same
+// joint positions (the rest poses agree, so every correction is the identity).
+TEST(Retarget, MappingASkeletonOntoItselfReproducesThePoses) {
+  const Motion clip = procedural_clip("walk", body().skeleton(), body().joints(Eigen::VectorXd()));
+  Motion renamed = clip;
+  const JointMap map = cmu_joint_map("procedural");
+  for (auto& name : renamed.skeleton.names) name = map.at(name);
+  const JointPositions P = body().joints(Eigen::VectorXd());
+  const std::vector<Pose> poses = retarget(renamed, body().skeleton(), P, {});
+  ASSERT_EQ(poses.size(), clip.frames.size());
+  // Equal up to one vertical shift for the whole clip (the floors are found differently).
+  const double shift = poses[0].translation.y() - clip.frames[0].translation.y();
+  EXPECT_LT(std::abs(shift), 0.05);
+  for (std::size_t t = 0; t < poses.size(); ++t) {
+    const JointPositions a = posed_joints(body().skeleton(), P, clip.frames[t]);
+    JointPositions b = posed_joints(body().skeleton(), P, poses[t]);
+    b.col(1).array() -= shift;
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9) << t;
+  }
+}
+
+TEST(Retarget, UnmappableMotionListsTheMissingNames) {
+  Motion m = small_motion();
+  const std::string what = expect_error<InvalidInput>(
+      [&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), {}); },
+      {"lacks", "Hips (for pelvis)", "LeftUpLeg (for l_hip)", "its joints are: root, knee, foot"});
+  EXPECT_FALSE(what.empty());
+}
+
+TEST(Retarget, CmuMocapOnTheProceduralBodyKeepsFeetNearTheGround) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  for (const char* name : {"01_01.bvh", "131_02.bvh"}) {
+    SCOPED_TRACE(name);
+    MotionSourceOptions options;
+    options.max_frames = 40;
+    options.first_frame = 100;
+    const Motion m = load_motion((data / "mocap" / "cmu" / name).string(), body(), options);
+    const MeshSequence seq = animate(body(), Eigen::VectorXd(), body_poses(m, body(), Eigen::VectorXd()), 30.0);
+    ASSERT_EQ(seq.num_frames(), 40);
+    for (const auto& V : seq.frames) {
+      EXPECT_GT(V.col(1).minCoeff(), -0.15);  // not sunk into the floor
+      EXPECT_LT(V.col(1).minCoeff(), 0.35);   // nor floating (a hop lifts it a little)
+      const double height = V.col(1).maxCoeff() - V.col(1).minCoeff();
+      EXPECT_GT(height, 1.0);                 // upright
+    }
+  }
+}
+
+TEST(Canonical, MaxNamesBecomeMotionBuilderNames) {
+  Skeleton s;
+  s.names = {"Hips", "LeftHip", "Chest", "LeftCollar", "LeftShoulder"};
+  s.parents = {-1, 0, 0, 2, 3};
+  const Skeleton c = canonical_cmu_skeleton(s);
+  EXPECT_EQ(c.names, (std::vector<std::string>{"Hips", "LeftUpLeg", "Spine", "LeftShoulder", "LeftArm"}));
+}
+
+TEST(ProceduralClips, EveryClipIsSmoothAndMoves) {
+  const JointPositions P = body().joints(Eigen::VectorXd());
+  for (const auto& name : procedural_clip_names()) {
+    SCOPED_TRACE(name);
+    ClipOptions options;
+    options.seconds = 3.0;
+    const Motion m = procedural_clip(name, body().skeleton(), P, options);
+    EXPECT_EQ(m.num_frames(), 90);
+    EXPECT_NO_THROW(m.validate());
+    double max_step = 0, total = 0;
+    int worst = -1;
+    for (int t = 1; t < m.num_frames(); ++t) {
+      for (int j = 0; j < 21; ++j) {
+        const double a = angle_between(m.frames[t].rotations[j], m.frames[t - 1].rotations[j]);
+        if (a > max_step) {
+          max_step = a;
+          worst = j;
+        }
+        total += a;
+      }
+    }
+    EXPECT_LT(max_step, 0.35) << "joint " << worst;  // no joint turns more than 20 degrees in 1/30 s
+    EXPECT_GT(total, 1.0);      // it is not a still pose
+    // Deterministic.
+    const Motion again = procedural_clip(name, body().skeleton(), P, options);
+    EXPECT_EQ(again.frames.back().rotations[13].coeffs(), m.frames.back().rotations[13].coeffs());
+  }
+  expect_error<InvalidInput>([&] { procedural_clip("moonwalk", body().skeleton(), P); }, {"moonwalk", "walk, run"});
+}
+
+TEST(ProceduralClips, WalkMovesForward) {
+  const Motion m = procedural_clip("walk", body().skeleton(), body().joints(Eigen::VectorXd()));
+  EXPECT_GT(m.frames.back().translation.z(), 1.5);
+  Skeleton other = body().skeleton();
+  other.names[3] = "neck2";
+  EXPECT_THROW(procedural_clip("walk", other, body().joints(Eigen::VectorXd())), InvalidInput);
+}
+
+}  // namespace
+}  // namespace tstn::geometry

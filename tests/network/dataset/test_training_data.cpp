@@ -1,0 +1,55 @@
+// A CI-sized training run on a tiny procedural dataset: the network must beat the identity mesh
+// copied unchanged on the validation split.
+#include <gtest/gtest.h>
+
+#include <torch/torch.h>
+
+#include "test_support.h"
+#include "tstn/geometry/dataset/dataset.h"
+#include "tstn/network/dataset/dataset_examples.h"
+#include "tstn/network/model/runtime.h"
+#include "tstn/network/training/trainer.h"
+
+namespace tstn::network {
+namespace {
+
+TEST(TrainingOnData, BeatsCopyingTheIdentityOnValidation) {
+  configure_cpu_runtime(0);
+  test::TempDir dir;
+  geometry::DatasetPlanOptions plan;
+  plan.body = "procedural:600";
+  plan.train_identities = 4;
+  plan.validation_identities = 2;
+  plan.motions = {"walk", "squat"};
+  plan.frames_per_motion = 12;
+  geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
+  auto data = std::make_shared<DatasetExamples>(dir / "ds");
+  ASSERT_GT(data->size(geometry::Split::kValidation), 0u);
+
+  // The baseline: the identity as it is, against every target frame.
+  double copy = 0;
+  const std::size_t n = data->size(geometry::Split::kValidation);
+  const std::size_t k = std::min<std::size_t>(32, n);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Example e = data->get(geometry::Split::kValidation, i * n / k);
+    copy += (e.identity.unsqueeze(0) - e.target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
+  }
+  copy /= static_cast<double>(k);
+
+  NetworkOptions net;
+  net.width = 32;
+  net.global_hidden = 64;
+  net.lstm_hidden = 32;
+  net.lstm_layers = 1;
+  TrainOptions train;
+  train.epochs = 1;
+  train.steps_per_epoch = 300;
+  train.validation_examples = 32;
+  Trainer trainer(net, train, data);
+  trainer.run({}, {});
+  const double rmsd = trainer.validate(32).first;
+  EXPECT_LT(rmsd, copy) << "network " << rmsd << " m, identity copied " << copy << " m";
+}
+
+}  // namespace
+}  // namespace tstn::network

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <torch/torch.h>
+
+#include "network_fixtures.h"
+#include "test_support.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/mesh/primitives.h"
+#include "tstn/network/model/tensor_convert.h"
+#include "tstn/network/training/trainer.h"
+
+namespace tstn::network {
+namespace {
+
+using test::expect_error;
+using test::quick;
+using test::synthetic;
+using test::TempDir;
+using test::tiny;
+
+TEST(Trainer, ResumeContinuesExactly) {
+  TempDir dir;
+  const auto data = synthetic();
+  std::vector<double> uninterrupted, resumed;
+  {
+    Trainer a(tiny(), quick(2, 5), data);
+    a.run([&](int, const StepLosses& l) { uninterrupted.push_back(l.generator_total); },
+          [&](const EpochReport& r) {
+            if (r.epoch == 1) a.save(dir / "epoch1.pt");
+          });
+  }
+  {
+    Trainer b(tiny(), quick(2, 5), data);
+    b.resume(dir / "epoch1.pt");
+    EXPECT_EQ(b.steps_taken(), 5);
+    EXPECT_EQ(b.epochs_done(), 1);
+    b.run([&](int, const StepLosses& l) { resumed.push_back(l.generator_total); }, {});
+  }
+  ASSERT_EQ(uninterrupted.size(), 10u);
+  ASSERT_EQ(resumed.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_DOUBLE_EQ(resumed[k], uninterrupted[5 + k]) << k;
+}
+
+TEST(Trainer, TheDiscriminatorTrains) {
+  const auto data = synthetic();
+  Trainer t(tiny(), quick(1, 8), data);
+  std::vector<torch::Tensor> before;
+  for (const auto& p : t.discriminator()->parameters()) before.push_back(p.detach().clone());
+  double d_loss = 0;
+  t.run([&](int, const StepLosses& l) { d_loss = l.discriminator; }, {});
+  double moved = 0;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    moved += (t.discriminator()->parameters()[k] - before[k]).abs().sum().item<double>();
+  }
+  EXPECT_GT(moved, 0.0);
+  EXPECT_GT(d_loss, 0.0);
+  // Switching L_adv off leaves D untouched.
+  TrainOptions off = quick(1, 3);
+  off.weights.adversarial = 0;
+  Trainer u(tiny(), off, data);
+  const auto d0 = u.discriminator()->parameters()[0].detach().clone();
+  u.run({}, {});
+  EXPECT_TRUE(torch::equal(u.discriminator()->parameters()[0], d0));
+}
+
+TEST(Trainer, TrainingLowersTheValidationError) {
+  const auto data = synthetic();
+  Trainer t(tiny(), quick(1, 1), data);
+  const double before = t.validate(8).first;
+  TrainOptions longer = quick(1, 300);
+  Trainer u(tiny(), longer, data);
+  u.run({}, {});
+  const double after = u.validate(8).first;
+  EXPECT_LT(after, 0.7 * before) << before << " -> " << after;
+}
+
+TEST(Checkpoints, MismatchesAndDamageAreRefused) {
+  TempDir dir;
+  const auto data = synthetic();
+  Trainer t(tiny(), quick(1, 2), data);
+  t.run({}, {});
+  t.save(dir / "m.pt");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"m.pt"});  // atomic: nothing else left
+  NetworkOptions wider = tiny();
+  wider.width = 24;
+  Trainer w(wider, quick(1, 1), data);
+  expect_error<ModelError>([&] { w.resume(dir / "m.pt"); }, {"m.pt", "width 16", "asks for 24"});
+  NetworkOptions other = tiny();
+  other.temporal = Temporal::kPointwise;
+  Trainer p(other, quick(1, 1), data);
+  expect_error<ModelError>([&] { p.resume(dir / "m.pt"); }, {"temporal global", "pointwise"});
+  const auto data3 = synthetic(3);
+  Trainer s(tiny(3), quick(1, 1), data3);
+  expect_error<ModelError>([&] { s.resume(dir / "m.pt"); }, {"window 4", "asks for 3"});
+  // The loaded model carries its template and options.
+  const LoadedModel m = load_model(dir / "m.pt");
+  EXPECT_EQ(m.info.network.num_vertices, 42);
+  EXPECT_EQ(m.info.step, 2);
+  EXPECT_EQ(m.faces, data->faces());
+  // Damage and absence.
+  std::string bytes = test::read_text(dir / "m.pt");
+  test::write_text(dir / "cut.pt", bytes.substr(0, bytes.size() / 2));
+  expect_error<ModelError>([&] { load_model(dir / "cut.pt"); }, {"cut.pt", "corrupt"});
+  test::write_text(dir / "text.pt", "hello");
+  expect_error<ModelError>([&] { load_model(dir / "text.pt"); }, {"text.pt"});
+  expect_error<IoError>([&] { load_model(dir / "none.pt"); }, {"none.pt"});
+  // Another schema.
+  torch::serialize::OutputArchive a;
+  a.write("meta", c10::IValue(std::string("format=tstn-checkpoint\nschema=99\n")));
+  a.save_to((dir / "future.pt").string());
+  expect_error<ModelError>([&] { load_model(dir / "future.pt"); }, {"schema 99"});
+  EXPECT_THROW(t.save(dir / "no" / "x.pt"), IoError);
+}
+
+}  // namespace
+}  // namespace tstn::network

@@ -1,0 +1,357 @@
+// The tstn command line, driven in-process: exit codes, help, info, convert and demo.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <chrono>
+#include <regex>
+#include <thread>
+
+#include "cli.h"
+#include "command.h"
+#include "progress.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/sequence_io.h"
+#include "tstn/geometry/mesh/primitives.h"
+#include "tstn/network/training/trainer.h"
+#include "test_support.h"
+
+namespace tstn::cli {
+namespace {
+
+using test::TempDir;
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Result tstn(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+bool contains(const std::string& s, const std::string& needle) {
+  return s.find(needle) != std::string::npos;
+}
+
+TEST(Cli, VersionAndOverview) {
+  const Result v = tstn({"--version"});
+  EXPECT_EQ(v.code, kSuccess);
+  EXPECT_TRUE(contains(v.out, "tstn 0."));
+  const Result h = tstn({"--help"});
+  EXPECT_EQ(h.code, kSuccess);
+  for (const char* c : {"info", "convert", "demo"}) EXPECT_TRUE(contains(h.out, c)) << c;
+  EXPECT_EQ(tstn({}).code, kBadArguments);
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"info", "convert", "demo"}) {
+    const Result r = tstn({c, "--help"});
+    EXPECT_EQ(r.code, kSuccess) << c;
+    EXPECT_TRUE(contains(r.out, "--help")) << c;
+    EXPECT_TRUE(contains(r.out, "--verbose")) << c;
+  }
+}
+
+TEST(Cli, BadArgumentsExitWith2) {
+  EXPECT_EQ(tstn({"frobnicate"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info"}).code, kBadArguments);  // missing input
+  EXPECT_EQ(tstn({"info", "a.obj", "--bogus"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info", "a.obj", "--fps", "fast"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"info", "a.obj", "-v", "-q"}).code, kBadArguments);
+  TempDir dir;
+  geometry::write_mesh(dir / "c.obj", geometry::make_cube());
+  const Result r = tstn({"convert", (dir / "c.obj").string(), (dir / "c.ply").string(), "--ply", "utf8"});
+  EXPECT_EQ(r.code, kBadArguments);
+  EXPECT_TRUE(contains(r.err, "--ply")) << r.err;
+}
+
+TEST(Cli, FailuresExitWith1AndNameTheFile) {
+  TempDir dir;
+  const Result r = tstn({"info", (dir / "missing.obj").string()});
+  EXPECT_EQ(r.code, kFailure);
+  EXPECT_TRUE(contains(r.err, "missing.obj")) << r.err;
+  EXPECT_TRUE(contains(r.err, "no such file")) << r.err;
+  test::write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  const Result b = tstn({"info", (dir / "bad.obj").string()});
+  EXPECT_EQ(b.code, kFailure);
+  EXPECT_TRUE(contains(b.err, "bad.obj:4:")) << b.err;
+}
+
+TEST(Cli, InfoOnAMesh) {
+  TempDir dir;
+  geometry::write_mesh(dir / "s.ply", geometry::make_icosphere(2));
+  const Result r = tstn({"info", (dir / "s.ply").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "vertices:    162")) << r.out;
+  EXPECT_TRUE(contains(r.out, "faces:       320")) << r.out;
+  EXPECT_TRUE(contains(r.out, "edges:       480")) << r.out;
+  EXPECT_TRUE(contains(r.out, "watertight:  yes")) << r.out;
+  EXPECT_TRUE(contains(r.out, "manifold:    yes")) << r.out;
+}
+
+TEST(Cli, InfoJsonOnAnOpenMesh) {
+  TempDir dir;
+  geometry::Mesh m = geometry::make_cube();
+  m.F.conservativeResize(11, 3);
+  geometry::write_mesh(dir / "open.obj", m);
+  const Result r = tstn({"info", (dir / "open.obj").string(), "--json"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "mesh");
+  EXPECT_EQ(j["vertices"], 8);
+  EXPECT_EQ(j["faces"], 11);
+  EXPECT_EQ(j["boundary_edges"], 3);
+  EXPECT_EQ(j["watertight"], false);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_DOUBLE_EQ(j["bounding_box"]["max"][0].get<double>(), 0.5);
+}
+
+TEST(Cli, InfoOnASequenceAndAGroup) {
+  TempDir dir;
+  geometry::MeshSequence seq;
+  seq.F = geometry::make_cube().F;
+  for (int t = 0; t < 3; ++t) seq.push_back(geometry::make_cube(1.0 + t).V);
+  geometry::write_sequence((dir / "seq").string(), seq);
+  const Result r = tstn({"info", (dir / "seq").string(), "--json", "--fps", "25"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "sequence");
+  EXPECT_EQ(j["frames"], 3);
+  EXPECT_EQ(j["fps"], 25.0);
+  EXPECT_DOUBLE_EQ(j["bounding_box"]["max"][1].get<double>(), 1.5);
+
+  test::write_text(dir / "g.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 9 9 9\ng a\nf 1 2 3\ng b\nf 2 3 4\n");
+  const Result g = tstn({"info", (dir / "g.obj").string(), "--group", "a"});
+  ASSERT_EQ(g.code, kSuccess) << g.err;
+  EXPECT_TRUE(contains(g.out, "vertices:    3")) << g.out;
+  EXPECT_TRUE(contains(g.out, "4 vertices in the file")) << g.out;
+}
+
+TEST(Cli, ConvertBetweenEveryFormat) {
+  TempDir dir;
+  const geometry::Mesh m = geometry::make_icosphere(1);
+  geometry::write_mesh(dir / "a.obj", m);
+  ASSERT_EQ(tstn({"convert", (dir / "a.obj").string(), (dir / "b.ply").string(), "--ply", "ascii"}).code, kSuccess);
+  ASSERT_EQ(tstn({"convert", (dir / "b.ply").string(), (dir / "c.off").string()}).code, kSuccess);
+  ASSERT_EQ(tstn({"convert", (dir / "c.off").string(), (dir / "d.obj").string()}).code, kSuccess);
+  const geometry::Mesh back = geometry::read_mesh(dir / "d.obj");
+  EXPECT_EQ(back.V, m.V);
+  EXPECT_EQ(back.F, m.F);
+  EXPECT_TRUE(contains(test::read_text(dir / "b.ply"), "format ascii"));
+}
+
+TEST(Cli, ConvertSequences) {
+  TempDir dir;
+  geometry::MeshSequence seq;
+  seq.F = geometry::make_cube().F;
+  for (int t = 0; t < 4; ++t) seq.push_back(geometry::make_cube(1.0 + t).V);
+  geometry::write_sequence((dir / "in").string(), seq);
+  const Result r = tstn({"convert", (dir / "in").string(), (dir / "out" / "f_%03d.obj").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "f_003.obj"));
+  ASSERT_EQ(tstn({"convert", (dir / "out" / "f_%03d.obj").string(), (dir / "l.txt").string()}).code, kSuccess);
+  const geometry::MeshSequence back = geometry::read_sequence((dir / "l.txt").string());
+  ASSERT_EQ(back.num_frames(), 4);
+  EXPECT_EQ(back.frames[3], seq.frames[3]);
+  // A sequence cannot go into one file, nor a mesh into a folder.
+  EXPECT_EQ(tstn({"convert", (dir / "in").string(), (dir / "one.obj").string()}).code, kFailure);
+  EXPECT_EQ(tstn({"convert", (dir / "in" / "frame_0000.ply").string(), (dir / "dir").string()}).code, kFailure);
+}
+
+TEST(Cli, GenerateTrainTransfer) {
+  TempDir dir;
+  const std::string data = (dir / "ds").string(), model = (dir / "m.pt").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+1", "--frames", "8", "--motions", "walk",
+                  "--out", data, "-q"}).code, kSuccess);
+  const Result t = tstn({"train", "--data", data, "--out", model, "--epochs", "2", "--steps", "3", "--width", "16",
+                         "--global-hidden", "16", "--lstm-hidden", "8", "--lstm-layers", "1", "--validation", "2",
+                         "--threads", "1", "-q"});
+  ASSERT_EQ(t.code, kSuccess) << t.err;
+  EXPECT_EQ(test::read_text(model + ".jsonl").find("\"epoch\":2") != std::string::npos, true);
+  // Asking a resume for another architecture is refused, naming the option.
+  const Result bad = tstn({"train", "--data", data, "--out", model, "--resume", "--width", "32", "-q"});
+  EXPECT_EQ(bad.code, kFailure);
+  EXPECT_TRUE(contains(bad.err, "width 16")) << bad.err;
+  // The identity by shape, the motion a clip on the model's own body.
+  const Result r = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
+                         "--frames", "6", "--out", (dir / "out").string(), "--threads", "1"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  const geometry::MeshSequence out = geometry::read_sequence((dir / "out").string());
+  EXPECT_EQ(out.num_frames(), 6);
+  // A motion of another template is refused with both vertex counts.
+  ASSERT_EQ(tstn({"animate", "--body", "procedural:800", "--frames", "4", "-o", (dir / "other").string()}).code, kSuccess);
+  const Result m = tstn({"transfer", "--model", model, "--identity", (dir / "other" / "frame_0000.ply").string(),
+                         "--motion", (dir / "other").string(), "--out", (dir / "x").string()});
+  EXPECT_EQ(m.code, kFailure);
+  EXPECT_TRUE(contains(m.err, "vertices but the model's template has")) << m.err;
+  // An identity of another template than the motion is refused before the network runs.
+  const Result id = tstn({"transfer", "--model", model, "--identity-beta", "0", "--motion", (dir / "other").string(),
+                          "--out", (dir / "x").string()});
+  EXPECT_EQ(id.code, kFailure);
+  EXPECT_TRUE(contains(id.err, "the identity has")) << id.err;
+  const Result none = tstn({"transfer", "--model", (dir / "none.pt").string(), "--identity-beta", "0", "--motion", "walk",
+                            "--out", (dir / "y").string()});
+  EXPECT_EQ(none.code, kFailure);
+  EXPECT_TRUE(contains(none.err, "none.pt")) << none.err;
+}
+
+// The shipped model was trained on a procedural template built by an earlier build: the body built
+// now must have exactly its triangles, or out-of-the-box transfer breaks.
+TEST(ShippedModel, MatchesTheProceduralTemplateBuiltToday) {
+  const std::filesystem::path path = std::filesystem::path(TSTN_SOURCE_DIR) / "data" / "models" / "tstn-procedural.pt";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  const network::LoadedModel model = network::load_model(path);
+  ASSERT_FALSE(model.info.body.empty());
+  const auto body = geometry::load_body_model(model.info.body, model.info.decimate);
+  EXPECT_EQ(body->num_vertices(), model.info.network.num_vertices);
+  EXPECT_EQ(body->faces(), model.faces);
+  EXPECT_LE(std::filesystem::file_size(path), 20u * 1024 * 1024);
+}
+
+TEST(Cli, DemoRunsOnBuiltInDefaults) {
+  TempDir dir;
+  const Result r = tstn({"demo", "--out", (dir / "demo").string(), "--frames", "6", "--vertices", "600"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "checksums verified")) << r.out;
+  EXPECT_EQ(geometry::read_sequence((dir / "demo" / "train00_jump").string()).num_frames(), 6);
+  EXPECT_TRUE(std::filesystem::exists(dir / "demo" / "identities.png"));
+  EXPECT_EQ(tstn({"demo", "--frames", "0"}).code, kBadArguments);
+}
+
+TEST(Cli, CompareExitsByTolerance) {
+  TempDir dir;
+  const geometry::Mesh a = geometry::make_icosphere(2);
+  geometry::Mesh b = a;
+  b.V.row(7) += Eigen::RowVector3d(0.0, 0.01, 0.0);
+  geometry::write_mesh(dir / "a.ply", a);
+  geometry::write_mesh(dir / "b.ply", b);
+  const std::string A = (dir / "a.ply").string(), B = (dir / "b.ply").string();
+  const Result within = tstn({"compare", A, B, "--max-hausdorff", "0.02", "--max-rmsd", "0.01"});
+  EXPECT_EQ(within.code, kSuccess) << within.err;
+  EXPECT_TRUE(contains(within.out, "within")) << within.out;
+  const Result beyond = tstn({"compare", A, B, "--max-hausdorff", "0.001"});
+  EXPECT_EQ(beyond.code, kFailure);
+  EXPECT_TRUE(contains(beyond.out, "BEYOND")) << beyond.out;
+  const Result json = tstn({"compare", A, B, "--json", "--max-edge-error", "1"});
+  ASSERT_EQ(json.code, kSuccess) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_TRUE(j["within"].get<bool>());
+  EXPECT_GT(j["hausdorff"].get<double>(), 0.0);
+  EXPECT_EQ(tstn({"compare", A, (dir / "missing.ply").string()}).code, kBadArguments);
+  geometry::write_mesh(dir / "c.ply", geometry::make_icosphere(1));
+  const Result mismatch = tstn({"compare", A, (dir / "c.ply").string(), "--max-rmsd", "0.1"});
+  EXPECT_EQ(mismatch.code, kBadArguments);
+  EXPECT_TRUE(contains(mismatch.err, "same vertex count")) << mismatch.err;
+}
+
+TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
+  TempDir dir;
+  const std::string data = (dir / "data").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+2", "--frames", "6", "--out", data, "-q"}).code,
+            kSuccess);
+  const Result r = tstn({"evaluate", "--data", data, "--pairs", "1", "--out", (dir / "eval").string(), "-q", "dt",
+                         "cpst", "shipped=tstn", "truth"});
+  // The shipped model's template is not this 600-vertex body: that column fails with both counts,
+  // the others are filled, and the exit code says something failed.
+  EXPECT_EQ(r.code, kFailure);
+  EXPECT_TRUE(contains(r.out, "shipped (tstn) failed")) << r.out;
+  for (const char* ext : {".md", ".csv", ".json"}) EXPECT_TRUE(std::filesystem::exists(dir / "eval" / (std::string("table") + ext)));
+  const auto j = nlohmann::json::parse(test::read_text(dir / "eval" / "table.json"));
+  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped", "truth"}));
+  for (const auto& row : j["rows"]) {
+    for (const char* method : {"dt", "cpst"}) {
+      for (const char* split : {"Train", "Val"}) {
+        ASSERT_FALSE(row["values"][method][split].is_null()) << row["metric"] << " " << method << " " << split;
+        EXPECT_GE(row["values"][method][split].get<double>(), 0.0);
+      }
+    }
+    EXPECT_TRUE(row["values"]["shipped"]["Val"].is_null());
+    // The truth against itself: exact on every shape and motion row, all contacts kept.
+    const std::string metric = row["metric"];
+    if (metric == "HDF" || metric == "RMSD" || metric == "velocity L2") EXPECT_EQ(row["values"]["truth"]["Val"].get<double>(), 0.0);
+    if (metric == "contact F1") EXPECT_EQ(row["values"]["truth"]["Train"].get<double>(), 1.0);
+  }
+  EXPECT_FALSE(std::filesystem::is_empty(dir / "eval" / "heat_maps"));
+  const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});
+  EXPECT_EQ(unknown.code, kFailure);
+  EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst")) << unknown.out;
+}
+
+TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
+  const std::filesystem::path docs = std::filesystem::path(TSTN_SOURCE_DIR) / "docs" / "cli";
+  const std::string index = test::read_text(docs / "README.md");
+  for (const Command& c : commands()) {
+    SCOPED_TRACE(c.name);
+    const std::filesystem::path page = docs / (std::string(c.name) + ".md");
+    ASSERT_TRUE(std::filesystem::exists(page)) << page;
+    const std::string text = test::read_text(page);
+    EXPECT_TRUE(contains(index, std::string("(") + c.name + ".md)"));
+    const Result help = tstn({c.name, "--help"});
+    ASSERT_EQ(help.code, kSuccess);
+    const std::regex option("--[a-z][a-z0-9-]*");
+    for (auto it = std::sregex_iterator(help.out.begin(), help.out.end(), option); it != std::sregex_iterator(); ++it) {
+      EXPECT_TRUE(contains(text, it->str())) << it->str() << " is missing from " << page << "; regenerate the page";
+    }
+  }
+}
+
+TEST(Progress, PlainLinesCarryAPlausibleRate) {
+  std::ostringstream err;
+  Progress progress(err, "work", /*terminal=*/false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  progress.update(1, 10, "first");
+  const std::string line = err.str();
+  EXPECT_TRUE(contains(line, "work: 1/10")) << line;
+  // One item in at least 50 ms: at most 20 a second (the first line once claimed millions).
+  const auto at = line.find("/s");
+  ASSERT_NE(at, std::string::npos) << line;
+  const auto start = line.rfind(' ', at);
+  EXPECT_LE(std::stod(line.substr(start + 1, at - start - 1)), 20.0) << line;
+  EXPECT_TRUE(contains(line, "(first)")) << line;
+}
+
+TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
+  TempDir dir;
+  for (const char* method : {"dt", "cpst"}) {
+    SCOPED_TRACE(method);
+    const Result r = tstn({"transfer", "--method", method, "--body", "procedural:600", "--identity-beta", "0,0,0,0,0,1",
+                           "--motion", "wave", "--seconds", "0.2", "--out", (dir / method).string()});
+    ASSERT_EQ(r.code, kSuccess) << r.err;
+    EXPECT_EQ(geometry::read_sequence((dir / method).string()).num_frames(), 6);
+  }
+  geometry::write_mesh(dir / "id.ply", geometry::read_sequence((dir / "dt").string()).frame(0));
+  const Result unknown = tstn({"transfer", "--method", "nope", "--identity", (dir / "id.ply").string(), "--motion",
+                               (dir / "dt").string(), "--out", (dir / "x").string()});
+  EXPECT_EQ(unknown.code, kBadArguments);
+  EXPECT_TRUE(contains(unknown.err, "known: tstn, npt, dt, cpst")) << unknown.err;
+  const Result no_rest = tstn({"transfer", "--method", "dt", "--identity", (dir / "id.ply").string(), "--motion",
+                               (dir / "dt").string(), "--out", (dir / "x").string()});
+  EXPECT_EQ(no_rest.code, kBadArguments);
+  EXPECT_TRUE(contains(no_rest.err, "--source-rest")) << no_rest.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
+TEST(Cli, PlotDrawsTrainingLogsAndNamesABadLine) {
+  TempDir dir;
+  test::write_text(dir / "a.pt.jsonl", "{\"epoch\": 1, \"val_rmsd\": 0.2}\n{\"epoch\": 2, \"val_rmsd\": 0.1}\n");
+  const Result r = tstn({"plot", "run=" + (dir / "a.pt.jsonl").string(), "--out", (dir / "c.png").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "c.png"));
+  test::write_text(dir / "b.jsonl", "{\"epoch\": 1, \"val_rmsd\": 0.2}\nnot json\n");
+  const Result bad = tstn({"plot", (dir / "b.jsonl").string(), "--out", (dir / "d.png").string()});
+  EXPECT_EQ(bad.code, kFailure);
+  EXPECT_TRUE(contains(bad.err, "b.jsonl:2")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.png"));
+  const Result missing = tstn({"plot", (dir / "a.pt.jsonl").string(), "--metric", "nope", "--out", (dir / "e.png").string()});
+  EXPECT_EQ(missing.code, kFailure);
+  EXPECT_TRUE(contains(missing.err, "\"nope\"")) << missing.err;
+}
+
+}  // namespace
+}  // namespace tstn::cli

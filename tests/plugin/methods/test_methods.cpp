@@ -1,0 +1,126 @@
+// The TransferMethod interface and its registry.
+#include <gtest/gtest.h>
+
+#include "tstn/geometry/baselines/deformation_transfer.h"
+#include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/bodies/procedural_body.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/methods/default_model.h"
+#include "tstn/methods/registry.h"
+#include "tstn/network/training/trainer.h"
+#include "planted_hand.h"
+#include "test_support.h"
+
+namespace tstn {
+namespace {
+using test::expect_error;
+
+const geometry::ProceduralBody& body() {
+  static const geometry::ProceduralBody b(geometry::ProceduralBodyOptions{600});
+  return b;
+}
+
+Eigen::VectorXd beta(double girth) {
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(geometry::ProceduralBody::kNumParameters);
+  b(geometry::ProceduralBody::kGirth) = girth;
+  return b;
+}
+
+geometry::MeshSequence motion(const Eigen::VectorXd& b, int frames) {
+  geometry::MeshSequence m;
+  m.F = body().faces();
+  for (int t = 0; t < frames; ++t) m.frames.push_back(body().posed_vertices(b, test::shoulder_down(body(), 10.0 * t)));
+  return m;
+}
+
+MethodOptions with_parts() {
+  MethodOptions o;
+  o.part_labels = body().part_labels();
+  o.part_parents = body().skeleton().parents;
+  return o;
+}
+
+TEST(Methods, EveryRegisteredNameIsReachable) {
+  EXPECT_EQ(method_names(), (std::vector<std::string>{"tstn", "npt", "dt", "cpst"}));
+  for (const auto& name : method_names()) {
+    const TransferMethod::Ptr m = create_method(name, with_parts());
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->name(), name);
+    EXPECT_FALSE(m->prepared());
+    EXPECT_EQ(m->needs_source_rest(), name == "dt" || name == "cpst");
+  }
+  const std::string message = expect_error<InvalidInput>([] { create_method("nope"); }, {"unknown method \"nope\""});
+  for (const auto& name : method_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
+  EXPECT_EQ(create_method_from_spec("tstn:some.pt")->name(), "tstn");
+}
+
+TEST(Methods, DeformationTransferThroughTheInterfaceEqualsTheCore) {
+  const geometry::Mesh source = body().rest_mesh(beta(0.0));
+  const geometry::Mesh target = body().rest_mesh(beta(1.2));
+  const geometry::MeshSequence m = motion(beta(0.0), 3);
+  auto dt = create_method("dt");
+  expect_error<InvalidInput>([&] { dt->transfer(target, m); }, {"dt needs the source body's rest mesh"});
+  dt->set_source_rest(source);
+  const TransferResult r = dt->transfer(target, m);
+  EXPECT_TRUE(dt->prepared());
+  ASSERT_EQ(r.sequence.num_frames(), 3);
+  EXPECT_EQ(r.timings.frame_seconds.size(), 3u);
+  EXPECT_GT(r.timings.prepare_seconds, 0.0);  // the factorisation
+  const geometry::DeformationTransferSolver core(source, target.V);
+  for (int t = 0; t < 3; ++t) EXPECT_EQ(r.sequence.frames[static_cast<std::size_t>(t)], core.transfer(m.frames[static_cast<std::size_t>(t)]));
+  EXPECT_EQ(r.sequence.F, source.F);
+  // The same identity again reuses the factorisation.
+  EXPECT_EQ(dt->transfer(target, m).timings.prepare_seconds, 0.0);
+}
+
+TEST(Methods, InputIsValidatedBeforeTheMethodRuns) {
+  auto dt = create_method("dt");
+  dt->set_source_rest(body().rest_mesh(beta(0.0)));
+  const geometry::Mesh target = body().rest_mesh(beta(1.0));
+  geometry::MeshSequence m = motion(beta(0.0), 2);
+  geometry::Mesh small = target;
+  small.V = target.V.topRows(10);
+  expect_error<InvalidInput>([&] { dt->transfer(small, m); }, {"identity has 10 vertices", std::to_string(m.num_vertices())});
+  m.frames[1] = m.frames[1].topRows(20);
+  const std::string e = expect_error<InvalidInput>([&] { dt->transfer(target, m); }, {"20 vertices"});
+  EXPECT_NE(e.find("frame 1"), std::string::npos) << e;
+  expect_error<InvalidInput>([&] { dt->transfer(target, geometry::MeshSequence{}); }, {"no frames"});
+  auto cpst = create_method("cpst");
+  cpst->set_source_rest(body().rest_mesh(beta(0.0)));
+  expect_error<InvalidInput>([&] { cpst->transfer(target, motion(beta(0.0), 1)); }, {"body parts"});
+}
+
+TEST(Methods, ContactPreservingTransferRuns) {
+  auto cpst = create_method("cpst", with_parts());
+  cpst->set_source_rest(body().rest_mesh(beta(0.0)));
+  const TransferResult r = cpst->transfer(body().rest_mesh(beta(-1.0)), motion(beta(0.0), 2));
+  ASSERT_EQ(r.sequence.num_frames(), 2);
+  EXPECT_TRUE(r.sequence.frames[1].allFinite());
+}
+
+TEST(Methods, NetworksLoadTheirModels) {
+  const std::filesystem::path shipped = default_model_path();
+  ASSERT_FALSE(shipped.empty()) << "the shipped model was not found";
+  auto tstn = create_method("tstn");
+  tstn->prepare();
+  EXPECT_TRUE(tstn->prepared());
+  // npt refuses a temporal model, naming what it found.
+  auto npt = create_method_from_spec("npt:" + shipped.string());
+  expect_error<ModelError>([&] { npt->prepare(); }, {"single-frame", "window 4"});
+  expect_error<InvalidInput>([&] { create_method("npt")->prepare(); }, {"npt needs a model file"});
+  // The shipped model's template is not this test's 600-vertex body: refused with both counts.
+  const network::LoadedModel model = network::load_model(shipped);
+  const geometry::Mesh identity = body().rest_mesh(beta(0.0));
+  expect_error<InvalidInput>([&] { tstn->transfer(identity, motion(beta(0.0), 4)); },
+                             {std::to_string(identity.num_vertices()), std::to_string(model.info.network.num_vertices)});
+  const auto b = geometry::load_body_model(model.info.body, model.info.decimate);
+  geometry::MeshSequence m;
+  m.F = b->faces();
+  for (int t = 0; t < 6; ++t) m.frames.push_back(b->posed_vertices(Eigen::VectorXd(), test::shoulder_down(*b, 5.0 * t)));
+  const TransferResult r = tstn->transfer(b->rest_mesh(beta(1.0)), m);
+  EXPECT_EQ(r.sequence.num_frames(), 6);
+  EXPECT_EQ(r.timings.frame_seconds.size(), 6u);
+}
+
+}  // namespace
+}  // namespace tstn
