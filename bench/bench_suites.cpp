@@ -96,7 +96,7 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
       S.row(i) << d(rng), d(rng), d(rng);
     }
     hausdorff_figures(out, "two random clouds", R, S);
-    out << "reference (docs/design.md, same machine): scipy directed_hausdorff both ways 67 ms, cKDTree 8.8 ms\n";
+    out << "reference (docs/design.md, Benchmark anchors): scipy directed_hausdorff both ways 67 ms, cKDTree 8.8 ms\n";
     for (double bound : {1e-3, 1e-4}) {
       eval::SurfaceHausdorffResult r;
       const double t = median_ms(3, [&] {

@@ -144,89 +144,96 @@ std::shared_ptr<network::MemoryExamples> random_examples(int N, int T) {
   return std::make_shared<network::MemoryExamples>(F, seqs, T, items, items);
 }
 
+// The machine's sgemm rate, measured here as the reference for the achieved rate.
+void sgemm_figure(std::ostream& out, int threads) {
+  const auto a = torch::randn({2048, 2048}), b = torch::randn({2048, 2048});
+  std::vector<double> t;
+  for (int k = 0; k < 5; ++k) {
+    const auto s = Clock::now();
+    const auto c = torch::mm(a, b);
+    t.push_back(seconds_since(s));
+    if (c.numel() == 0) throw Error("empty product");
+  }
+  out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
+      << " threads)\n";
+}
+
+// Pointwise layers: a 1x1 Conv1d on [B, C, N] (what tstn uses) against a Linear on [B N, C],
+// forward and backward, at the decoder's widest layer.
+void pointwise_figure(std::ostream& out) {
+  const int64_t C = 1030, N = 6890, B = 4;
+  torch::nn::Conv1d conv(torch::nn::Conv1dOptions(C, C, 1));
+  torch::nn::Linear linear(C, C);
+  const auto xc = torch::randn({B, C, N}, torch::requires_grad());
+  const auto xl = torch::randn({B * N, C}, torch::requires_grad());
+  auto time_it = [](const std::function<torch::Tensor()>& f) {
+    std::vector<double> t;
+    for (int k = 0; k < 4; ++k) {
+      const auto s = Clock::now();
+      f().sum().backward();
+      if (k > 0) t.push_back(seconds_since(s));
+    }
+    return median(t);
+  };
+  const double tc = time_it([&] { return conv->forward(xc); });
+  const double tl = time_it([&] { return linear->forward(xl); });
+  out << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d "
+      << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Conv1d)\n";
+}
+
+// Inference and training of the network at N vertices and a decoder width.
+void network_figure(std::ostream& out, int N, int width, int repeats) {
+  network::NetworkOptions o;
+  o.num_vertices = N;
+  o.window = 4;
+  o.width = width;
+  if (width < 1024) {  // the CPU protocol's smaller temporal encoder
+    o.global_hidden = 256;
+    o.lstm_hidden = 128;
+    o.lstm_layers = 2;
+  }
+  const auto data = random_examples(N, o.window);
+  network::TrainOptions train;
+  train.validation_examples = 0;
+  network::Trainer trainer(o, train, data);
+  const double flops = network::generator_forward_flops(o);
+  const int reps = width >= 1024 ? std::min(repeats, 3) : repeats;
+  std::vector<double> infer, step;
+  const auto pose = torch::randn({1, o.window, N, 3}) * 0.3, identity = torch::randn({1, N, 3}) * 0.3;
+  for (int k = 0; k < reps + 1; ++k) {
+    torch::NoGradGuard no_grad;
+    trainer.generator()->eval();
+    const auto s = Clock::now();
+    const auto y = trainer.generator()->forward(pose, identity);
+    if (k > 0) infer.push_back(seconds_since(s));  // the first run warms up
+    if (y.numel() == 0) throw Error("empty output");
+  }
+  for (int k = 0; k < reps + 1; ++k) {
+    const auto s = Clock::now();
+    trainer.step();
+    if (k > 0) step.push_back(seconds_since(s));
+  }
+  const double fwd = median(infer), trn = median(step);
+  // A step is a D step (G forward, D forward and backward) and a G step (forward and
+  // backward, about 3 forwards), plus the losses.
+  const double step_flops = 4.0 * flops + 3.0 * network::discriminator_forward_flops(o, 2 * o.window);
+  out << "N " << N << ", T 4, width " << width << ": inference " << 1e3 * fwd << " ms/window ("
+      << flops / fwd / 1e9 << " GFLOP/s of " << flops / 1e9 << " GFLOP), training " << 1e3 * trn
+      << " ms/step (" << step_flops / trn / 1e9 << " GFLOP/s), peak RSS so far " << peak_rss_mib()
+      << " MiB (medians of " << reps << ")\n";
+}
+
 int network_suite(const po::variables_map& vm, CommandContext& context) {
   std::ostream& out = context.out;
   const int threads = network::configure_cpu_runtime(vm["threads"].as<int>());
   const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 50));
   out << std::fixed << std::setprecision(1);
-  // The machine's sgemm rate, measured here as the reference for the achieved rate.
-  {
-    const auto a = torch::randn({2048, 2048}), b = torch::randn({2048, 2048});
-    std::vector<double> t;
-    for (int k = 0; k < 5; ++k) {
-      const auto s = Clock::now();
-      const auto c = torch::mm(a, b);
-      t.push_back(seconds_since(s));
-      if (c.numel() == 0) throw Error("empty product");
-    }
-    out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
-        << " threads)\n";
-  }
-  // Pointwise layers: a 1x1 Conv1d on [B, C, N] (what tstn uses) against a Linear on [B N, C],
-  // forward and backward, at the decoder's widest layer.
-  {
-    const int64_t C = 1030, N = 6890, B = 4;
-    torch::nn::Conv1d conv(torch::nn::Conv1dOptions(C, C, 1));
-    torch::nn::Linear linear(C, C);
-    const auto xc = torch::randn({B, C, N}, torch::requires_grad());
-    const auto xl = torch::randn({B * N, C}, torch::requires_grad());
-    auto time_it = [](const std::function<torch::Tensor()>& f) {
-      std::vector<double> t;
-      for (int k = 0; k < 4; ++k) {
-        const auto s = Clock::now();
-        f().sum().backward();
-        if (k > 0) t.push_back(seconds_since(s));
-      }
-      return median(t);
-    };
-    const double tc = time_it([&] { return conv->forward(xc); });
-    const double tl = time_it([&] { return linear->forward(xl); });
-    out << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d "
-        << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Conv1d)\n";
-  }
+  sgemm_figure(out, threads);
+  pointwise_figure(out);
   for (int N : {2000, 6890}) {
-    for (int width : {128, 1024}) {
-      network::NetworkOptions o;
-      o.num_vertices = N;
-      o.window = 4;
-      o.width = width;
-      if (width < 1024) {  // the CPU protocol's smaller temporal encoder
-        o.global_hidden = 256;
-        o.lstm_hidden = 128;
-        o.lstm_layers = 2;
-      }
-      const auto data = random_examples(N, o.window);
-      network::TrainOptions train;
-      train.validation_examples = 0;
-      network::Trainer trainer(o, train, data);
-      const double flops = network::generator_forward_flops(o);
-      const int reps = width >= 1024 ? std::min(repeats, 3) : repeats;
-      std::vector<double> infer, step;
-      const auto pose = torch::randn({1, o.window, N, 3}) * 0.3, identity = torch::randn({1, N, 3}) * 0.3;
-      for (int k = 0; k < reps + 1; ++k) {
-        torch::NoGradGuard no_grad;
-        trainer.generator()->eval();
-        const auto s = Clock::now();
-        const auto y = trainer.generator()->forward(pose, identity);
-        if (k > 0) infer.push_back(seconds_since(s));  // the first run warms up
-        if (y.numel() == 0) throw Error("empty output");
-      }
-      for (int k = 0; k < reps + 1; ++k) {
-        const auto s = Clock::now();
-        trainer.step();
-        if (k > 0) step.push_back(seconds_since(s));
-      }
-      const double fwd = median(infer), trn = median(step);
-      // A step is a D step (G forward, D forward and backward) and a G step (forward and
-      // backward, about 3 forwards), plus the losses.
-      const double step_flops = 4.0 * flops + 3.0 * network::discriminator_forward_flops(o, 2 * o.window);
-      out << "N " << N << ", T 4, width " << width << ": inference " << 1e3 * fwd << " ms/window ("
-          << flops / fwd / 1e9 << " GFLOP/s of " << flops / 1e9 << " GFLOP), training " << 1e3 * trn
-          << " ms/step (" << step_flops / trn / 1e9 << " GFLOP/s), peak RSS so far " << peak_rss_mib()
-          << " MiB (medians of " << reps << ")\n";
-    }
+    for (int width : {128, 1024}) network_figure(out, N, width, repeats);
   }
-  out << "reference PyTorch at N 6890, width 1024 on this machine (docs/design.md): 13900 ms/window, 48000 ms/step\n";
+  out << "reference PyTorch at N 6890, width 1024 on this machine (docs/design.md, Benchmark anchors): 13900 ms/window, 48000 ms/step\n";
   return kSuccess;
 }
 

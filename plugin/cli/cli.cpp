@@ -24,12 +24,14 @@ constexpr const char* kBenchCommand = "bench";
 void print_overview(std::ostream& out) {
   out << "tstn " << version() << ": transfer a body's shape identity onto a mesh motion sequence\n\n"
       << "usage: tstn <command> [options]\n       tstn --version\n\ncommands:\n";
+  auto line = [&out](const std::string& name, const std::string& summary) {
+    out << "  " << name << std::string(10 - std::min<std::size_t>(9, name.size()), ' ') << summary << "\n";
+  };
   for (const Command& c : commands()) {
-    out << "  " << c.name << std::string(10 - std::min<std::size_t>(9, std::string(c.name).size()), ' ')
-        << c.summary << "\n";
+    // `bench` is tstn-bench's; it is listed where it always was, before demo.
+    if (std::string(c.name) == "demo") line(kBenchCommand, "print speed and memory figures (medians)");
+    line(c.name, c.summary);
   }
-  out << "  " << kBenchCommand << std::string(10 - std::string(kBenchCommand).size(), ' ')
-      << "print speed and memory figures (medians; runs tstn-bench)\n";
   out << "\n'tstn <command> --help' describes a command's options.\n";
 }
 

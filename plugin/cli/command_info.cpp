@@ -32,57 +32,60 @@ std::string vec3(const Eigen::RowVector3d& v) {
 
 const char* yes_no(bool b) { return b ? "yes" : "no"; }
 
-int run(const po::variables_map& vm, CommandContext& context) {
-  geometry::SequenceReadOptions options;
-  options.fps = vm["fps"].as<double>();
-  options.mesh.group = vm["group"].as<std::string>();
-  const LoadedInput in = load_input(vm["input"].as<std::string>(), options);
+// What `info` reports of a mesh or sequence.
+struct Facts {
+  const LoadedInput& in;
+  const std::string& group;
+  geometry::TopologyReport topo;
+  geometry::BoundingBox box;
+};
 
-  const Eigen::Index num_vertices =
-      in.mesh ? in.mesh->mesh.num_vertices() : in.sequence->sequence.num_vertices();
-  const geometry::TopologyReport topo = geometry::topology_report(in.faces(), num_vertices);
-  const geometry::BoundingBox box = in.mesh ? geometry::bounding_box(in.mesh->mesh.V)
-                                            : geometry::bounding_box(in.sequence->sequence);
-
-  if (vm.count("json")) {
-    nlohmann::ordered_json j;
-    j["source"] = in.source;
-    j["kind"] = in.mesh ? "mesh" : "sequence";
-    if (!options.mesh.group.empty()) j["group"] = options.mesh.group;
-    if (in.sequence) {
-      j["frames"] = in.sequence->sequence.num_frames();
-      j["fps"] = in.sequence->sequence.fps;
-    }
-    j["vertices"] = topo.vertices;
-    j["unreferenced_vertices"] = topo.unreferenced_vertices;
-    j["faces"] = topo.faces;
-    j["edges"] = topo.edges;
-    j["bounding_box"] = {{"min", {box.min(0), box.min(1), box.min(2)}},
-                         {"max", {box.max(0), box.max(1), box.max(2)}},
-                         {"diagonal", box.diagonal()}};
-    j["manifold"] = topo.is_manifold();
-    j["closed"] = topo.is_closed();
-    j["watertight"] = topo.is_watertight();
-    j["boundary_edges"] = topo.boundary_edges;
-    j["nonmanifold_edges"] = topo.nonmanifold_edges;
-    j["nonmanifold_vertices"] = topo.nonmanifold_vertices;
-    j["misoriented_edges"] = topo.misoriented_edges;
-    j["degenerate_faces"] = topo.degenerate_faces;
-    j["components"] = topo.components;
-    j["euler_characteristic"] = topo.euler_characteristic;
-    if (in.mesh) {
-      j["file_vertices"] = in.mesh->file_vertices;
-      j["polygons_triangulated"] = in.mesh->polygons_split;
-      j["groups"] = in.mesh->groups.size();
-    }
-    context.out << j.dump(2) << "\n";
-    return kSuccess;
+nlohmann::ordered_json facts_json(const Facts& f) {
+  const LoadedInput& in = f.in;
+  const std::string& group = f.group;
+  const geometry::TopologyReport& topo = f.topo;
+  const geometry::BoundingBox& box = f.box;
+  nlohmann::ordered_json j;
+  j["source"] = in.source;
+  j["kind"] = in.mesh ? "mesh" : "sequence";
+  if (!group.empty()) j["group"] = group;
+  if (in.sequence) {
+    j["frames"] = in.sequence->sequence.num_frames();
+    j["fps"] = in.sequence->sequence.fps;
   }
+  j["vertices"] = topo.vertices;
+  j["unreferenced_vertices"] = topo.unreferenced_vertices;
+  j["faces"] = topo.faces;
+  j["edges"] = topo.edges;
+  j["bounding_box"] = {{"min", {box.min(0), box.min(1), box.min(2)}},
+                       {"max", {box.max(0), box.max(1), box.max(2)}},
+                       {"diagonal", box.diagonal()}};
+  j["manifold"] = topo.is_manifold();
+  j["closed"] = topo.is_closed();
+  j["watertight"] = topo.is_watertight();
+  j["boundary_edges"] = topo.boundary_edges;
+  j["nonmanifold_edges"] = topo.nonmanifold_edges;
+  j["nonmanifold_vertices"] = topo.nonmanifold_vertices;
+  j["misoriented_edges"] = topo.misoriented_edges;
+  j["degenerate_faces"] = topo.degenerate_faces;
+  j["components"] = topo.components;
+  j["euler_characteristic"] = topo.euler_characteristic;
+  if (in.mesh) {
+    j["file_vertices"] = in.mesh->file_vertices;
+    j["polygons_triangulated"] = in.mesh->polygons_split;
+    j["groups"] = in.mesh->groups.size();
+  }
+  return j;
+}
 
-  std::ostream& out = context.out;
+void print_facts(const Facts& f, std::ostream& out) {
+  const LoadedInput& in = f.in;
+  const std::string& group = f.group;
+  const geometry::TopologyReport& topo = f.topo;
+  const geometry::BoundingBox& box = f.box;
   out << "source:      " << in.source << (in.mesh ? " (mesh)" : " (sequence)") << "\n";
-  if (!options.mesh.group.empty()) {
-    out << "group:       " << options.mesh.group;
+  if (!group.empty()) {
+    out << "group:       " << group;
     if (in.mesh) out << " (" << in.mesh->file_vertices << " vertices in the file)";
     out << "\n";
   }
@@ -113,6 +116,22 @@ int run(const po::variables_map& vm, CommandContext& context) {
   }
   out << "\ncomponents:  " << topo.components << "\n"
       << "euler char.: " << topo.euler_characteristic << "\n";
+}
+
+int run(const po::variables_map& vm, CommandContext& context) {
+  geometry::SequenceReadOptions options;
+  options.fps = vm["fps"].as<double>();
+  options.mesh.group = vm["group"].as<std::string>();
+  const LoadedInput in = load_input(vm["input"].as<std::string>(), options);
+  const Eigen::Index num_vertices =
+      in.mesh ? in.mesh->mesh.num_vertices() : in.sequence->sequence.num_vertices();
+  const Facts facts{in, options.mesh.group, geometry::topology_report(in.faces(), num_vertices),
+                    in.mesh ? geometry::bounding_box(in.mesh->mesh.V) : geometry::bounding_box(in.sequence->sequence)};
+  if (vm.count("json")) {
+    context.out << facts_json(facts).dump(2) << "\n";
+  } else {
+    print_facts(facts, context.out);
+  }
   return kSuccess;
 }
 

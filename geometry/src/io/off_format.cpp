@@ -1,5 +1,6 @@
 // Object File Format: an `OFF` header (also COFF, NOFF, STOFF...), then `#V #F #E`, the vertices and
 // the faces as `n i_1 ... i_n [colour]`. Comments run from '#' to the end of a line.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -31,91 +32,108 @@ class OffLines {
   LineReader reader_;
 };
 
+// The header and counts, then the vertices, then the faces.
+class OffParser {
+ public:
+  OffParser(std::string_view text, const std::string& file) : lines_(text), file_(file) {}
+
+  MeshFile parse() {
+    read_counts();
+    read_vertices();
+    read_faces();
+    out_.file_vertices = nv_;
+    out_.mesh.V = Eigen::Map<const Vertices>(coords_.data(), nv_, 3);
+    out_.mesh.F = Eigen::Map<const Faces>(tris_.data(), static_cast<Eigen::Index>(tris_.size() / 3), 3);
+    return out_;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what, const std::string& hint = "") const {
+    throw InvalidInput(what, {file_, lines_.line_number()}, hint);
+  }
+
+  void read_counts() {
+    if (!lines_.next(tokens_)) fail("the file is empty", "an OFF file starts with 'OFF'");
+    const std::string_view magic = tokens_[0];
+    if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") {
+      fail("not an OFF file: the header must end in 'OFF', found '" + std::string(magic) + "'");
+    }
+    if (magic.find('4') != std::string_view::npos || magic.find('n') != std::string_view::npos) {
+      fail("'" + std::string(magic) + "' (4D or n-dimensional OFF) is not supported");
+    }
+    std::vector<std::string_view> counts(tokens_.begin() + 1, tokens_.end());
+    if (counts.empty()) {
+      if (!lines_.next(tokens_)) fail("the file ends before the vertex and face counts");
+      counts = tokens_;
+    }
+    if (counts.size() < 2 || !parse_int(counts[0], nv_) || !parse_int(counts[1], nf_) || nv_ < 0 || nf_ < 0) {
+      fail("expected the counts '#vertices #faces #edges'");
+    }
+  }
+
+  void read_vertices() {
+    coords_.reserve(static_cast<std::size_t>(nv_) * 3);
+    for (long v = 0; v < nv_; ++v) {
+      if (!lines_.next(tokens_)) {
+        fail("the file ends after " + std::to_string(v) + " of " + std::to_string(nv_) + " vertices",
+             "the file is truncated");
+      }
+      if (tokens_.size() < 3) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
+      // Colours, normals and texture coordinates after xyz are ignored.
+      for (std::size_t k = 0; k < 3; ++k) {
+        double value;
+        if (!parse_double(tokens_[k], value)) fail("'" + std::string(tokens_[k]) + "' is not a number");
+        if (!std::isfinite(value)) {
+          fail("vertex " + std::to_string(v) + " has a NaN or infinite coordinate", "repair or re-export the mesh");
+        }
+        coords_.push_back(value);
+      }
+    }
+  }
+
+  void read_faces() {
+    std::vector<int> corners;
+    for (long f = 0; f < nf_; ++f) {
+      if (!lines_.next(tokens_)) {
+        fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf_) + " faces",
+             "the file is truncated");
+      }
+      long n = 0;
+      if (!parse_int(tokens_[0], n) || n < 3) {
+        fail("face " + std::to_string(f) + " must start with its corner count (3 or more)");
+      }
+      if (static_cast<long>(tokens_.size()) < n + 1) {
+        fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) + " corners");
+      }
+      corners.clear();
+      for (long k = 1; k <= n; ++k) {
+        long index;
+        const std::string_view token = tokens_[static_cast<std::size_t>(k)];
+        if (!parse_int(token, index)) fail("'" + std::string(token) + "' is not a vertex index");
+        if (index < 0 || index >= nv_) {
+          fail("face " + std::to_string(f) + " uses vertex " + std::to_string(index) + " but the file has " +
+                   std::to_string(nv_) + " vertices",
+               "face indices must lie in [0, #V)");
+        }
+        corners.push_back(static_cast<int>(index));
+      }
+      if (n > 3) ++out_.polygons_split;
+      triangulate_fan(corners, corners.size(), [&](int a, int b, int c) { tris_.insert(tris_.end(), {a, b, c}); });
+    }
+  }
+
+  OffLines lines_;
+  const std::string& file_;
+  std::vector<std::string_view> tokens_;
+  long nv_ = 0, nf_ = 0;
+  MeshFile out_;
+  std::vector<double> coords_;
+  std::vector<int> tris_;
+};
+
 }  // namespace
 
-MeshFile parse_off(std::string_view text, const std::string& file) {
-  OffLines lines(text);
-  std::vector<std::string_view> tokens;
-  auto fail = [&](const std::string& what, const std::string& hint = "") {
-    throw InvalidInput(what, {file, lines.line_number()}, hint);
-  };
-  if (!lines.next(tokens)) fail("the file is empty", "an OFF file starts with 'OFF'");
-  const std::string_view magic = tokens[0];
-  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") {
-    fail("not an OFF file: the header must end in 'OFF', found '" + std::string(magic) + "'");
-  }
-  if (magic.find('4') != std::string_view::npos || magic.find('n') != std::string_view::npos) {
-    fail("'" + std::string(magic) + "' (4D or n-dimensional OFF) is not supported");
-  }
-
-  std::vector<std::string_view> counts(tokens.begin() + 1, tokens.end());
-  if (counts.empty()) {
-    if (!lines.next(tokens)) fail("the file ends before the vertex and face counts");
-    counts = tokens;
-  }
-  long nv = 0, nf = 0;
-  if (counts.size() < 2 || !parse_int(counts[0], nv) || !parse_int(counts[1], nf) || nv < 0 ||
-      nf < 0) {
-    fail("expected the counts '#vertices #faces #edges'");
-  }
-
-  MeshFile out;
-  std::vector<double> coords;
-  coords.reserve(static_cast<std::size_t>(nv) * 3);
-  for (long v = 0; v < nv; ++v) {
-    if (!lines.next(tokens)) {
-      fail("the file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices",
-           "the file is truncated");
-    }
-    if (tokens.size() < 3) fail("vertex " + std::to_string(v) + " has fewer than 3 coordinates");
-    // Colours, normals and texture coordinates after xyz are ignored.
-    for (int k = 0; k < 3; ++k) {
-      double value;
-      if (!parse_double(tokens[k], value)) fail("'" + std::string(tokens[k]) + "' is not a number");
-      if (!std::isfinite(value)) {
-        fail("vertex " + std::to_string(v) + " has a NaN or infinite coordinate",
-             "repair or re-export the mesh");
-      }
-      coords.push_back(value);
-    }
-  }
-  std::vector<int> tris;
-  std::vector<int> corners;
-  for (long f = 0; f < nf; ++f) {
-    if (!lines.next(tokens)) {
-      fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces",
-           "the file is truncated");
-    }
-    long n = 0;
-    if (!parse_int(tokens[0], n) || n < 3) {
-      fail("face " + std::to_string(f) + " must start with its corner count (3 or more)");
-    }
-    if (static_cast<long>(tokens.size()) < n + 1) {
-      fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) + " corners");
-    }
-    corners.clear();
-    for (long k = 1; k <= n; ++k) {
-      long index;
-      if (!parse_int(tokens[k], index)) {
-        fail("'" + std::string(tokens[k]) + "' is not a vertex index");
-      }
-      if (index < 0 || index >= nv) {
-        fail("face " + std::to_string(f) + " uses vertex " + std::to_string(index) +
-                 " but the file has " + std::to_string(nv) + " vertices",
-             "face indices must lie in [0, #V)");
-      }
-      corners.push_back(static_cast<int>(index));
-    }
-    if (n > 3) ++out.polygons_split;
-    triangulate_fan(corners, corners.size(), [&](int a, int b, int c) {
-      tris.insert(tris.end(), {a, b, c});
-    });
-  }
-  out.file_vertices = nv;
-  out.mesh.V = Eigen::Map<const Vertices>(coords.data(), nv, 3);
-  out.mesh.F = Eigen::Map<const Faces>(tris.data(), static_cast<Eigen::Index>(tris.size() / 3), 3);
-  return out;
-}
+MeshFile parse_off(std::string_view text, const std::string& file) { return OffParser(text, file).parse(); }
 
 std::string format_off(const Mesh& mesh) {
   std::string out = "OFF\n";
