@@ -37,10 +37,17 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 int run(const po::variables_map& vm, CommandContext& context) {
   eval::Tolerances t;
-  if (vm.count("max-hausdorff")) t.max_hausdorff = vm["max-hausdorff"].as<double>();
-  if (vm.count("max-rmsd")) t.max_rmsd = vm["max-rmsd"].as<double>();
-  if (vm.count("max-edge-error")) t.max_edge_error = vm["max-edge-error"].as<double>();
-  if (t.max_hausdorff < 0 || t.max_rmsd < 0 || t.max_edge_error < 0) throw po::error("tolerances must be non-negative");
+  // A tolerance is a finite number >= 0: NaN compares false with everything and once passed all.
+  auto tolerance = [&vm](const char* name, double& into) {
+    if (!vm.count(name)) return;
+    into = vm[name].as<double>();
+    if (!std::isfinite(into) || into < 0) {
+      throw po::error(std::string("--") + name + " must be a finite number of 0 or more, got " + std::to_string(into));
+    }
+  };
+  tolerance("max-hausdorff", t.max_hausdorff);
+  tolerance("max-rmsd", t.max_rmsd);
+  tolerance("max-edge-error", t.max_edge_error);
   eval::Comparison c;
   std::vector<std::string> over;
   try {

@@ -18,6 +18,10 @@ std::string read_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(status)) {
     throw IoError("is a folder, not a file", where);
   }
+  // A device or pipe (a link to /dev/zero, say) has no end to read to: regular files only.
+  if (!std::filesystem::is_regular_file(status)) {
+    throw IoError("is not a regular file (a device, pipe or socket)", where, "give a file on disk");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open the file for reading", where, "check its permissions");
   std::string bytes;

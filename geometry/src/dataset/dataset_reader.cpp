@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "tstn/geometry/core/error.h"
@@ -86,6 +87,11 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
     }
   } catch (const nlohmann::json::exception& e) {
     throw ModelError(std::string("the manifest's vertices or files entry is malformed: ") + e.what(), {mfile});
+  }
+  // Every size below divides by a frame's bytes: a template of no vertices is refused here.
+  if (d.vertices < 3 || d.vertices > std::numeric_limits<int32_t>::max()) {
+    throw ModelError("the manifest says the template has " + std::to_string(d.vertices) + " vertices", {mfile},
+                     "the dataset is damaged; regenerate it with tstn generate");
   }
   auto open_checked = [&](const std::string& relative) {
     const auto it = sizes.find(relative);

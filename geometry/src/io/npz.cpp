@@ -1,5 +1,6 @@
 #include "tstn/geometry/io/npz.h"
 
+#include <algorithm>
 #include <zlib.h>
 
 #include <cstring>
@@ -21,6 +22,39 @@ std::uint16_t le16(const std::string& b, std::size_t at) {
 }
 std::uint64_t le64(const std::string& b, std::size_t at) {
   return static_cast<std::uint64_t>(le32(b, at)) | (static_cast<std::uint64_t>(le32(b, at + 4)) << 32);
+}
+
+// Inflates a raw deflate stream that declares `declared` bytes. The output grows with what the data
+// really inflates to, never with the declaration (a 10 KB file once declared 1.5 GiB and got it up
+// front); more than declared, or a stream that ends short, is corrupt.
+std::string inflate_entry(const char* in, std::size_t size, std::uint64_t declared, const std::string& what,
+                          const std::string& file) {
+  z_stream z{};
+  if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw InvalidInput("zlib could not start", {file});
+  struct End {
+    z_stream& z;
+    ~End() { inflateEnd(&z); }
+  } end{z};
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in));
+  z.avail_in = static_cast<uInt>(size);
+  std::string out;
+  out.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(declared, 4 * static_cast<std::uint64_t>(size) + (1u << 20))));
+  char chunk[1 << 16];
+  int rc = Z_OK;
+  while (rc != Z_STREAM_END) {
+    z.next_out = reinterpret_cast<Bytef*>(chunk);
+    z.avail_out = sizeof chunk;
+    rc = inflate(&z, Z_NO_FLUSH);
+    if (rc != Z_OK && rc != Z_STREAM_END) break;
+    out.append(chunk, sizeof chunk - z.avail_out);
+    if (out.size() > declared) break;
+    if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) break;  // input used up before the end
+  }
+  if (rc != Z_STREAM_END || out.size() != declared) {
+    throw InvalidInput(what + " does not inflate to its declared " + std::to_string(declared) +
+                       " bytes (corrupt deflate data)", {file});
+  }
+  return out;
 }
 
 // The value of `key` in a Python dict literal such as "{'descr': '<f8', 'shape': (3, 4), }".
@@ -237,18 +271,33 @@ NpzFile::NpzFile(const std::filesystem::path& path) : data_(std::make_unique<Dat
     e.compressed = le32(b, p + 20);
     e.uncompressed = le32(b, p + 24);
     const std::uint16_t name_len = le16(b, p + 28), extra_len = le16(b, p + 30), comment_len = le16(b, p + 32);
+    if (p + 46 + name_len + extra_len + comment_len > b.size()) {
+      throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k) +
+                         ": its name and extra fields run past the end of the file", {file});
+    }
     e.local_offset = le32(b, p + 42);
     std::string name = b.substr(p + 46, name_len);
-    // Zip64 extended sizes, in the order the 32-bit fields overflowed.
+    // Zip64 extended sizes, in the order the 32-bit fields overflowed; every read stays inside the
+    // extra field.
     std::size_t x = p + 46 + name_len;
     const std::size_t x_end = x + extra_len;
     while (x + 4 <= x_end) {
       const std::uint16_t id = le16(b, x), size = le16(b, x + 2);
+      if (x + 4 + size > x_end) {
+        throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k) + ": an extra field overruns",
+                           {file});
+      }
       if (id == 0x0001) {
         std::size_t f = x + 4;
-        if (e.uncompressed == 0xFFFFFFFF) { e.uncompressed = le64(b, f); f += 8; }
-        if (e.compressed == 0xFFFFFFFF) { e.compressed = le64(b, f); f += 8; }
-        if (e.local_offset == 0xFFFFFFFF) { e.local_offset = le64(b, f); }
+        auto take = [&](std::uint64_t& field) {
+          if (field != 0xFFFFFFFF) return;
+          if (f + 8 > x + 4 + size) throw InvalidInput("the zip64 field of entry " + std::to_string(k) + " is short", {file});
+          field = le64(b, f);
+          f += 8;
+        };
+        take(e.uncompressed);
+        take(e.compressed);
+        take(e.local_offset);
       }
       x += 4 + size;
     }
@@ -286,18 +335,8 @@ NpyArray NpzFile::array(const std::string& key) const {
   if (e.method == 0) {
     raw = b.substr(start, static_cast<std::size_t>(e.compressed));
   } else if (e.method == 8) {
-    raw.resize(static_cast<std::size_t>(e.uncompressed));
-    z_stream z{};
-    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw InvalidInput("zlib could not start", {file});
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(b.data() + start));
-    z.avail_in = static_cast<uInt>(e.compressed);
-    z.next_out = reinterpret_cast<Bytef*>(raw.data());
-    z.avail_out = static_cast<uInt>(raw.size());
-    const int rc = inflate(&z, Z_FINISH);
-    inflateEnd(&z);
-    if (rc != Z_STREAM_END || z.total_out != e.uncompressed) {
-      throw InvalidInput("the entry '" + key + "' does not inflate (corrupt deflate data)", {file});
-    }
+    raw = inflate_entry(b.data() + start, static_cast<std::size_t>(e.compressed), e.uncompressed,
+                        "the entry '" + key + "'", file);
   } else {
     throw InvalidInput("the entry '" + key + "' uses zip compression method " + std::to_string(e.method), {file},
                        "only stored and deflated entries are supported");

@@ -35,7 +35,7 @@ class OffLines {
 // The header and counts, then the vertices, then the faces.
 class OffParser {
  public:
-  OffParser(std::string_view text, const std::string& file) : lines_(text), file_(file) {}
+  OffParser(std::string_view text, const std::string& file) : lines_(text), file_(file), bytes_(text.size()) {}
 
   MeshFile parse() {
     read_counts();
@@ -68,6 +68,14 @@ class OffParser {
     }
     if (counts.size() < 2 || !parse_int(counts[0], nv_) || !parse_int(counts[1], nf_) || nv_ < 0 || nf_ < 0) {
       fail("expected the counts '#vertices #faces #edges'");
+    }
+    // A vertex line takes at least 6 bytes ("0 0 0\n") and a face line 8: counts beyond what the
+    // file can hold are refused before anything is allocated for them.
+    const long most = static_cast<long>(bytes_ / 6) + 1;
+    if (nv_ > most || nf_ > most) {
+      fail("the header declares " + std::to_string(nv_) + " vertices and " + std::to_string(nf_) +
+               " faces, more than the file's " + std::to_string(bytes_) + " bytes can hold",
+           "the file is truncated or its counts are wrong");
     }
   }
 
@@ -124,6 +132,7 @@ class OffParser {
 
   OffLines lines_;
   const std::string& file_;
+  std::size_t bytes_;
   std::vector<std::string_view> tokens_;
   long nv_ = 0, nf_ = 0;
   MeshFile out_;

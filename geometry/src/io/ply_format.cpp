@@ -209,6 +209,9 @@ class PlyParser {
 
   void read_element(const Element& element, BinaryCursor& cursor) {
     const Columns c = columns(element);
+    // In binary, an item without properties takes no bytes: however many the header declares (2^64 - 1
+    // once made this loop run for ever), there is nothing to read.
+    if (header_.encoding != Encoding::kAscii && element.properties.empty()) return;
     for (std::size_t i = 0; i < element.count; ++i) {
       element_ = &element;
       index_ = i;

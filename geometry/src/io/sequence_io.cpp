@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 #include <string>
 #include <system_error>
 
@@ -292,6 +293,60 @@ MeshSequence read_sequence(const std::string& source, const SequenceReadOptions&
   return read_sequence_file(source, options).sequence;
 }
 
+namespace {
+
+// Whether `name` is a frame of the printf `pattern` (one integer conversion such as %04d).
+bool is_pattern_frame(const std::string& pattern, const std::string& name) {
+  const std::size_t percent = pattern.find('%');
+  if (percent == std::string::npos) return false;
+  std::size_t conversion = percent + 1;
+  while (conversion < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[conversion]))) ++conversion;
+  if (conversion >= pattern.size()) return false;
+  const std::string prefix = pattern.substr(0, percent), suffix = pattern.substr(conversion + 1);
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return false;
+  }
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    return false;
+  }
+  return format_frame_pattern(pattern, std::stol(digits)) == name;
+}
+
+// The files a later read of the folder or pattern would take as frames, besides `paths`: frames of
+// an earlier, longer sequence written the same way (they are removed once the new frames are in),
+// and any other mesh file in a folder target (refused before anything is written, naming it).
+std::vector<fs::path> stale_frames(SequenceSourceKind kind, const std::string& target, const std::vector<fs::path>& paths,
+                                   const SequenceWriteOptions& options) {
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  if (kind == SequenceSourceKind::kPattern) {
+    for (long n = options.first_index + static_cast<long>(paths.size());; ++n) {
+      const fs::path p = format_frame_pattern(target, n);
+      if (!fs::is_regular_file(p, ec)) break;
+      stale.push_back(p);
+    }
+    return stale;
+  }
+  if (kind != SequenceSourceKind::kFolder || !fs::is_directory(target, ec)) return stale;
+  std::set<fs::path> written(paths.begin(), paths.end());
+  for (const auto& entry : fs::directory_iterator(target, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || !is_mesh_path(entry.path()) || name.front() == '.' || written.count(entry.path())) {
+      continue;
+    }
+    if (!is_pattern_frame(options.frame_pattern, name)) {
+      throw IoError("the folder holds '" + name + "', which a read of the folder would take as a frame", {target},
+                    "write the sequence into an empty folder, or remove the other meshes first");
+    }
+    stale.push_back(entry.path());
+  }
+  return stale;
+}
+
+}  // namespace
+
 std::vector<fs::path> write_sequence(const std::string& target, const MeshSequence& sequence,
                                      const SequenceWriteOptions& options) {
   if (sequence.frames.empty()) {
@@ -315,6 +370,7 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
     }
   }
   const MeshFormat format = mesh_format_from_path(paths.front());
+  const std::vector<fs::path> stale = stale_frames(kind, target, paths, options);
   std::error_code ec;
   fs::create_directories(paths.front().parent_path().empty() ? fs::path(".")
                                                              : paths.front().parent_path(),
@@ -351,6 +407,13 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
     });
   }
   files.commit();
+  // Frames of an earlier, longer sequence would be read back as this one's continuation.
+  for (const fs::path& p : stale) {
+    if (!fs::remove(p, ec) && ec) {
+      throw IoError("the new frames are written, but an old frame beyond them could not be removed: " + ec.message(),
+                    {p.string()}, "remove it, or the sequence reads back longer than written");
+    }
+  }
   return paths;
 }
 

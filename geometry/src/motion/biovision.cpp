@@ -95,7 +95,15 @@ Channel parse_channel(Tokens& tokens) {
   tokens.fail("unknown channel '" + std::string(t) + "'", "channels are [XYZ]position and [XYZ]rotation");
 }
 
-void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vector<BvhJoint>& joints) {
+// Deeper than any skeleton (CMU's is 10 joints deep, Character Creator's about 20); the parser
+// recurses once per level, so the bound keeps a hostile file from exhausting the stack.
+constexpr int kMaxDepth = 256;
+
+void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vector<BvhJoint>& joints, int depth) {
+  if (depth >= kMaxDepth) {
+    tokens.fail("the hierarchy nests deeper than " + std::to_string(kMaxDepth) + " joints",
+                "a body's skeleton is a few tens of joints deep; the file is damaged or not motion capture");
+  }
   const std::string name(tokens.next("a joint name"));
   if (m.skeleton.find(name) >= 0) tokens.fail("joint name '" + name + "' repeats");
   const int id = m.skeleton.size();
@@ -117,7 +125,7 @@ void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vecto
     const std::string_view t = tokens.next("JOINT, End Site or '}'");
     if (t == "}") return;
     if (t == "JOINT") {
-      parse_joint(tokens, id, scale, m, joints);
+      parse_joint(tokens, id, scale, m, joints, depth + 1);
     } else if (t == "End") {
       tokens.expect("Site");
       tokens.expect("{");
@@ -153,12 +161,16 @@ Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOpti
   std::vector<BvhJoint> joints;
   tokens.expect("HIERARCHY");
   tokens.expect("ROOT");
-  parse_joint(tokens, -1, options.metres_per_unit, m, joints);
+  parse_joint(tokens, -1, options.metres_per_unit, m, joints, 0);
   if (tokens.peek() == "ROOT") tokens.fail("a second ROOT is not supported");
   tokens.expect("MOTION");
   tokens.expect("Frames:");
   const double frames = tokens.number("the frame count");
   if (frames < 0 || frames != std::floor(frames)) tokens.fail("the frame count must be a whole number");
+  if (frames > kMaxMotionFrames) {
+    tokens.fail("the file declares " + std::to_string(frames) + " frames, more than any motion capture has",
+                "the file is damaged");
+  }
   tokens.expect("Frame");
   tokens.expect("Time:");
   const double dt = tokens.number("the frame time");

@@ -39,7 +39,7 @@ void Motion::validate() const {
   }
 }
 
-Motion resample(const Motion& motion, double fps) {
+Motion resample(const Motion& motion, double fps, long max_frames) {
   if (!(fps > 0) || !std::isfinite(fps)) {
     throw InvalidInput("the target frame rate must be positive, got " + std::to_string(fps),
                        {motion.source});
@@ -49,7 +49,14 @@ Motion resample(const Motion& motion, double fps) {
   out.fps = fps;
   out.frames.clear();
   const double duration = motion.duration();
-  const int count = static_cast<int>(std::floor(duration * fps + 1e-9)) + 1;
+  double samples = std::floor(duration * fps + 1e-9) + 1;
+  if (max_frames > 0) samples = std::min(samples, static_cast<double>(max_frames));
+  if (!std::isfinite(samples) || samples > kMaxMotionFrames) {
+    throw InvalidInput("at " + std::to_string(fps) + " fps the motion's " + std::to_string(duration) + " s make " +
+                           std::to_string(samples) + " frames, more than " + std::to_string(static_cast<long>(kMaxMotionFrames)),
+                       {motion.source}, "check the file's frame time, or ask for fewer frames (--frames)");
+  }
+  const int count = static_cast<int>(samples);
   const int last = motion.num_frames() - 1;
   for (int k = 0; k < count; ++k) {
     const double position = k * motion.fps / fps;  // in source frames

@@ -12,12 +12,25 @@
 
 namespace tstn::geometry {
 
+namespace {
+
+// The samples a trim keeps at most: the first frame plus the frames after it (0: all).
+long sample_limit(const MotionSourceOptions& options) {
+  return options.max_frames > 0 ? static_cast<long>(options.first_frame) + options.max_frames : 0;
+}
+
+}  // namespace
+
 Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options) {
   Motion m;
   const auto& clips = procedural_clip_names();
   if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
     ClipOptions clip;
     clip.seconds = options.seconds;
+    // A clip's frame k depends on k / fps alone: make no more of it than the trim keeps.
+    if (options.max_frames > 0) {
+      clip.seconds = std::min(clip.seconds, (options.first_frame + options.max_frames + 1) / options.fps);
+    }
     clip.fps = options.fps;
     clip.speed = options.speed;
     m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
@@ -28,7 +41,7 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
       AmassReadOptions amass;
       // A SMPL-family body is the skeleton the motion was captured on.
       if (body.name() == "smpl") amass.body = &body;
-      m = resample(read_amass(source, amass), options.fps);
+      m = resample(read_amass(source, amass), options.fps, sample_limit(options));
     } else if (ext != ".bvh") {
       std::string known;
       for (const auto& c : clips) known += c + ", ";
@@ -37,7 +50,7 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
     } else {
       BiovisionReadOptions bvh;
       bvh.metres_per_unit = options.bvh_unit;
-      m = resample(read_biovision(source, bvh), options.fps);
+      m = resample(read_biovision(source, bvh), options.fps, sample_limit(options));
     }
   }
   if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {

@@ -231,6 +231,11 @@ Motion procedural_clip(const std::string& name, const Skeleton& skeleton, const 
     m.offsets.row(j) = p < 0 ? joints.row(j) : Eigen::RowVector3d(joints.row(j) - joints.row(p));
   }
   m.end_sites.assign(kCount, std::nullopt);
+  if (options.seconds * options.fps > kMaxMotionFrames) {
+    throw InvalidInput("a clip of " + std::to_string(options.seconds) + " s at " + std::to_string(options.fps) +
+                           " fps has more than " + std::to_string(static_cast<long>(kMaxMotionFrames)) + " frames",
+                       {}, "ask for a shorter clip or a lower frame rate");
+  }
   const int frames = std::max(1, static_cast<int>(std::lround(options.seconds * options.fps)));
   // Scale translations with the body: the clips are authored for a 0.95 m hip height.
   const double scale = joints(kPelvis, 1) / 0.95;

@@ -10,6 +10,7 @@
 #include "tstn/network/model/device.h"
 #include "tstn/network/model/internal/checkpoint_archive.h"
 #include "tstn/network/model/tensor_convert.h"
+#include "shape_string.h"
 
 namespace tstn::network {
 namespace internal {
@@ -73,6 +74,27 @@ CheckpointInfo decode(const std::string& text, const std::string& file) {
 }
 
 }  // namespace
+
+geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, const std::string& file) {
+  if (faces.dim() != 2 || faces.size(1) != 3 || faces.size(0) < 1) {
+    throw ModelError("the checkpoint's faces tensor has shape " + shape_string(faces) + ", expected (#F, 3)", {file},
+                     "the file is damaged; train again");
+  }
+  if (faces.scalar_type() != torch::kInt32 && faces.scalar_type() != torch::kInt64) {
+    throw ModelError("the checkpoint's faces tensor is not integer", {file}, "the file is damaged; train again");
+  }
+  const auto f = faces.to(torch::kCPU).to(torch::kInt64).contiguous();
+  const std::int64_t lo = f.min().item<std::int64_t>(), hi = f.max().item<std::int64_t>();
+  if (lo < 0 || hi >= num_vertices) {
+    throw ModelError("the checkpoint's faces index vertex " + std::to_string(lo < 0 ? lo : hi) + " of a " +
+                         std::to_string(num_vertices) + "-vertex template",
+                     {file}, "the file is damaged; train again");
+  }
+  geometry::Faces out(f.size(0), 3);
+  const std::int64_t* p = f.data_ptr<std::int64_t>();
+  for (Eigen::Index i = 0; i < out.size(); ++i) out.data()[i] = static_cast<int>(p[i]);
+  return out;
+}
 
 void write_checkpoint_header(torch::serialize::OutputArchive& archive, const CheckpointInfo& info,
                              const geometry::Faces& faces) {
@@ -140,9 +162,9 @@ LoadedModel load_model(const std::filesystem::path& path, const std::string& dev
     m.generator->load(g);
     torch::Tensor faces;
     archive.read("faces", faces);
-    const auto f = faces.to(torch::kInt32).contiguous();
-    m.faces.resize(f.size(0), 3);
-    std::copy(f.data_ptr<int>(), f.data_ptr<int>() + f.numel(), m.faces.data());
+    m.faces = internal::faces_from_tensor(faces, m.info.network.num_vertices, file);
+  } catch (const ModelError&) {
+    throw;
   } catch (const std::exception&) {
     throw ModelError("the checkpoint's generator does not load", {file}, "it is damaged; train again");
   }

@@ -18,6 +18,8 @@ using test::expect_error;
 using test::NpyOut;
 using test::TempDir;
 
+// A synthetic SMPL-layout model: an icosphere skin, three joints in a chain, four shape and
+// 9 (J - 1) pose blend shapes, random but fixed.
 struct Synthetic {
   int N = 42, J = 3, B = 4;
   Mesh mesh = make_icosphere(1, 0.5);

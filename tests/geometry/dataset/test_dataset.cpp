@@ -162,6 +162,33 @@ TEST(Dataset, DamageIsReportedWithTheFile) {
   expect_error<InvalidInput>([&] { read_dataset_spec(dir / "ds"); }, {"manifest.json:1:", "JSON"});
 }
 
+TEST(Dataset, AManifestOfNoVerticesIsRefusedNotADivisionByZero) {
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  std::string manifest = test::read_text(dir / "ds" / "manifest.json");
+  const std::string key = "\"vertices\": ";
+  const auto at = manifest.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const auto end = manifest.find(',', at);
+  for (const char* count : {"0", "-5"}) {
+    std::string edited = manifest;
+    edited.replace(at + key.size(), end - at - key.size(), count);
+    test::write_text(dir / "ds" / "manifest.json", edited);
+    expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"manifest.json", std::string("has ") + count + " vertices"});
+  }
+}
+
+TEST(Dataset, AMotionThatCannotBeReadLeavesNoPartialFolder) {
+  TempDir dir;
+  DatasetSpec bad = plan_dataset(tiny());
+  std::string deep = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 0\n";
+  for (int d = 1; d <= 5000; ++d) deep += "JOINT J" + std::to_string(d) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  test::write_text(dir / "deep.bvh", deep);
+  bad.motions[3].source = (dir / "deep.bvh").string();
+  EXPECT_THROW(generate_dataset(bad, dir / "ds"), InvalidInput);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"deep.bvh"});  // no dataset and no partial folder
+}
+
 TEST(Dataset, FailedOrRefusedGenerationLeavesNothing) {
   TempDir dir;
   expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), tiny_dataset()); }, {"exists"});

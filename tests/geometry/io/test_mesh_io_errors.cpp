@@ -35,6 +35,12 @@ TEST(MeshIoErrors, FolderInsteadOfFile) {
   expect_error<IoError>([&] { read_mesh(dir / "x.obj"); }, {"x.obj", "folder"});
 }
 
+TEST(MeshIoErrors, ALinkToADeviceIsRefusedNotReadForEver) {
+  TempDir dir;
+  std::filesystem::create_symlink("/dev/zero", dir / "zero.obj");  // once grew until memory ran out
+  expect_error<IoError>([&] { read_mesh(dir / "zero.obj"); }, {"zero.obj", "not a regular file"});
+}
+
 TEST(MeshIoErrors, UnsupportedExtension) {
   TempDir dir;
   expect_error<InvalidInput>([&] { read_mesh(dir / "m.stl"); }, {"m.stl", ".stl", ".obj"});
@@ -122,6 +128,19 @@ TEST(MeshIoErrors, PlyBinaryTruncated) {
   }
 }
 
+TEST(MeshIoErrors, PlyBinaryElementsWithoutPropertiesTakeNoTime) {
+  TempDir dir;
+  write_mesh(dir / "cube.ply", make_cube());
+  std::string bytes = test::read_text(dir / "cube.ply");
+  // An element with no properties and a count of 2^64 - 1 before the data: once a hang.
+  const std::string marker = "end_header\n";
+  bytes.insert(bytes.find(marker), "element nothing 18446744073709551615\n");
+  write_text(dir / "empty_items.ply", bytes);
+  const Mesh m = read_mesh(dir / "empty_items.ply");
+  EXPECT_EQ(m.V, make_cube().V);
+  EXPECT_EQ(m.F, make_cube().F);
+}
+
 TEST(MeshIoErrors, PlyBinaryIndexOutOfRangeAndNan) {
   TempDir dir;
   Mesh m = make_cube();
@@ -150,6 +169,10 @@ TEST(MeshIoErrors, OffProblems) {
                                   {"d.off:5:", "NaN or infinite"});
   expect_read_error<InvalidInput>(dir, "e.off", "OFF\nthree 1 0\n", {"e.off:2:", "counts"});
   expect_read_error<InvalidInput>(dir, "f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n", {"f.off", "0 of 1 faces"});
+  // Counts far beyond the file once threw std::bad_alloc, reported as an internal error.
+  expect_read_error<InvalidInput>(dir, "huge.off", "OFF\n4000000000 1 0\n0 0 0\n",
+                                  {"huge.off:2:", "4000000000 vertices", "truncated"});
+  expect_read_error<InvalidInput>(dir, "huger.off", "OFF\n9200000000000000000 0 0\n", {"huger.off", "more than"});
 }
 
 TEST(MeshIoErrors, DegenerateFacesAreAWarningNotAnError) {

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <sys/resource.h>
+
 #include "npz_writer.h"
 #include "tstn/geometry/io/npz.h"
 #include "tstn/geometry/mesh/primitives.h"
@@ -61,8 +63,44 @@ TEST(Npz, StoredAndDeflatedEntries) {
   expect_error<IoError>([&] { NpzFile f(dir / "none.npz"); }, {"none.npz"});
 }
 
-// A synthetic SMPL-layout model: an icosphere skin, three joints in a chain, four shape and
-// 9 (J - 1) pose blend shapes, random but fixed.
+// The central directory's first entry, found by its signature.
+std::size_t central_entry(const std::string& zip) { return zip.find(std::string("PK\x01\x02", 4)); }
+
+void put_u16(std::string& b, std::size_t at, std::uint16_t v) {
+  b[at] = static_cast<char>(v & 0xFF);
+  b[at + 1] = static_cast<char>(v >> 8);
+}
+void put_u32(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) b[at + static_cast<std::size_t>(k)] = static_cast<char>((v >> (8 * k)) & 0xFF);
+}
+
+TEST(Npz, ADirectoryWhoseExtraFieldOverrunsTheFileIsCorrupt) {
+  TempDir dir;
+  test::write_npz(dir / "ok.npz", {{"a", {2, 2}, {1, 2, 3, 4}}}, false);
+  std::string zip = test::read_text(dir / "ok.npz");
+  const std::size_t entry = central_entry(zip);
+  ASSERT_NE(entry, std::string::npos);
+  put_u16(zip, entry + 30, 0xFFFF);  // extra_len far past the end: once read past the buffer
+  test::write_text(dir / "extra.npz", zip);
+  expect_error<InvalidInput>([&] { NpzFile f(dir / "extra.npz"); }, {"extra.npz", "corrupt at entry 0", "past the end"});
+}
+
+TEST(Npz, ADeclaredSizeIsNotAllocatedBeforeTheDataBearsItOut) {
+  TempDir dir;
+  test::write_npz(dir / "ok.npz", {{"a", {64}, std::vector<double>(64, 1.0)}}, true);
+  std::string zip = test::read_text(dir / "ok.npz");
+  const std::uint32_t huge = 1536u * 1024u * 1024u;  // 1.5 GiB, from a file of a few hundred bytes
+  put_u32(zip, 22, huge);                       // the local header's uncompressed size
+  put_u32(zip, central_entry(zip) + 24, huge);  // and the directory's
+  test::write_text(dir / "bomb.npz", zip);
+  struct rusage before {};
+  getrusage(RUSAGE_SELF, &before);
+  const NpzFile npz(dir / "bomb.npz");
+  expect_error<InvalidInput>([&] { npz.array("a"); }, {"bomb.npz", "declared 1610612736 bytes"});
+  struct rusage after {};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 * 1024) << "KiB";  // not the 1.5 GiB declared
+}
 
 }  // namespace
 }  // namespace tstn::geometry

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <iterator>
+
+#include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "test_support.h"
@@ -169,6 +172,33 @@ TEST(SequenceIo, FailedRewriteKeepsTheOldFrames) {
   EXPECT_THROW(write_sequence(pattern, bad), InvalidInput);
   expect_same_frames(old, read_sequence(pattern));
   EXPECT_EQ(dir.entries().size(), 3u);  // no temporary files either
+}
+
+TEST(SequenceIo, AShorterRewriteLeavesNoStaleFrames) {
+  TempDir dir;
+  const MeshSequence longer = moving_cube(6), shorter = moving_cube(4);
+  // Into a folder: frames 4 and 5 of the old sequence once stayed and read back as frames of the new.
+  write_sequence((dir / "out").string(), longer);
+  write_sequence((dir / "out").string(), shorter);
+  expect_same_frames(shorter, read_sequence((dir / "out").string()));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "out"), std::filesystem::directory_iterator()), 4);
+  // Through a pattern, likewise.
+  const std::string pattern = (dir / "p" / "f_%03d.ply").string();
+  std::filesystem::create_directories(dir / "p");
+  write_sequence(pattern, longer);
+  write_sequence(pattern, shorter);
+  expect_same_frames(shorter, read_sequence(pattern));
+}
+
+TEST(SequenceIo, AFolderWithOtherMeshesIsRefusedBeforeWriting) {
+  TempDir dir;
+  const MeshSequence old = moving_cube(3);
+  write_sequence((dir / "out").string(), old);
+  write_mesh(dir / "out" / "notes.obj", make_cube());
+  expect_error<IoError>([&] { write_sequence((dir / "out").string(), moving_cube(2)); },
+                        {"notes.obj", "would take as a frame", "empty folder"});
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "frame_0002.ply"));  // nothing was touched
+  EXPECT_EQ(read_mesh(dir / "out" / "frame_0001.ply").V, old.frames[1]);
 }
 
 TEST(SequenceIo, PushBackRefusesAMismatchedFrame) {

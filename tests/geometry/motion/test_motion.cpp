@@ -113,6 +113,43 @@ TEST(Bvh, SyntaxErrorsNameTheLine) {
   expect_error<IoError>([&] { read_biovision(dir / "none.bvh"); }, {"none.bvh", "no such file"});
 }
 
+// A chain of `depth` joints below the root, each in its own braces.
+std::string nested_hierarchy(int depth) {
+  std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n";
+  for (int d = 1; d <= depth; ++d) text += "JOINT J" + std::to_string(d) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  for (int d = 0; d <= depth; ++d) text += "}\n";
+  return text + "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n";
+}
+
+TEST(Bvh, TheFrameTimeDoesNotSetTheMemory) {
+  TempDir dir;
+  const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Yrotation Xrotation\n}\nMOTION\n";
+  // Two frames 10^5 s apart: resampled whole at 30 fps, 3 million frames (3.25 GB once, for 5 kept).
+  write_text(dir / "slow.bvh", head + "Frames: 2\nFrame Time: 100000\n0 0 0\n10 20 30\n");
+  MotionSourceOptions o;
+  o.max_frames = 5;
+  const Motion five = load_motion((dir / "slow.bvh").string(), body(), o);
+  EXPECT_EQ(five.num_frames(), 5);
+  o.max_frames = 0;  // all of it: 10^9 s at 30 fps, refused by the bound instead of allocated
+  write_text(dir / "slower.bvh", head + "Frames: 2\nFrame Time: 1e9\n0 0 0\n10 20 30\n");
+  expect_error<InvalidInput>([&] { load_motion((dir / "slower.bvh").string(), body(), o); },
+                             {"slower.bvh", "more than 10000000", "frame time"});
+  write_text(dir / "many.bvh", head + "Frames: 1e300\nFrame Time: 0.1\n0 0 0\n");
+  expect_error<InvalidInput>([&] { read_biovision(dir / "many.bvh"); }, {"many.bvh:", "frames, more than any motion capture has"});
+  ClipOptions clip;
+  clip.seconds = 1e7;
+  expect_error<InvalidInput>([&] { procedural_clip("walk", body().skeleton(), body().joints(Eigen::VectorXd()), clip); },
+                             {"more than 10000000 frames"});
+}
+
+TEST(Bvh, DeepNestingIsRefusedNotAStackOverflow) {
+  TempDir dir;
+  write_text(dir / "deep.bvh", nested_hierarchy(100000));  // once a crash in every command that reads mocap
+  expect_error<InvalidInput>([&] { read_biovision(dir / "deep.bvh"); }, {"deep.bvh:", "deeper than 256 joints"});
+  write_text(dir / "ok.bvh", nested_hierarchy(200));
+  EXPECT_EQ(read_biovision(dir / "ok.bvh").skeleton.size(), 201);
+}
+
 TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
   TSTN_REQUIRE_SHARED_DATA(data);
   for (const char* name : {"01_01.bvh", "131_03.bvh"}) {

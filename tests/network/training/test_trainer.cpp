@@ -112,5 +112,34 @@ TEST(Checkpoints, MismatchesAndDamageAreRefused) {
   EXPECT_THROW(t.save(dir / "no" / "x.pt"), IoError);
 }
 
+// A checkpoint with the metadata and generator of `from` and the given faces tensor.
+void write_with_faces(const std::filesystem::path& from, const torch::Tensor& faces, const std::filesystem::path& to) {
+  torch::serialize::InputArchive in;
+  in.load_from(from.string());
+  c10::IValue meta;
+  in.read("meta", meta);
+  torch::serialize::OutputArchive out, g;
+  load_model(from).generator->save(g);
+  out.write("meta", meta);
+  out.write("faces", faces);
+  out.write("generator", g);
+  out.save_to(to.string());
+}
+
+TEST(Checkpoints, TheFacesTensorIsCheckedBeforeItIsUsed) {
+  TempDir dir;
+  Trainer t(tiny(), quick(1, 1), synthetic());
+  t.save(dir / "m.pt");
+  const torch::Tensor faces = to_tensor(load_model(dir / "m.pt").faces);  // (80, 3) int
+  write_with_faces(dir / "m.pt", faces.reshape({2, -1}), dir / "reshaped.pt");  // once a heap overflow
+  expect_error<ModelError>([&] { load_model(dir / "reshaped.pt"); }, {"reshaped.pt", "shape [2, 120]", "(#F, 3)"});
+  write_with_faces(dir / "m.pt", faces + 1000, dir / "outside.pt");
+  expect_error<ModelError>([&] { load_model(dir / "outside.pt"); }, {"outside.pt", "42-vertex template"});
+  write_with_faces(dir / "m.pt", faces.to(torch::kFloat32), dir / "float.pt");
+  expect_error<ModelError>([&] { load_model(dir / "float.pt"); }, {"float.pt", "not integer"});
+  write_with_faces(dir / "m.pt", faces, dir / "same.pt");
+  EXPECT_EQ(load_model(dir / "same.pt").faces, load_model(dir / "m.pt").faces);
+}
+
 }  // namespace
 }  // namespace tstn::network

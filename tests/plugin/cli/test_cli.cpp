@@ -248,6 +248,12 @@ TEST(Cli, CompareExitsByTolerance) {
   const Result mismatch = tstn({"compare", A, (dir / "c.ply").string(), "--max-rmsd", "0.1"});
   EXPECT_EQ(mismatch.code, kBadArguments);
   EXPECT_TRUE(contains(mismatch.err, "same vertex count")) << mismatch.err;
+  // NaN compares false with everything: it once let sequences 1 cm apart pass as "within".
+  for (const char* bad : {"nan", "inf", "-0.5"}) {
+    const Result r = tstn({"compare", A, B, "--max-rmsd", bad});
+    EXPECT_EQ(r.code, kBadArguments) << bad;
+    EXPECT_TRUE(contains(r.err, "--max-rmsd must be a finite number of 0 or more")) << r.err;
+  }
 }
 
 TEST(Cli, EvaluateWritesTheTableForEveryMethod) {

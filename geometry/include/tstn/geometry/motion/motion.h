@@ -32,9 +32,14 @@ struct Motion {
   void validate() const;
 };
 
+// The most frames a motion is resampled or generated to: 10^7, about 3.9 days at 30 fps. The
+// input's own frame time or length sets the count, so a damaged file must not set the memory.
+inline constexpr double kMaxMotionFrames = 1e7;
+
 // Resamples to `fps` frames per second: spherical interpolation of rotations, linear of the
-// translation; the first frame is kept and the last sample lies at or before the end.
-// Throws tstn::InvalidInput for a non-positive rate or an empty motion.
-Motion resample(const Motion& motion, double fps);
+// translation; the first frame is kept and the last sample lies at or before the end. With
+// max_frames > 0 only the first max_frames samples are made. Throws tstn::InvalidInput for a
+// non-positive rate, an empty motion, or more than kMaxMotionFrames samples.
+Motion resample(const Motion& motion, double fps, long max_frames = 0);
 
 }  // namespace tstn::geometry

@@ -6,7 +6,8 @@
 
 namespace tstn::geometry::internal {
 
-// Throws tstn::IoError naming the path when it is missing, a folder, or unreadable.
+// Throws tstn::IoError naming the path when it is missing, a folder, not a regular file (after
+// following links: a device or pipe never ends), or unreadable.
 std::string read_file(const std::filesystem::path& path);
 
 }  // namespace tstn::geometry::internal

@@ -19,6 +19,9 @@ void write_checkpoint_header(torch::serialize::OutputArchive& archive, const Che
                              const geometry::Faces& faces);
 // Throws tstn::IoError when the file is missing and tstn::ModelError when it cannot be read.
 torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path);
+// The template's faces from a checkpoint's tensor, checked first for shape (#F, 3), an integer type
+// and indices inside the num_vertices template. Throws tstn::ModelError naming `file`.
+geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, const std::string& file);
 // Throws tstn::ModelError without tstn metadata, with malformed metadata or with another schema.
 CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, const std::string& file);
 
