@@ -72,6 +72,7 @@ std::vector<Triple> pick_triples(const geometry::DatasetReader& reader, geometry
 
 EvaluationProtocol::EvaluationProtocol(const std::filesystem::path& dataset, EvaluationOptions options)
     : path_(dataset), options_(std::move(options)), reader_(dataset) {
+  reader_.verify();
   if (options_.splits.empty()) throw InvalidInput("the evaluation needs a split", {}, "evaluate train, val or both");
   if (options_.pairs < 1) throw InvalidInput("the evaluation needs at least 1 triple per split");
   for (auto split : options_.splits) triples_.push_back(pick_triples(reader_, split, options_.pairs, options_.seed));

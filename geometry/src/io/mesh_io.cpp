@@ -42,7 +42,14 @@ MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions
     throw InvalidInput("group selection needs an OBJ file", {file},
                        "PLY and OFF files have no groups; drop the group option");
   }
-  const std::string bytes = internal::read_file(path);
+  return parse_mesh(internal::read_file(path), format, file, options);
+}
+
+MeshFile parse_mesh(std::string_view bytes, MeshFormat format, const std::string& file, const MeshReadOptions& options) {
+  if (!options.group.empty() && format != MeshFormat::kObj) {
+    throw InvalidInput("group selection needs an OBJ file", {file},
+                       "PLY and OFF files have no groups; drop the group option");
+  }
   MeshFile result;
   switch (format) {
     case MeshFormat::kObj: result = internal::parse_obj(bytes, file, options); break;

@@ -152,8 +152,10 @@ Eigen::Quaterniond axis_rotation(Channel c, double degrees) {
 }  // namespace
 
 Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOptions& options) {
-  const std::string text = internal::read_file(path);
-  const std::string file = path.string();
+  return parse_biovision(internal::read_file(path), path.string(), options);
+}
+
+Motion parse_biovision(std::string_view text, const std::string& file, const BiovisionReadOptions& options) {
   Tokens tokens(text, file);
   Motion m;
   m.source = file;

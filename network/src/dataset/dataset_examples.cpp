@@ -16,6 +16,7 @@ torch::Tensor view(const float* data, int64_t frames, int64_t vertices) {
 
 DatasetExamples::DatasetExamples(const std::filesystem::path& folder, const DatasetExampleOptions& options)
     : options_(options), reader_(std::make_unique<geometry::DatasetReader>(folder)) {
+  reader_->verify();  // a damaged frame would train silently on garbage
   geometry::WindowOptions w;
   w.length = options.window;
   w.stride = options.stride;

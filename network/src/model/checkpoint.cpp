@@ -2,78 +2,46 @@
 
 #include <torch/torch.h>
 
-#include <map>
-#include <sstream>
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/device.h"
 #include "tstn/network/model/internal/checkpoint_archive.h"
 #include "tstn/network/model/tensor_convert.h"
+
+#include <sstream>
 #include "shape_string.h"
 
 namespace tstn::network {
 namespace internal {
 namespace {
 
-// Checkpoint metadata as "key=value" lines: readable, and needs no JSON library.
-std::string encode(const CheckpointInfo& info) {
-  const NetworkOptions& o = info.network;
+}  // namespace
+
+std::string tensors_checksum(const std::vector<torch::Tensor>& tensors) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& t : tensors) {
+    const auto c = t.detach().to(torch::kCPU).contiguous();
+    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
+    for (std::size_t i = 0; i < c.nbytes(); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  }
   std::ostringstream s;
-  s << "format=tstn-checkpoint\nschema=" << info.schema << "\nnum_vertices=" << o.num_vertices
-    << "\nwindow=" << o.window << "\nwidth=" << o.width << "\ntemporal=" << to_string(o.temporal)
-    << "\npose_pool=" << to_string(o.pose_pool) << "\nglobal_hidden=" << o.global_hidden
-    << "\nlstm_hidden=" << o.lstm_hidden << "\nlstm_layers=" << o.lstm_layers
-    << "\npointwise_hidden=" << o.pointwise_hidden << "\npooled_discriminator=" << o.pooled_discriminator
-    << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\nbody=" << info.body
-    << "\ndecimate=" << info.decimate << "\n";
+  s << std::hex << h;
   return s.str();
 }
 
-CheckpointInfo decode(const std::string& text, const std::string& file) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto eq = line.find('=');
-    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+void verify_generator(const Generator& generator, const CheckpointInfo& info, const std::string& file) {
+  if (!info.checksum.empty() && tensors_checksum(generator_tensors(generator)) != info.checksum) {
+    throw ModelError("the generator's tensors do not match the checkpoint's checksum", {file},
+                     "the file is damaged (one flipped bit changes every output); restore it or train again");
   }
-  if (kv["format"] != "tstn-checkpoint") throw ModelError("not a tstn checkpoint", {file});
-  auto get = [&](const char* k) -> const std::string& {
-    const auto it = kv.find(k);
-    if (it == kv.end()) throw ModelError(std::string("the checkpoint's metadata lacks '") + k + "'", {file});
-    return it->second;
-  };
-  CheckpointInfo info;
-  try {
-    info.schema = std::stoi(get("schema"));
-    // A later schema may name its fields differently: say so before reading them.
-    if (info.schema != kCheckpointSchema) return info;
-    NetworkOptions& o = info.network;
-    o.num_vertices = std::stoi(get("num_vertices"));
-    o.window = std::stoi(get("window"));
-    o.width = std::stoi(get("width"));
-    o.temporal = parse_temporal(get("temporal"));
-    o.pose_pool = parse_pose_pool(get("pose_pool"));
-    o.global_hidden = std::stoi(get("global_hidden"));
-    o.lstm_hidden = std::stoi(get("lstm_hidden"));
-    o.lstm_layers = std::stoi(get("lstm_layers"));
-    o.pointwise_hidden = std::stoi(get("pointwise_hidden"));
-    o.pooled_discriminator = get("pooled_discriminator") == "1";
-    info.step = std::stoll(get("step"));
-    info.epoch = std::stoi(get("epoch"));
-    info.seed = std::stoull(get("seed"));
-    info.body = kv.count("body") ? kv["body"] : "";
-    info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
-  } catch (const ModelError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ModelError(std::string("the checkpoint's metadata is malformed: ") + e.what(), {file});
-  }
-  return info;
 }
 
-}  // namespace
+std::vector<torch::Tensor> generator_tensors(const Generator& generator) {
+  std::vector<torch::Tensor> all = generator->parameters();
+  for (const auto& b : generator->buffers()) all.push_back(b);
+  return all;
+}
 
 geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, const std::string& file) {
   if (faces.dim() != 2 || faces.size(1) != 3 || faces.size(0) < 1) {
@@ -98,7 +66,7 @@ geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, 
 
 void write_checkpoint_header(torch::serialize::OutputArchive& archive, const CheckpointInfo& info,
                              const geometry::Faces& faces) {
-  archive.write("meta", c10::IValue(encode(info)));
+  archive.write("meta", c10::IValue(encode_checkpoint_info(info)));
   archive.write("faces", to_tensor(faces));
 }
 
@@ -124,7 +92,7 @@ CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, con
     throw ModelError("the file has no tstn metadata", {file}, "it is not a tstn checkpoint");
   }
   if (!meta.isString()) throw ModelError("the checkpoint's metadata is not text", {file});
-  CheckpointInfo info = decode(meta.toStringRef(), file);
+  CheckpointInfo info = decode_checkpoint_info(meta.toStringRef(), file);
   if (info.schema != kCheckpointSchema) {
     throw ModelError("the checkpoint has schema " + std::to_string(info.schema) + ", this tstn reads schema " +
                      std::to_string(kCheckpointSchema), {file}, "use the tstn version that wrote it, or retrain");
@@ -136,7 +104,6 @@ CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, con
 
 void save_model(const LoadedModel& model, const std::filesystem::path& path) {
   torch::serialize::OutputArchive archive;
-  internal::write_checkpoint_header(archive, model.info, model.faces);
   torch::serialize::OutputArchive g;
   Generator copy(model.info.network);
   {
@@ -145,6 +112,9 @@ void save_model(const LoadedModel& model, const std::filesystem::path& path) {
     auto source = model.generator->named_parameters();
     for (auto& p : copy->named_parameters()) p.value().copy_(source[p.key()].to(torch::kCPU));
   }
+  CheckpointInfo info = model.info;
+  info.checksum = internal::tensors_checksum(internal::generator_tensors(copy));
+  internal::write_checkpoint_header(archive, info, model.faces);
   copy->save(g);
   archive.write("generator", g);
   geometry::write_file_atomically(path, [&archive](std::ostream& out) { archive.save_to(out); });
@@ -168,6 +138,7 @@ LoadedModel load_model(const std::filesystem::path& path, const std::string& dev
   } catch (const std::exception&) {
     throw ModelError("the checkpoint's generator does not load", {file}, "it is damaged; train again");
   }
+  internal::verify_generator(m.generator, m.info, file);
   m.generator->to(select_device(device));
   m.generator->eval();
   return m;

@@ -21,6 +21,20 @@ void NetworkOptions::validate() const {
   if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
     throw InvalidInput("hidden sizes and layer counts must be positive");
   }
+  // Upper bounds far above the paper's sizes, so that a damaged checkpoint or a typo cannot ask for
+  // hundreds of gigabytes (a width of 10^9 once did).
+  auto at_most = [](const char* what, long value, long most) {
+    if (value > most) {
+      throw InvalidInput(std::string(what) + " is " + std::to_string(value) + ", more than the " + std::to_string(most) +
+                         " tstn builds", {}, "the paper uses 1024; give a smaller value");
+    }
+  };
+  at_most("the width", width, 16384);
+  at_most("the vertex count", num_vertices, 1000000);
+  at_most("global_hidden", global_hidden, 16384);
+  at_most("lstm_hidden", lstm_hidden, 16384);
+  at_most("lstm_layers", lstm_layers, 64);
+  at_most("pointwise_hidden", pointwise_hidden, 4096);
 }
 
 int NetworkOptions::decoder_channels() const { return width + (temporal == Temporal::kNone ? 0 : 3) + 3; }

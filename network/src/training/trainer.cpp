@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "tstn/geometry/core/atomic_file.h"
@@ -85,6 +86,13 @@ void Trainer::set_process_group(std::shared_ptr<ProcessGroup> group) {
   group_->broadcast(all);
 }
 
+void Trainer::require_finite(const char* what, double value) const {
+  if (!std::isfinite(value)) {
+    throw InvalidInput(std::string(what) + " is " + std::to_string(value) + " at step " + std::to_string(step_ + 1), {},
+                       "the data may hold NaN or infinite coordinates (DatasetReader::verify), or the learning rate is too high");
+  }
+}
+
 StepLosses Trainer::step() {
   const std::size_t n = source_->size(geometry::Split::kTrain);
   std::vector<torch::Tensor> poses, identities, targets;
@@ -96,6 +104,12 @@ StepLosses Trainer::step() {
     targets.push_back(e.target);
   }
   const auto pose = stack(poses, device_), identity = stack(identities, device_), target = stack(targets, device_);
+  for (const auto* t : {&pose, &identity, &target}) {
+    if (!torch::isfinite(*t).all().item<bool>()) {
+      throw InvalidInput("the windows of training step " + std::to_string(step_ + 1) + " hold NaN or infinite coordinates",
+                         {}, "the data is damaged: check it (DatasetReader::verify) or regenerate it");
+    }
+  }
   const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
   StepLosses out;
   generator_->train();
@@ -110,6 +124,7 @@ StepLosses Trainer::step() {
     d_optimizer_->zero_grad();
     const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
                                          discriminator_->forward(fake));
+    require_finite("D's loss", loss.item<double>());
     loss.backward();
     if (group_) group_->average_gradients(discriminator_->parameters());
     d_optimizer_->step();
@@ -140,10 +155,11 @@ StepLosses Trainer::step() {
     out.adversarial = l.item<double>();
     total = total + w.adversarial * l;
   }
+  out.generator_total = total.item<double>();
+  require_finite("G's loss", out.generator_total);  // before the step: the model stays as it was
   total.backward();
   if (group_) group_->average_gradients(generator_->parameters());
   g_optimizer_->step();
-  out.generator_total = total.item<double>();
   if (group_) {
     const auto mean = group_->average({out.reconstruction, out.intrinsic, out.extrinsic, out.adversarial,
                                        out.discriminator, out.generator_total});
@@ -194,29 +210,22 @@ void Trainer::run(const std::function<void(int, const StepLosses&)>& on_step,
 }
 
 std::string Trainer::parameter_checksum() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto add = [&h](const torch::Tensor& t) {
-    const auto c = t.detach().to(torch::kCPU).contiguous();
-    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(c.nbytes()); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  };
-  for (const auto& p : generator_->parameters()) add(p);
-  for (const auto& p : discriminator_->parameters()) add(p);
-  std::ostringstream s;
-  s << std::hex << h;
-  return s.str();
+  std::vector<torch::Tensor> all = generator_->parameters();
+  for (const auto& p : discriminator_->parameters()) all.push_back(p);
+  return internal::tensors_checksum(all);
 }
 
 void Trainer::save(const std::filesystem::path& path) const {
   torch::serialize::OutputArchive archive;
   CheckpointInfo info;
-  info.schema = internal::kCheckpointSchema;
+  info.schema = kCheckpointSchema;
   info.network = network_;
   info.step = step_;
   info.epoch = epoch_;
   info.seed = options_.seed;
   info.body = options_.body;
   info.decimate = options_.decimate;
+  info.checksum = internal::tensors_checksum(internal::generator_tensors(generator_));
   internal::write_checkpoint_header(archive, info, source_->faces());
   torch::serialize::OutputArchive g, d, go, dopt;
   generator_->save(g);
@@ -257,6 +266,7 @@ void Trainer::resume(const std::filesystem::path& path) {
   } catch (const std::exception&) {
     throw ModelError("the checkpoint's modules or optimiser state do not load", {file}, "it is damaged; train again");
   }
+  internal::verify_generator(generator_, info, file);
   generator_->to(device_);
   discriminator_->to(device_);
   step_ = info.step;

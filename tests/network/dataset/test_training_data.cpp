@@ -4,7 +4,11 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
+#include <cstring>
+
 #include "test_support.h"
+#include "tstn/geometry/core/error.h"
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/network/dataset/dataset_examples.h"
 #include "tstn/network/model/runtime.h"
@@ -49,6 +53,24 @@ TEST(TrainingOnData, BeatsCopyingTheIdentityOnValidation) {
   trainer.run({}, {});
   const double rmsd = trainer.validate(32).first;
   EXPECT_LT(rmsd, copy) << "network " << rmsd << " m, identity copied " << copy << " m";
+}
+
+TEST(TrainingOnData, ADamagedFrameIsRefusedBeforeTraining) {
+  test::TempDir dir;
+  geometry::DatasetPlanOptions plan;
+  plan.body = "procedural:600";
+  plan.train_identities = 2;
+  plan.validation_identities = 1;
+  plan.motions = {"walk"};
+  plan.frames_per_motion = 4;
+  plan.dynamics = false;
+  geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
+  const auto seq = dir / "ds" / "seq" / "train00_walk.f32";
+  std::string bytes = test::read_text(seq);
+  const float nan = std::nanf("");
+  std::memcpy(&bytes[12], &nan, 4);  // one coordinate NaN, the size unchanged: once trained on, "val RMSD nan"
+  test::write_text(seq, bytes);
+  test::expect_error<ModelError>([&] { DatasetExamples examples(dir / "ds"); }, {"train00_walk.f32", "checksum"});
 }
 
 }  // namespace

@@ -126,6 +126,71 @@ void write_with_faces(const std::filesystem::path& from, const torch::Tensor& fa
   out.save_to(to.string());
 }
 
+TEST(Checkpoints, AFlippedBitInAWeightIsCaughtByTheChecksum) {
+  TempDir dir;
+  Trainer t(tiny(), quick(1, 1), synthetic());
+  t.save(dir / "m.pt");
+  LoadedModel m = load_model(dir / "m.pt");
+  EXPECT_FALSE(m.info.checksum.empty());
+  {
+    torch::NoGradGuard no_grad;
+    auto p = m.generator->parameters().front();
+    auto* bits = static_cast<std::uint32_t*>(p.data_ptr());
+    bits[0] ^= 1u << 20;  // one bit of one float: it once loaded and ran, 7.6 cm off
+  }
+  torch::serialize::InputArchive in;
+  in.load_from((dir / "m.pt").string());
+  c10::IValue meta;
+  in.read("meta", meta);
+  torch::serialize::OutputArchive out, g;
+  m.generator->save(g);
+  out.write("meta", meta);
+  out.write("faces", to_tensor(m.faces));
+  out.write("generator", g);
+  out.save_to((dir / "flipped.pt").string());
+  expect_error<ModelError>([&] { load_model(dir / "flipped.pt"); }, {"flipped.pt", "checksum"});
+  // An inference-only copy keeps a checksum of its own, and the shipped kind without one still loads.
+  save_model(load_model(dir / "m.pt"), dir / "ship.pt");
+  EXPECT_EQ(load_model(dir / "ship.pt").info.checksum, m.info.checksum);
+}
+
+TEST(Checkpoints, AnArchitectureOutOfRangeIsRefusedNamingTheFile) {
+  TempDir dir;
+  Trainer t(tiny(), quick(1, 1), synthetic());
+  t.save(dir / "m.pt");
+  torch::serialize::InputArchive in;
+  in.load_from((dir / "m.pt").string());
+  c10::IValue meta;
+  in.read("meta", meta);
+  std::string text = meta.toStringRef();
+  const auto at = text.find("width=16");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 8, "width=1000000000");  // once asked for 512 GB
+  torch::serialize::OutputArchive out;
+  out.write("meta", c10::IValue(text));
+  out.save_to((dir / "wide.pt").string());
+  expect_error<ModelError>([&] { load_model(dir / "wide.pt"); }, {"wide.pt", "width is 1000000000"});
+  EXPECT_THROW(decode_checkpoint_info("format=tstn-checkpoint\nschema=1\nnum_vertices=99999999999\n", "x.pt"), ModelError);
+}
+
+TEST(Trainer, NonFiniteDataStopsTrainingBeforeTheModelChanges) {
+  // Examples with one NaN coordinate in the source of every window.
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  std::vector<torch::Tensor> sequences;
+  for (int i = 0; i < 4; ++i) {
+    torch::Tensor s = torch::zeros({12, 42, 3});
+    s.index_put_({0, 0, 0}, std::nan(""));
+    sequences.push_back(s + to_tensor(base.V));
+  }
+  std::vector<MemoryExamples::Item> items = {{0, 1, 0}};
+  auto bad = std::make_shared<MemoryExamples>(base.F, sequences, 4, items, items);
+  Trainer t(tiny(), quick(1, 2), bad);
+  const auto before = t.parameter_checksum();
+  expect_error<InvalidInput>([&] { t.step(); }, {"training step 1 hold NaN or infinite coordinates"});
+  EXPECT_EQ(t.parameter_checksum(), before);
+  EXPECT_EQ(t.steps_taken(), 0);
+}
+
 TEST(Checkpoints, TheFacesTensorIsCheckedBeforeItIsUsed) {
   TempDir dir;
   Trainer t(tiny(), quick(1, 1), synthetic());

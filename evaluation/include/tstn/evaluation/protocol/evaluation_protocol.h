@@ -79,7 +79,7 @@ std::vector<Triple> pick_triples(const geometry::DatasetReader& reader, geometry
 
 class EvaluationProtocol {
  public:
-  // Opens the dataset and picks the triples. Throws tstn::InvalidInput for pairs < 1 or no split,
+  // Opens the dataset, verifies its checksums, and picks the triples. Throws tstn::InvalidInput for pairs < 1 or no split,
   // and what DatasetReader throws. Without the dataset's body model the contact rows stay empty,
   // with a warning in the log.
   EvaluationProtocol(const std::filesystem::path& dataset, EvaluationOptions options);

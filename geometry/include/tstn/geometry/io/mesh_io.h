@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tstn/geometry/mesh/mesh.h"
@@ -39,6 +40,9 @@ struct MeshFile {
 };
 
 MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions& options = {});
+// The same from bytes already in memory; `name` stands for the file in messages.
+MeshFile parse_mesh(std::string_view bytes, MeshFormat format, const std::string& name,
+                    const MeshReadOptions& options = {});
 // Same as read_mesh_file(path, options).mesh.
 Mesh read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "tstn/geometry/motion/motion.h"
 
@@ -18,6 +20,8 @@ struct BiovisionReadOptions {
 // Throws tstn::IoError for a missing file and tstn::InvalidInput, naming the line, for a syntax
 // error, a frame line with the wrong number of values, or a file that ends early.
 Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOptions& options = {});
+// The same from text already in memory; `name` stands for the file in messages.
+Motion parse_biovision(std::string_view text, const std::string& name, const BiovisionReadOptions& options = {});
 
 struct BiovisionWriteOptions {
   double metres_per_unit = 1.0;  // the written file's unit

@@ -20,7 +20,8 @@ struct DatasetExampleOptions {
 
 class DatasetExamples final : public ExampleSource {
  public:
-  // Throws what DatasetReader throws, and tstn::InvalidInput when a split has no windows (a
+  // Verifies every file's checksum first. Throws what DatasetReader and its verify() throw, and
+  // tstn::InvalidInput when a split has no windows (a
   // validation split of one identity pairs it with itself instead).
   DatasetExamples(const std::filesystem::path& folder, const DatasetExampleOptions& options = {});
   std::size_t size(geometry::Split split) const override;

@@ -9,21 +9,11 @@
 #include <string>
 
 #include "tstn/geometry/mesh/mesh.h"
+#include "tstn/network/model/checkpoint_info.h"
 #include "tstn/network/model/modules.h"
 #include "tstn/network/model/options.h"
 
 namespace tstn::network {
-
-// Metadata stored with a checkpoint.
-struct CheckpointInfo {
-  int schema = 1;
-  NetworkOptions network;
-  std::int64_t step = 0;          // optimiser steps taken
-  int epoch = 0;                  // epochs completed
-  std::uint64_t seed = 1;
-  std::string body;               // as load_body_model takes it; empty when unknown
-  int decimate = 0;
-};
 
 // Reads a checkpoint's metadata and generator, for inference. Throws tstn::ModelError for a file
 // that is not a tstn checkpoint, is corrupt, or has another schema.

@@ -68,7 +68,8 @@ class Trainer {
   // ranks' average. Broadcasts G's and D's parameters from rank 0. Call it after resume() too.
   void set_process_group(std::shared_ptr<ProcessGroup> group);
 
-  // One optimiser step of D (when adversarial) and one of G.
+  // One optimiser step of D (when adversarial) and one of G. Throws tstn::InvalidInput, before
+  // either optimiser steps, when a loss is not finite.
   StepLosses step();
   // The mean validation RMSD and L_rec over the first `count` validation windows.
   std::pair<double, double> validate(int count);
@@ -92,6 +93,8 @@ class Trainer {
   std::string parameter_checksum() const;
 
  private:
+  void require_finite(const char* what, double value) const;
+
   NetworkOptions network_;
   TrainOptions options_;
   std::shared_ptr<const ExampleSource> source_;

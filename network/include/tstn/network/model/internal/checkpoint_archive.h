@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <torch/serialize/archive.h>
 
@@ -12,7 +13,14 @@
 
 namespace tstn::network::internal {
 
-inline constexpr int kCheckpointSchema = 1;
+// FNV-1a (hex) over the bytes of the tensors, in order: the checkpoint's checksum of the generator's
+// parameters and buffers, and the ranks' parameter digest in data-parallel training.
+std::string tensors_checksum(const std::vector<torch::Tensor>& tensors);
+// The generator's parameters, then its buffers, in registration order.
+std::vector<torch::Tensor> generator_tensors(const Generator& generator);
+
+// Throws tstn::ModelError naming `file` when info.checksum is set and the loaded tensors differ.
+void verify_generator(const Generator& generator, const CheckpointInfo& info, const std::string& file);
 
 // Writes the metadata ("meta") and the template's faces ("faces").
 void write_checkpoint_header(torch::serialize::OutputArchive& archive, const CheckpointInfo& info,

@@ -1,0 +1,72 @@
+#include "tstn/network/model/checkpoint_info.h"
+
+#include <map>
+#include <sstream>
+
+#include "tstn/geometry/core/error.h"
+
+namespace tstn::network {
+
+std::string encode_checkpoint_info(const CheckpointInfo& info) {
+  const NetworkOptions& o = info.network;
+  std::ostringstream s;
+  s << "format=tstn-checkpoint\nschema=" << info.schema << "\nnum_vertices=" << o.num_vertices
+    << "\nwindow=" << o.window << "\nwidth=" << o.width << "\ntemporal=" << to_string(o.temporal)
+    << "\npose_pool=" << to_string(o.pose_pool) << "\nglobal_hidden=" << o.global_hidden
+    << "\nlstm_hidden=" << o.lstm_hidden << "\nlstm_layers=" << o.lstm_layers
+    << "\npointwise_hidden=" << o.pointwise_hidden << "\npooled_discriminator=" << o.pooled_discriminator
+    << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\nbody=" << info.body
+    << "\ndecimate=" << info.decimate << "\n";
+  if (!info.checksum.empty()) s << "checksum=" << info.checksum << "\n";
+  return s.str();
+}
+
+CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string& file) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  if (kv["format"] != "tstn-checkpoint") throw ModelError("not a tstn checkpoint", {file});
+  auto get = [&](const char* k) -> const std::string& {
+    const auto it = kv.find(k);
+    if (it == kv.end()) throw ModelError(std::string("the checkpoint's metadata lacks '") + k + "'", {file});
+    return it->second;
+  };
+  CheckpointInfo info;
+  try {
+    info.schema = std::stoi(get("schema"));
+    // A later schema may name its fields differently: say so before reading them.
+    if (info.schema != kCheckpointSchema) return info;
+    NetworkOptions& o = info.network;
+    o.num_vertices = std::stoi(get("num_vertices"));
+    o.window = std::stoi(get("window"));
+    o.width = std::stoi(get("width"));
+    o.temporal = parse_temporal(get("temporal"));
+    o.pose_pool = parse_pose_pool(get("pose_pool"));
+    o.global_hidden = std::stoi(get("global_hidden"));
+    o.lstm_hidden = std::stoi(get("lstm_hidden"));
+    o.lstm_layers = std::stoi(get("lstm_layers"));
+    o.pointwise_hidden = std::stoi(get("pointwise_hidden"));
+    o.pooled_discriminator = get("pooled_discriminator") == "1";
+    info.step = std::stoll(get("step"));
+    info.epoch = std::stoi(get("epoch"));
+    info.seed = std::stoull(get("seed"));
+    info.body = kv.count("body") ? kv["body"] : "";
+    info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
+    info.checksum = kv.count("checksum") ? kv["checksum"] : "";
+    o.validate();
+  } catch (const ModelError&) {
+    throw;
+  } catch (const InvalidInput& e) {
+    throw ModelError("the checkpoint's architecture is out of range: " + e.reason(), {file},
+                     "the file is damaged; train again");
+  } catch (const std::exception& e) {
+    throw ModelError(std::string("the checkpoint's metadata is malformed: ") + e.what(), {file});
+  }
+  return info;
+}
+
+}  // namespace tstn::network
