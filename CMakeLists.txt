@@ -6,6 +6,9 @@ option(TSTN_NETWORK_ONLY
   "Build only the targets that need nothing but Eigen and libtorch: geometry core and mesh, and the network model, inference, training and (with Gloo) distributed targets (for a CUDA libtorch on a GPU machine)"
   OFF)
 option(TSTN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSTN_SANITIZE
+  "Build only the targets without libtorch (geometry, evaluation), their tests and the fuzz targets, under AddressSanitizer and UndefinedBehaviorSanitizer (needs clang; scripts/sanitize.sh)"
+  OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,11 +20,15 @@ include(TstnCompiler)
 include(TstnDependencies)
 
 add_subdirectory(geometry)
-add_subdirectory(network)
-if(NOT TSTN_NETWORK_ONLY)
+if(TSTN_SANITIZE)
   add_subdirectory(evaluation)
-  add_subdirectory(plugin)
-  add_subdirectory(bench)
+else()
+  add_subdirectory(network)
+  if(NOT TSTN_NETWORK_ONLY)
+    add_subdirectory(evaluation)
+    add_subdirectory(plugin)
+    add_subdirectory(bench)
+  endif()
 endif()
 
 if(TSTN_BUILD_TESTS)

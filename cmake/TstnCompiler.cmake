@@ -23,6 +23,17 @@ endif()
 add_library(tstn_cxx INTERFACE)
 target_compile_features(tstn_cxx INTERFACE cxx_std_17)
 
+# TSTN_SANITIZE: every tstn target and its tests under ASan and UBSan (any UB aborts), with the
+# coverage hooks libFuzzer needs; the fuzz targets add -fsanitize=fuzzer themselves.
+if(TSTN_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "tstn: TSTN_SANITIZE needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(tstn_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(tstn_cxx INTERFACE ${tstn_sanitizers} -fsanitize=fuzzer-no-link)
+  target_link_options(tstn_cxx INTERFACE -fsanitize=address,undefined)
+endif()
+
 # tstn_module(<name> ALIAS <alias> SUBJECT <folder> SOURCES ...): one subject folder as one static
 # library. Its public headers are in the module's include/ tree (include/tstn/<module>/<folder>/),
 # its sources and private headers in src/<folder>/ (docs/design.md, Layout).

@@ -4,12 +4,20 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-# Debian's libtorch is CPU-only; a CUDA libtorch (e.g. from a PyTorch wheel) is found the same way
-# through CMAKE_PREFIX_PATH.
-find_package(Torch REQUIRED)
-message(STATUS "tstn: libtorch ${Torch_VERSION} at ${Torch_DIR}")
+if(TSTN_SANITIZE)
+  # The sanitized build has no libtorch, PCL, Boost or FLANN: geometry and evaluation only.
+  find_package(CGAL REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(ZLIB REQUIRED)
+  find_package(PNG REQUIRED)
+else()
+  # Debian's libtorch is CPU-only; a CUDA libtorch (e.g. from a PyTorch wheel) is found the same way
+  # through CMAKE_PREFIX_PATH.
+  find_package(Torch REQUIRED)
+  message(STATUS "tstn: libtorch ${Torch_VERSION} at ${Torch_DIR}")
+endif()
 
-if(NOT TSTN_NETWORK_ONLY)
+if(NOT TSTN_NETWORK_ONLY AND NOT TSTN_SANITIZE)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
   find_package(CGAL REQUIRED)
   find_package(flann REQUIRED CONFIG)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up tstn on a Debian 12 machine and runs it:
 #   scripts/setup.sh demo   install the Debian packages, build Release in build/, run `tstn demo`
-#   scripts/setup.sh test   the same setup, then the whole test suite with ctest
+#   scripts/setup.sh test   the same setup, then the whole test suite with ctest, and the suites
+#                           without libtorch under ASan and UBSan with 30 s of each fuzz target
 #   scripts/setup.sh build  the setup alone
 # Idempotent: installed packages are skipped and the build is incremental.
 set -euo pipefail
@@ -21,6 +22,7 @@ packages=(
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
   nlohmann-json3-dev zlib1g-dev libpng-dev
   libgtest-dev libgmock-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()
@@ -49,6 +51,10 @@ cmake --build "$build" -j "$jobs"
 
 case "$mode" in
   demo) "$build/plugin/tstn" demo --out "$root/tstn-demo" ;;
-  test) ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
+  test)
+    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    # The suites without libtorch again under ASan and UBSan, and 30 s of each fuzz target.
+    "$root/scripts/sanitize.sh" 30
+    ;;
   build) ;;
 esac

@@ -23,9 +23,11 @@ endfunction()
 # What TSTN_NETWORK_ONLY builds: nothing but Eigen and libtorch.
 tstn_test(geometry/core LIBS tstn::geometry_core)
 tstn_test(geometry/mesh LIBS tstn::geometry_mesh)
-tstn_test(network/model LIBS tstn::network_model)
-tstn_test(network/inference LIBS tstn::network_inference tstn::network_training)
-tstn_test(network/training LIBS tstn::network_training)
+if(NOT TSTN_SANITIZE)
+  tstn_test(network/model LIBS tstn::network_model)
+  tstn_test(network/inference LIBS tstn::network_inference tstn::network_training)
+  tstn_test(network/training LIBS tstn::network_training)
+endif()
 
 if(TSTN_NETWORK_ONLY)
   return()
@@ -36,14 +38,20 @@ tstn_test(geometry/bodies LIBS tstn::geometry_bodies tstn::geometry_motion ZLIB:
 tstn_test(geometry/motion LIBS tstn::geometry_motion ZLIB::ZLIB)
 tstn_test(geometry/dataset LIBS tstn::geometry_dataset)
 tstn_test(geometry/baselines LIBS tstn::geometry_baselines)
+tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
+tstn_test(evaluation/report LIBS tstn::evaluation_report)
+tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
+
+# TSTN_SANITIZE: the suites above under ASan and UBSan, and the fuzz targets.
+if(TSTN_SANITIZE)
+  add_subdirectory(fuzz)
+  return()
+endif()
 tstn_test(network/session LIBS tstn::network_session nlohmann_json::nlohmann_json)
 tstn_test(network/dataset LIBS tstn::network_dataset LABELS heavy)
 tstn_test(network/distributed LIBS tstn::network_training nlohmann_json::nlohmann_json LABELS distributed)
 target_compile_definitions(test_network_distributed PRIVATE TSTN_BINARY="$<TARGET_FILE:tstn>")
 add_dependencies(test_network_distributed tstn)
-tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
-tstn_test(evaluation/report LIBS tstn::evaluation_report)
-tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
 tstn_test(plugin/methods LIBS tstn::methods tstn::network_training)
 tstn_test(plugin/cli LIBS tstn::cli)
 tstn_test(plugin/adapters LIBS tstn::cgal tstn::pcl)
@@ -57,6 +65,11 @@ set_tests_properties(install.examples PROPERTIES LABELS "unit;install" TIMEOUT 1
 add_test(NAME protocol.tiny
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_protocol.sh ${CMAKE_CURRENT_BINARY_DIR}/protocol-tiny $<TARGET_FILE:tstn>)
 set_tests_properties(protocol.tiny PROPERTIES LABELS "unit;protocol" TIMEOUT 900)
+
+# kill -9 at random points of a training run, then --resume: the same log as an uninterrupted run.
+add_test(NAME reliability.kill_resume
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_kill_resume.sh ${CMAKE_CURRENT_BINARY_DIR}/kill-resume $<TARGET_FILE:tstn>)
+set_tests_properties(reliability.kill_resume PROPERTIES LABELS "unit;reliability" TIMEOUT 600)
 
 # The installed binary's exit codes, as a shell sees them.
 add_test(NAME cli.version COMMAND tstn --version)

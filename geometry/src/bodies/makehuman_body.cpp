@@ -97,6 +97,8 @@ nlohmann::json read_json(const fs::path& path) {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ModelError("malformed JSON: " + std::string(e.what()), {path.string(), internal::line_of_offset(text, e.byte)});
+  } catch (const nlohmann::json::exception& e) {  // a number out of range, say
+    throw ModelError("malformed JSON: " + std::string(e.what()), {path.string()});
   }
 }
 

@@ -368,20 +368,27 @@ void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const Pro
 DatasetSpec read_dataset_spec(const fs::path& folder_or_manifest) {
   std::error_code ec;
   const fs::path file = fs::is_directory(folder_or_manifest, ec) ? folder_or_manifest / "manifest.json" : folder_or_manifest;
-  const std::string text = internal::read_file(file);
+  return parse_dataset_spec(internal::read_file(file), file.string());
+}
+
+DatasetSpec parse_dataset_spec(const std::string& text, const std::string& file) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InvalidInput("the manifest is not valid JSON", {file.string(), internal::line_of_offset(text, e.byte)},
+    throw InvalidInput("the manifest is not valid JSON", {file, internal::line_of_offset(text, e.byte)},
                        "regenerate the dataset");
+  } catch (const nlohmann::json::exception& e) {  // a number out of range, say
+    throw InvalidInput(std::string("the manifest is not valid JSON: ") + e.what(), {file}, "regenerate the dataset");
   }
+  if (!j.is_object()) throw InvalidInput("the manifest is not a JSON object", {file}, "regenerate the dataset");
   if (!j.contains("schema") || j["schema"] != internal::kDatasetSchema) {
-    throw InvalidInput("not a tstn dataset manifest (schema " + (j.contains("schema") ? j["schema"].dump() : "missing") + ")",
-                       {file.string()}, std::string("expected ") + internal::kDatasetSchema);
+    throw InvalidInput("not a tstn dataset manifest (schema " +
+                           (j.contains("schema") ? j["schema"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) : "missing") + ")",
+                       {file}, std::string("expected ") + internal::kDatasetSchema);
   }
-  if (!j.contains("spec")) throw InvalidInput("the manifest has no 'spec'", {file.string()});
-  return internal::spec_from_json(j["spec"], file.string());
+  if (!j.contains("spec")) throw InvalidInput("the manifest has no 'spec'", {file});
+  return internal::spec_from_json(j["spec"], file);
 }
 
 }  // namespace tstn::geometry

@@ -76,8 +76,13 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   d.folder = folder;
   const fs::path manifest_path = folder / "manifest.json";
   d.spec = read_dataset_spec(manifest_path);
-  const nlohmann::json manifest = nlohmann::json::parse(internal::read_file(manifest_path));
   const std::string mfile = manifest_path.string();
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(internal::read_file(manifest_path));  // read_dataset_spec parsed it once
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelError(std::string("the manifest is not valid JSON: ") + e.what(), {mfile}, "regenerate the dataset");
+  }
   std::map<std::string, std::size_t> sizes;
   try {
     d.vertices = manifest.at("vertices").get<Eigen::Index>();

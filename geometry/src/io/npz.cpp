@@ -1,9 +1,11 @@
 #include "tstn/geometry/io/npz.h"
 
-#include <algorithm>
 #include <zlib.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "tstn/geometry/core/error.h"
@@ -127,7 +129,10 @@ std::vector<std::int64_t> parse_shape(const std::string& shape, const std::strin
     std::size_t j = i;
     while (j < shape.size() && std::isdigit(static_cast<unsigned char>(shape[j]))) ++j;
     if (j == i) throw InvalidInput("malformed .npy shape " + shape, {where});
-    out.push_back(std::stoll(shape.substr(i, j - i)));
+    std::int64_t extent = 0;
+    const auto r = std::from_chars(shape.data() + i, shape.data() + j, extent);
+    if (r.ec != std::errc()) throw InvalidInput("the .npy shape " + shape + " has an extent too large for int64", {where});
+    out.push_back(extent);
     i = j;
   }
   return out;
@@ -200,9 +205,18 @@ NpyArray parse_npy(const std::string& b, const std::string& where) {
                   (width == 1 || width == 2 || width == 4 || width == 8)) || (kind == 'b' && width == 1);
   if (!ok) throw InvalidInput("unsupported dtype '" + a.dtype + "'", {where});
   const bool big = order == '>';
-  const std::int64_t n = a.size();
+  // The element count, checked against the payload before anything is allocated; a product that
+  // overflows is as short of data as any.
+  std::int64_t n = 1;
+  for (std::int64_t extent : a.shape) {
+    if (extent != 0 && n > (std::numeric_limits<std::int64_t>::max() / width) / extent) {
+      throw InvalidInput("the array's shape " + a.shape_string() + " is larger than any file", {where},
+                         "the file is damaged");
+    }
+    n *= extent;
+  }
   const std::size_t data = header.data;
-  if (data + static_cast<std::size_t>(n) * static_cast<std::size_t>(width) > b.size()) {
+  if (data > b.size() || static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(width) > b.size() - data) {
     throw InvalidInput("the array data is shorter than its shape " + a.shape_string() + " needs", {where},
                        "the file is truncated");
   }
@@ -230,10 +244,12 @@ struct NpzFile::Data {
   std::map<std::string, Entry> entries;
 };
 
-NpzFile::NpzFile(const std::filesystem::path& path) : data_(std::make_unique<Data>()) {
+NpzFile::NpzFile(const std::filesystem::path& path) : NpzFile(internal::read_file(path), path) {}
+
+NpzFile::NpzFile(std::string bytes, const std::filesystem::path& path) : data_(std::make_unique<Data>()) {
   Data& d = *data_;
   d.path = path;
-  d.bytes = internal::read_file(path);
+  d.bytes = std::move(bytes);
   const std::string& b = d.bytes;
   const std::string file = path.string();
   // The end-of-central-directory record is in the last 64 KiB + 22 bytes.

@@ -55,7 +55,7 @@ class ObjParser {
     for (int k = 1; k <= 3; ++k) {
       double value;
       if (!parse_double(tokens_[static_cast<std::size_t>(k)], value)) {
-        fail("'" + std::string(tokens_[static_cast<std::size_t>(k)]) + "' is not a number");
+        fail("'" + printable(tokens_[static_cast<std::size_t>(k)]) + "' is not a number");
       }
       if (!std::isfinite(value)) {
         fail("vertex " + std::to_string(coords_.size() / 3) + " has a NaN or infinite coordinate",
@@ -72,7 +72,7 @@ class ObjParser {
     for (std::size_t k = 1; k < tokens_.size(); ++k) {
       const std::string_view corner = tokens_[k].substr(0, tokens_[k].find('/'));
       long index;
-      if (!parse_int(corner, index)) fail("'" + std::string(tokens_[k]) + "' is not a face index");
+      if (!parse_int(corner, index)) fail("'" + printable(tokens_[k]) + "' is not a face index");
       if (index == 0) fail("face index 0 is invalid: OBJ indices start at 1");
       const long resolved = index > 0 ? index - 1 : nv + index;
       if (resolved < 0 || resolved >= nv) {

@@ -1,5 +1,6 @@
 // Object File Format: an `OFF` header (also COFF, NOFF, STOFF...), then `#V #F #E`, the vertices and
 // the faces as `n i_1 ... i_n [colour]`. Comments run from '#' to the end of a line.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -49,17 +50,17 @@ class OffParser {
 
  private:
   [[noreturn]] void fail(const std::string& what, const std::string& hint = "") const {
-    throw InvalidInput(what, {file_, lines_.line_number()}, hint);
+    throw InvalidInput(what, {file_, std::max(1L, lines_.line_number())}, hint);  // an empty file: line 1
   }
 
   void read_counts() {
     if (!lines_.next(tokens_)) fail("the file is empty", "an OFF file starts with 'OFF'");
     const std::string_view magic = tokens_[0];
     if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") {
-      fail("not an OFF file: the header must end in 'OFF', found '" + std::string(magic) + "'");
+      fail("not an OFF file: the header must end in 'OFF', found '" + printable(magic) + "'");
     }
     if (magic.find('4') != std::string_view::npos || magic.find('n') != std::string_view::npos) {
-      fail("'" + std::string(magic) + "' (4D or n-dimensional OFF) is not supported");
+      fail("'" + printable(magic) + "' (4D or n-dimensional OFF) is not supported");
     }
     std::vector<std::string_view> counts(tokens_.begin() + 1, tokens_.end());
     if (counts.empty()) {
@@ -90,7 +91,7 @@ class OffParser {
       // Colours, normals and texture coordinates after xyz are ignored.
       for (std::size_t k = 0; k < 3; ++k) {
         double value;
-        if (!parse_double(tokens_[k], value)) fail("'" + std::string(tokens_[k]) + "' is not a number");
+        if (!parse_double(tokens_[k], value)) fail("'" + printable(tokens_[k]) + "' is not a number");
         if (!std::isfinite(value)) {
           fail("vertex " + std::to_string(v) + " has a NaN or infinite coordinate", "repair or re-export the mesh");
         }
@@ -117,7 +118,7 @@ class OffParser {
       for (long k = 1; k <= n; ++k) {
         long index;
         const std::string_view token = tokens_[static_cast<std::size_t>(k)];
-        if (!parse_int(token, index)) fail("'" + std::string(token) + "' is not a vertex index");
+        if (!parse_int(token, index)) fail("'" + printable(token) + "' is not a vertex index");
         if (index < 0 || index >= nv_) {
           fail("face " + std::to_string(f) + " uses vertex " + std::to_string(index) + " but the file has " +
                    std::to_string(nv_) + " vertices",

@@ -150,7 +150,7 @@ class PlyParser {
       if (tokens_[1] == "ascii") header_.encoding = Encoding::kAscii;
       else if (tokens_[1] == "binary_little_endian") header_.encoding = Encoding::kLittle;
       else if (tokens_[1] == "binary_big_endian") header_.encoding = Encoding::kBig;
-      else fail_at(lineno, "unknown PLY format '" + std::string(tokens_[1]) + "'");
+      else fail_at(lineno, "unknown PLY format '" + printable(tokens_[1]) + "'");
       have_format = true;
     } else if (key == "comment" || key == "obj_info") {
       return;
@@ -166,7 +166,7 @@ class PlyParser {
     } else if (key == "end_header") {
       ended = true;
     } else {
-      fail_at(lineno, "unexpected header line '" + std::string(key) + "'");
+      fail_at(lineno, "unexpected header line '" + printable(key) + "'");
     }
   }
 
@@ -179,7 +179,7 @@ class PlyParser {
       }
       p.name = std::string(tokens_[4]);
     } else if (tokens_.size() == 3) {
-      if (!parse_type(tokens_[1], p.type)) fail_at(lineno, "unknown property type '" + std::string(tokens_[1]) + "'");
+      if (!parse_type(tokens_[1], p.type)) fail_at(lineno, "unknown property type '" + printable(tokens_[1]) + "'");
       p.name = std::string(tokens_[2]);
     } else {
       fail_at(lineno, "malformed property line");
@@ -236,7 +236,7 @@ class PlyParser {
     if (header_.encoding == Encoding::kAscii) {
       if (token_ >= tokens_.size()) fail_at(lineno_, item() + ": the line has too few values");
       if (!parse_double(tokens_[token_], v)) {
-        fail_at(lineno_, item() + ": '" + std::string(tokens_[token_]) + "' is not a number");
+        fail_at(lineno_, item() + ": '" + printable(tokens_[token_]) + "' is not a number");
       }
       ++token_;
     } else if (!cursor.read(type, v)) {
@@ -265,12 +265,17 @@ class PlyParser {
       }
       values_.push_back(0.0);
       const double n = next_value(p.count_type, cursor);
-      if (n < 0 || n > 1e6 || n != static_cast<double>(static_cast<long>(n))) {
+      if (!(n >= 0 && n <= 1e6) || n != std::floor(n)) {  // NaN too (found by fuzz_ply: its cast was UB)
         fail_at(lineno_, item() + ": invalid list length " + std::to_string(n));
       }
       for (long k2 = 0; k2 < static_cast<long>(n); ++k2) {
         const double index = next_value(p.type, cursor);
-        if (static_cast<int>(k) == c.list) corners_.push_back(static_cast<int>(index));
+        if (static_cast<int>(k) != c.list) continue;
+        // A float index was once truncated (2.7 became 2) or wrapped to -2147483648.
+        if (index != std::floor(index) || std::abs(index) > 2147483647.0) {
+          fail_at(lineno_, item() + ": the vertex index " + std::to_string(index) + " is not a whole number in range");
+        }
+        corners_.push_back(static_cast<int>(index));
       }
     }
   }

@@ -46,7 +46,7 @@ class Tokens {
     const std::string_view got = next(std::string(token).c_str());
     if (got != token) {
       --pos_;
-      fail("expected '" + std::string(token) + "', found '" + std::string(got) + "'");
+      fail("expected '" + std::string(token) + "', found '" + internal::printable(got) + "'");
     }
   }
   double number(const char* what) {
@@ -54,7 +54,7 @@ class Tokens {
     double v;
     if (!internal::parse_double(t, v)) {
       --pos_;
-      fail(std::string("expected ") + what + ", found '" + std::string(t) + "'");
+      fail(std::string("expected ") + what + ", found '" + internal::printable(t) + "'");
     }
     if (!std::isfinite(v)) {
       --pos_;
@@ -92,7 +92,7 @@ Channel parse_channel(Tokens& tokens) {
   if (t == "Xrotation") return Channel::kXrot;
   if (t == "Yrotation") return Channel::kYrot;
   if (t == "Zrotation") return Channel::kZrot;
-  tokens.fail("unknown channel '" + std::string(t) + "'", "channels are [XYZ]position and [XYZ]rotation");
+  tokens.fail("unknown channel '" + internal::printable(t) + "'", "channels are [XYZ]position and [XYZ]rotation");
 }
 
 // Deeper than any skeleton (CMU's is 10 joints deep, Character Creator's about 20); the parser
@@ -135,7 +135,7 @@ void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vecto
       tokens.expect("}");
       m.end_sites[static_cast<std::size_t>(id)] = end;
     } else {
-      tokens.fail("expected JOINT, End Site or '}', found '" + std::string(t) + "'");
+      tokens.fail("expected JOINT, End Site or '}', found '" + internal::printable(t) + "'");
     }
   }
 }

@@ -66,11 +66,17 @@ TrainingSession::TrainingSession(Trainer& trainer, TrainingSessionOptions option
   }
 }
 
-void TrainingSession::write_checkpoint_and_log() {
-  trainer_.save(options_.checkpoint);
+void TrainingSession::write_log() const {
   std::string text;
   for (const auto& line : log_lines_) text += line + "\n";
   geometry::write_file_atomically(options_.log, [&text](std::ostream& s) { s << text; });
+}
+
+// The log first: a process killed between the two leaves a log one epoch ahead of the checkpoint,
+// which a resume trims, and never a checkpoint whose epoch the log lacks.
+void TrainingSession::write_checkpoint_and_log() {
+  write_log();
+  trainer_.save(options_.checkpoint);
 }
 
 TrainingSessionResult TrainingSession::run(const std::function<void(const StepLosses&)>& on_step,
@@ -101,10 +107,7 @@ TrainingSessionResult TrainingSession::run(const std::function<void(const StepLo
                    if (r.epoch % options_.checkpoint_every == 0 || r.epoch == last_epoch) {
                      write_checkpoint_and_log();
                    } else {
-                     // The log runs ahead of the checkpoint only until the next one; a resume trims it.
-                     std::string text;
-                     for (const auto& line : log_lines_) text += line + "\n";
-                     geometry::write_file_atomically(options_.log, [&text](std::ostream& s) { s << text; });
+                     write_log();  // ahead of the checkpoint until the next one; a resume trims it
                    }
                    log::info("epoch ", r.epoch, ": L_rec ", r.mean.reconstruction, ", val RMSD ", r.validation_rmsd,
                              " m, ", r.seconds, " s");

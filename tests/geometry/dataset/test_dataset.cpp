@@ -189,6 +189,14 @@ TEST(Dataset, AMotionThatCannotBeReadLeavesNoPartialFolder) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"deep.bvh"});  // no dataset and no partial folder
 }
 
+TEST(Dataset, ANumberBeyondDoubleInTheManifestIsAnError) {
+  // Found by fuzz_manifest: nlohmann throws out_of_range, not parse_error, for -1e819, and it
+  // escaped as an internal error.
+  expect_error<InvalidInput>([] { parse_dataset_spec("{\"schema\": -1.43692731474E819}", "m.json"); },
+                             {"m.json", "not valid JSON", "overflow"});
+  expect_error<InvalidInput>([] { parse_dataset_spec("[1, 2]", "m.json"); }, {"m.json", "not a JSON object"});
+}
+
 TEST(Dataset, FailedOrRefusedGenerationLeavesNothing) {
   TempDir dir;
   expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), tiny_dataset()); }, {"exists"});

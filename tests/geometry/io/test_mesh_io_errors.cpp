@@ -41,6 +41,33 @@ TEST(MeshIoErrors, ALinkToADeviceIsRefusedNotReadForEver) {
   expect_error<IoError>([&] { read_mesh(dir / "zero.obj"); }, {"zero.obj", "not a regular file"});
 }
 
+TEST(MeshIoErrors, MessagesQuoteBadBytesPrintably) {
+  TempDir dir;
+  // A NUL byte once cut the message short; raw bytes that are not UTF-8 were echoed as they were.
+  const std::string text = std::string("v 0 0 0\nv 1 0 0\nv 0 1 ") + std::string("x\0y\xff", 4) + "\nf 1 2 3\n";
+  const std::string what = expect_error<InvalidInput>([&] {
+    write_text(dir / "nul.obj", text);
+    read_mesh(dir / "nul.obj");
+  }, {"nul.obj:3:", "'x\\x00y\\xff' is not a number"});
+  EXPECT_EQ(what.find('\0'), std::string::npos);
+  expect_read_error<InvalidInput>(dir, "empty.off", "", {"empty.off:1:", "empty"});
+}
+
+TEST(MeshIoErrors, PlyFloatFaceIndicesMustBeWholeNumbers) {
+  TempDir dir;
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  expect_read_error<InvalidInput>(dir, "frac.ply", head + "3 0 1 2.7\n", {"frac.ply:13:", "2.7", "whole number"});
+  expect_read_error<InvalidInput>(dir, "big.ply", head + "3 0 1 3e10\n", {"big.ply:13:", "whole number in range"});
+  const std::string float_count = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 1\nproperty list float int vertex_indices\nend_header\n"
+                                  "0 0 0\n1 0 0\n0 1 0\n";
+  expect_read_error<InvalidInput>(dir, "nan_count.ply", float_count + "nan 0 1 2\n", {"nan_count.ply:13:", "invalid list length"});
+  write_text(dir / "ok.ply", head + "3 0 1 2\n");
+  EXPECT_EQ(read_mesh(dir / "ok.ply").F.row(0), Eigen::RowVector3i(0, 1, 2));
+}
+
 TEST(MeshIoErrors, UnsupportedExtension) {
   TempDir dir;
   expect_error<InvalidInput>([&] { read_mesh(dir / "m.stl"); }, {"m.stl", ".stl", ".obj"});

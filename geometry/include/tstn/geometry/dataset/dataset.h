@@ -83,5 +83,7 @@ void generate_dataset(const DatasetSpec& spec, const std::filesystem::path& fold
 // Throws tstn::IoError for a missing file and tstn::InvalidInput, naming the key, for a malformed
 // one.
 DatasetSpec read_dataset_spec(const std::filesystem::path& folder_or_manifest);
+// The same from a manifest's text; `file` names it in messages.
+DatasetSpec parse_dataset_spec(const std::string& text, const std::string& file);
 
 }  // namespace tstn::geometry

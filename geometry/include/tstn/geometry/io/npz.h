@@ -31,6 +31,8 @@ class NpzFile {
   // Reads the archive's directory. Throws tstn::IoError for a missing file and
   // tstn::InvalidInput for one that is not a zip archive.
   explicit NpzFile(const std::filesystem::path& path);
+  // The same from an archive's bytes in memory; `name` stands for the file in messages.
+  NpzFile(std::string bytes, const std::filesystem::path& name);
   ~NpzFile();
 
   const std::filesystem::path& path() const;

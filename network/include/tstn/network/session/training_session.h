@@ -49,6 +49,7 @@ class TrainingSession {
   bool leader() const { return !group_ || group_->rank() == 0; }
 
  private:
+  void write_log() const;
   void write_checkpoint_and_log();
 
   Trainer& trainer_;

@@ -41,6 +41,25 @@ bool parse_int(std::string_view token, Int& value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
+// A token as an error message may quote it: at most 64 characters, and bytes that are not
+// printable ASCII (a NUL cut messages short, raw non-UTF-8 bytes garbled terminals) as \xNN.
+inline std::string printable(std::string_view token) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < token.size() && i < 64; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (token.size() > 64) out += "...";
+  return out;
+}
+
 // The 1-based line of a byte offset into `text` (parsers such as nlohmann's report offsets).
 inline long line_of_offset(std::string_view text, std::size_t offset) {
   const std::size_t end = offset < text.size() ? offset : text.size();

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The suites without libtorch (geometry and evaluation) built with clang under AddressSanitizer and
+# UndefinedBehaviorSanitizer and run, then every fuzz target for a while:
+#   scripts/sanitize.sh [FUZZ_SECONDS]      (default 30 a target; 0 skips fuzzing)
+# Build folder: build-sanitize/ (or $TSTN_SANITIZE_BUILD_DIR). scripts/setup.sh test runs this.
+set -euo pipefail
+seconds="${1:-30}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${TSTN_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+export TSTN_SANITIZE_BUILD_DIR="$build"
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTSTN_SANITIZE=ON > /dev/null
+cmake --build "$build" -j "$(nproc)"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+if [ "$seconds" -gt 0 ]; then
+  for target in obj ply off biovision npy npz manifest checkpoint_info; do
+    "$root/scripts/fuzz.sh" "$target" "$seconds"
+  done
+fi

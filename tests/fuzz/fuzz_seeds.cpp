@@ -1,0 +1,75 @@
+// Writes the fuzz targets' seed corpora, valid files of each format, into OUT/<target>/:
+//   fuzz_seeds OUT
+// libFuzzer mutates them into the bad files the readers must refuse by name.
+#include <filesystem>
+#include <iostream>
+
+#include "npz_writer.h"
+#include "test_support.h"
+#include "tstn/geometry/dataset/dataset.h"
+#include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/mesh/primitives.h"
+#include "tstn/network/model/checkpoint_info.h"
+
+namespace fs = std::filesystem;
+using namespace tstn;
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: fuzz_seeds OUT\n";
+    return 2;
+  }
+  const fs::path out = argv[1];
+  for (const char* t : {"obj", "ply", "off", "biovision", "npy", "npz", "manifest", "checkpoint_info"}) {
+    fs::create_directories(out / t);
+  }
+  const geometry::Mesh cube = geometry::make_cube(), sphere = geometry::make_icosphere(1);
+  geometry::write_mesh(out / "obj" / "cube.obj", cube);
+  test::write_text(out / "obj" / "groups.obj",
+                   "# quads, groups, negative indices\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\n"
+                   "g a b\nf 1 2 3 4\ng b\nf -1 -2 -3\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 5/1/1\n");
+  geometry::write_mesh(out / "ply" / "cube_binary.ply", cube);
+  geometry::MeshWriteOptions ascii;
+  ascii.ply_encoding = geometry::PlyEncoding::kAscii;
+  geometry::write_mesh(out / "ply" / "cube_ascii.ply", cube, ascii);
+  geometry::MeshWriteOptions coloured;
+  coloured.vertex_colours = Eigen::MatrixXd::Constant(sphere.V.rows(), 3, 0.5);
+  coloured.vertex_scalars = {{"quality", Eigen::VectorXd::LinSpaced(sphere.V.rows(), 0, 1)}};
+  geometry::write_mesh(out / "ply" / "sphere_heat.ply", sphere, coloured);
+  geometry::write_mesh(out / "off" / "cube.off", cube);
+  test::write_text(out / "off" / "coff.off", "COFF\n# comment\n4 2 0\n0 0 0 255 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2 9 9 9\n");
+  const std::string hierarchy =
+      "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+      "  JOINT LeftUpLeg\n  {\n    OFFSET 1 -1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "    End Site\n    {\n      OFFSET 0 -2 0\n    }\n  }\n}\n";
+  test::write_text(out / "biovision" / "two_joints.bvh",
+                   hierarchy + "MOTION\nFrames: 2\nFrame Time: 0.0333333\n0 1 0 0 0 0 10 20 30\n0 1 0.1 5 0 0 12 18 30\n");
+  test::NpyOut a{"a", {2, 3}, {1, 2, 3, 4, 5, 6}};
+  test::NpyOut f{"f", {3, 2}, {1, 2, 3, 4, 5, 6}, "<f4", true};
+  test::NpyOut i{"i", {4}, {1, -2, 3, 4}, "<i4"};
+  test::write_text(out / "npy" / "f8.npy", test::npy_bytes(a));
+  test::write_text(out / "npy" / "f4_fortran.npy", test::npy_bytes(f));
+  test::write_text(out / "npy" / "i4.npy", test::npy_bytes(i));
+  test::write_npz(out / "npz" / "stored.npz", {a, i}, false);
+  test::write_npz(out / "npz" / "deflated.npz", {a, f}, true);
+  // A real manifest, from a tiny generated dataset.
+  const fs::path scratch = out / ".scratch";
+  geometry::DatasetPlanOptions plan;
+  plan.body = "procedural:600";
+  plan.train_identities = 2;
+  plan.validation_identities = 1;
+  plan.motions = {"walk"};
+  plan.frames_per_motion = 2;
+  plan.dynamics = false;
+  geometry::generate_dataset(geometry::plan_dataset(plan), scratch, {}, /*replace=*/true);
+  fs::copy_file(scratch / "manifest.json", out / "manifest" / "manifest.json", fs::copy_options::overwrite_existing);
+  fs::remove_all(scratch);
+  network::CheckpointInfo info;
+  info.network.num_vertices = 962;
+  info.network.width = 128;
+  info.body = "procedural:1000";
+  info.checksum = "8b2f6a1c0d9e4b37";
+  test::write_text(out / "checkpoint_info" / "meta.txt", network::encode_checkpoint_info(info));
+  std::cout << "seeds in " << out.string() << "\n";
+  return 0;
+}
