@@ -124,11 +124,11 @@ StepLosses Trainer::step() {
     d_optimizer_->zero_grad();
     const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
                                          discriminator_->forward(fake));
-    require_finite("D's loss", loss.item<double>());
+    out.discriminator = loss.item<double>();
+    require_finite("D's loss", out.discriminator);
     loss.backward();
     if (group_) group_->average_gradients(discriminator_->parameters());
     d_optimizer_->step();
-    out.discriminator = loss.item<double>();
   }
   g_optimizer_->zero_grad();
   const auto pred = generator_->forward(pose, identity);
