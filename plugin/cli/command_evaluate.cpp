@@ -20,7 +20,7 @@ void describe(po::options_description& options, po::positional_options_descripti
   options.add_options()
       ("data", po::value<std::string>()->required(), "dataset folder (tstn generate)")
       ("methods", po::value<std::vector<std::string>>()->multitoken(),
-       "methods as [LABEL=]NAME[:MODEL], e.g. tstn:model.pt npt:single.pt dt cpst (default: tstn dt cpst); "
+       "methods as [LABEL=]NAME[:MODEL], e.g. tstn:model.pt npt:single.pt dt cpst (default: tstn dt cpst); pose-copy and identity-copy are added to every table; "
        "truth adds the ground truth measured against itself, the reference for edge error and penetrations")
       ("ablation", po::value<std::vector<std::string>>()->multitoken(),
        "trained configurations as LABEL=tstn:MODEL...: a second table with one column each (Tables 2 and 3)")

@@ -64,6 +64,13 @@ eval::EvaluationResult evaluate_methods(const eval::EvaluationProtocol& protocol
                                         const std::vector<MethodSpec>& methods, const MethodOptions& options) {
   std::vector<eval::ProtocolMethod> columns;
   for (const auto& m : methods) columns.push_back(protocol_method(m, protocol, options));
+  // Every table shows what copying an input unchanged scores.
+  for (const auto& info : registered_methods()) {
+    const bool named = std::any_of(methods.begin(), methods.end(), [&info](const MethodSpec& m) {
+      return m.spec.substr(0, m.spec.find(':')) == info.name;
+    });
+    if (info.is_yardstick && !named) columns.push_back(protocol_method({info.name, info.name}, protocol, options));
+  }
   return protocol.run(title, columns);
 }
 

@@ -7,6 +7,7 @@
 #include "tstn/geometry/baselines/deformation_transfer.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/timing.h"
+#include "tstn/geometry/mesh/centroid.h"
 #include "network_method.h"
 
 namespace tstn {
@@ -109,6 +110,38 @@ class ContactPreservingMethod final : public OptimisationMethod<geometry::Contac
   MethodOptions options_;
 };
 
+// The yardsticks: what copying one input unchanged scores. Both start on the identity's centroid
+// and follow the motion's centroid from there.
+class CopyMethod final : public TransferMethod {
+ public:
+  // copy_pose: the motion's frames themselves (pose-copy); else the identity as given (identity-copy).
+  explicit CopyMethod(bool copy_pose) : TransferMethod(copy_pose ? "pose-copy" : "identity-copy"), copy_pose_(copy_pose) {}
+
+ protected:
+  bool needs_rest_identity() const override { return !copy_pose_; }
+  void do_prepare() override {}
+  bool accepts_other_topology() const override { return !copy_pose_; }
+  geometry::MeshSequence do_transfer(const geometry::Mesh& identity, const geometry::MeshSequence& motion,
+                                     TransferTimings& timings) override {
+    geometry::MeshSequence out;
+    out.F = copy_pose_ ? (motion.F.rows() > 0 ? motion.F : identity.F) : identity.F;
+    out.fps = motion.fps;
+    const Eigen::RowVector3d start = geometry::centroid(motion.frames.front());
+    const Eigen::RowVector3d placed = geometry::centroid(identity.V);
+    for (const auto& frame : motion.frames) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Eigen::RowVector3d shift = copy_pose_ ? Eigen::RowVector3d(placed - start)
+                                                  : Eigen::RowVector3d(geometry::centroid(frame) - start);
+      out.frames.push_back((copy_pose_ ? frame : identity.V).rowwise() + shift);
+      timings.frame_seconds.push_back(seconds_since(t0));
+    }
+    return out;
+  }
+
+ private:
+  bool copy_pose_;
+};
+
 // A registry entry: the metadata and the factory.
 struct Entry {
   MethodInfo info;
@@ -125,11 +158,17 @@ const std::vector<Entry>& entries() {
     dt.needs_source_rest = dt.needs_rest_identity = dt.in_default_table = true;
     MethodInfo cpst{"cpst", "contact-preserving transfer: deformation transfer that keeps the source's contacts"};
     cpst.needs_source_rest = cpst.needs_rest_identity = cpst.needs_body_parts = cpst.in_default_table = true;
+    MethodInfo pose_copy{"pose-copy", "yardstick: the motion's frames unchanged, moved onto the identity's centroid"};
+    pose_copy.in_default_table = pose_copy.is_yardstick = true;
+    MethodInfo identity_copy{"identity-copy", "yardstick: the identity unchanged, following the motion's centroid"};
+    identity_copy.needs_rest_identity = identity_copy.in_default_table = identity_copy.is_yardstick = true;
     return std::vector<Entry>{
         {tstn, [](const MethodOptions& o) { return internal::make_network_method(false, o); }},
         {npt, [](const MethodOptions& o) { return internal::make_network_method(true, o); }},
         {dt, [](const MethodOptions&) -> TransferMethod::Ptr { return std::make_unique<DeformationTransferMethod>(); }},
         {cpst, [](const MethodOptions& o) -> TransferMethod::Ptr { return std::make_unique<ContactPreservingMethod>(o); }},
+        {pose_copy, [](const MethodOptions&) -> TransferMethod::Ptr { return std::make_unique<CopyMethod>(true); }},
+        {identity_copy, [](const MethodOptions&) -> TransferMethod::Ptr { return std::make_unique<CopyMethod>(false); }},
     };
   }();
   return all;

@@ -41,7 +41,7 @@ MethodOptions with_parts() {
 }
 
 TEST(Methods, EveryRegisteredNameIsReachable) {
-  EXPECT_EQ(method_names(), (std::vector<std::string>{"tstn", "npt", "dt", "cpst"}));
+  EXPECT_EQ(method_names(), (std::vector<std::string>{"tstn", "npt", "dt", "cpst", "pose-copy", "identity-copy"}));
   for (const auto& name : method_names()) {
     const TransferMethod::Ptr m = create_method(name, with_parts());
     ASSERT_TRUE(m);
@@ -52,6 +52,29 @@ TEST(Methods, EveryRegisteredNameIsReachable) {
   const std::string message = expect_error<InvalidInput>([] { create_method("nope"); }, {"unknown method \"nope\""});
   for (const auto& name : method_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
   EXPECT_EQ(create_method_from_spec("tstn:some.pt")->name(), "tstn");
+}
+
+// The yardsticks copy one input unchanged, starting on the identity's centroid.
+TEST(Methods, CopyYardsticksCopyTheirInputAndFollowTheMotion) {
+  const geometry::Mesh identity = body().rest_mesh(beta(1.2));
+  geometry::MeshSequence m = motion(beta(0.0), 3);
+  for (std::size_t t = 0; t < m.frames.size(); ++t) m.frames[t].col(0).array() += 0.5 * static_cast<double>(t);
+  const auto c = [](const geometry::Vertices& V) { return Eigen::RowVector3d(V.colwise().mean()); };
+  const geometry::MeshSequence pose = create_method("pose-copy")->transfer(identity, m).sequence;
+  const geometry::MeshSequence shape = create_method("identity-copy")->transfer(identity, m).sequence;
+  ASSERT_EQ(pose.num_frames(), 3);
+  ASSERT_EQ(shape.num_frames(), 3);
+  for (std::size_t t = 0; t < 3; ++t) {
+    EXPECT_LT(((pose.frames[t].rowwise() - c(pose.frames[t])) - (m.frames[t].rowwise() - c(m.frames[t]))).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(((shape.frames[t].rowwise() - c(shape.frames[t])) - (identity.V.rowwise() - c(identity.V))).cwiseAbs().maxCoeff(), 1e-12);
+    const Eigen::RowVector3d travelled = c(m.frames[t]) - c(m.frames[0]);
+    EXPECT_LT((c(pose.frames[t]) - c(identity.V) - travelled).norm(), 1e-12);
+    EXPECT_LT((c(shape.frames[t]) - c(identity.V) - travelled).norm(), 1e-12);
+  }
+  EXPECT_EQ(pose.F, m.F);
+  EXPECT_EQ(shape.F, identity.F);
+  EXPECT_TRUE(method_info("identity-copy").needs_rest_identity);
+  EXPECT_TRUE(method_info("pose-copy").is_yardstick);
 }
 
 TEST(Methods, DeformationTransferThroughTheInterfaceEqualsTheCore) {

@@ -28,7 +28,7 @@ TEST(Registry, MetadataAgreesWithTheMethodsThemselves) {
   EXPECT_TRUE(method_info("npt").is_network);
   EXPECT_FALSE(method_info("dt").is_network);
   EXPECT_TRUE(method_info("cpst").needs_body_parts);
-  EXPECT_EQ(method_name_list(), "tstn, npt, dt, cpst");
+  EXPECT_EQ(method_name_list(), "tstn, npt, dt, cpst, pose-copy, identity-copy");
   expect_error<InvalidInput>([] { method_info("magic"); }, {"unknown method \"magic\"", "tstn, npt, dt, cpst"});
 }
 
@@ -43,10 +43,10 @@ TEST(MethodSpecs, LabelsNamesAndModels) {
   EXPECT_EQ(labelled.label, "T=4");
   EXPECT_EQ(labelled.spec, "tstn:t4.pt");
   EXPECT_EQ(parse_method_spec("ref=truth").spec, "truth");
-  expect_error<InvalidInput>([] { parse_method_spec("x=magic"); }, {"LABEL=NAME", "tstn, npt, dt, cpst"});
+  expect_error<InvalidInput>([] { parse_method_spec("x=magic"); }, {"LABEL=NAME", "tstn, npt, dt, cpst, pose-copy, identity-copy"});
   std::vector<std::string> defaults;
   for (const auto& s : default_method_specs()) defaults.push_back(s.spec);
-  EXPECT_EQ(defaults, (std::vector<std::string>{"tstn", "dt", "cpst"}));
+  EXPECT_EQ(defaults, (std::vector<std::string>{"tstn", "dt", "cpst", "pose-copy", "identity-copy"}));
 }
 
 TEST(EvaluateMethods, DeformationTransferBeatsTheTruthsOwnRowsItCanAndGetsTheSourceRest) {
@@ -74,6 +74,11 @@ TEST(EvaluateMethods, DeformationTransferBeatsTheTruthsOwnRowsItCanAndGetsTheSou
     EXPECT_LT(dt, 2.0);  // cm
     EXPECT_FALSE(std::isnan(r.table.get(eval::kRmsdRow, 2, split)));  // cpst got the protocol's body parts
     EXPECT_GE(r.table.get(eval::kTimeRow, 1, split), 0.0);
+    // The yardsticks are added to every table: copying the pose keeps the source's shape, which
+    // deformation transfer replaces.
+    ASSERT_EQ(r.table.methods().size(), 6u);
+    EXPECT_GT(r.table.get(eval::kRmsdRow, 4, split), dt);
+    EXPECT_GT(r.table.get(eval::kRmsdRow, 5, split), 0.0);
   }
 }
 

@@ -28,7 +28,8 @@ std::vector<MethodSpec> default_method_specs();
 eval::ProtocolMethod protocol_method(const MethodSpec& spec, const eval::EvaluationProtocol& protocol,
                                      MethodOptions options = {});
 
-// One table of the protocol over registered methods.
+// One table of the protocol over registered methods, with the yardsticks (MethodInfo::is_yardstick)
+// added after them when not named.
 eval::EvaluationResult evaluate_methods(const eval::EvaluationProtocol& protocol, const std::string& title,
                                         const std::vector<MethodSpec>& methods, const MethodOptions& options = {});
 

@@ -3,7 +3,9 @@
 // no caller compares method names. "tstn" is the temporal network (the shipped model by default),
 // "npt" the single-frame network baseline (a model trained with --window 1 --temporal none), "dt"
 // deformation transfer and "cpst" contact-preserving transfer
-// (tstn/geometry/baselines/deformation_transfer.h and contact_preserving_transfer.h).
+// (tstn/geometry/baselines/deformation_transfer.h and contact_preserving_transfer.h); "pose-copy"
+// and "identity-copy" are the yardsticks, each input copied unchanged: a learned method that does
+// not beat pose-copy has learnt nothing.
 #pragma once
 
 #include <string>
@@ -34,6 +36,7 @@ struct MethodInfo {
   bool needs_source_rest = false;  // set_source_rest() before transfer()
   bool needs_rest_identity = false;  // the identity must be at rest (else: any pose)
   bool in_default_table = false; // evaluated by `tstn evaluate` when no method is named
+  bool is_yardstick = false;     // copies an input unchanged; added to every table of evaluate_methods
 };
 
 // Every registered method, in registry order.

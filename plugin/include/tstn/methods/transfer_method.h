@@ -34,7 +34,7 @@ class TransferMethod {
   TransferMethod(const TransferMethod&) = delete;
   TransferMethod& operator=(const TransferMethod&) = delete;
 
-  // The registry name: "tstn", "npt", "dt" or "cpst".
+  // The registry name.
   const std::string& name() const { return name_; }
 
   // The source body at rest, in the motion's vertex order. The optimisation methods need it (their
