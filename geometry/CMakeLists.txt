@@ -34,7 +34,8 @@ target_link_libraries(tstn_geometry_bodies PUBLIC tstn::geometry_io
 
 # Motions: Biovision files, AMASS, procedural clips, retargeting, posing a body.
 tstn_module(tstn_geometry_motion ALIAS tstn::geometry_motion SUBJECT motion SOURCES
-  amass.cpp biovision.cpp motion.cpp motion_source.cpp procedural_clips.cpp retarget.cpp)
+  amass.cpp biovision.cpp joint_map.cpp motion.cpp motion_source.cpp procedural_clips.cpp random_motion.cpp
+  retarget.cpp)
 target_link_libraries(tstn_geometry_motion PUBLIC tstn::geometry_bodies)
 
 # Datasets: identities x motions on disk, with a manifest.

@@ -1,4 +1,4 @@
-// tstn animate: a body performing a motion (a procedural clip or a BVH file), as a mesh sequence.
+// tstn animate: a body performing a motion (a procedural clip, a BVH or AMASS file), as a mesh sequence.
 #include "cli.h"
 #include "command.h"
 #include "input.h"
@@ -14,7 +14,9 @@ void describe(po::options_description& options, po::positional_options_descripti
   add_body_options(options);
   options.add_options()
       ("motion", po::value<std::string>()->default_value("walk"),
-       "walk, run, jump, squat, wave, kick, turn, or a .bvh file")
+       "walk, run, jump, squat, wave, kick, turn, or a .bvh or AMASS .npz file")
+      ("joint-map", po::value<std::string>(),
+       "mocap: a file of 'BODY_JOINT SOURCE_JOINT' lines over the joint map guessed from names")
       ("fps", po::value<double>()->default_value(30.0), "output frame rate")
       ("seconds", po::value<double>()->default_value(2.0), "length of a procedural clip")
       ("frames", po::value<int>()->default_value(0), "keep at most this many frames (0: all)")
@@ -34,9 +36,10 @@ int run(const po::variables_map& vm, CommandContext& context) {
   options.seconds = vm["seconds"].as<double>();
   options.max_frames = vm["frames"].as<int>();
   options.first_frame = vm["first-frame"].as<int>();
+  if (vm.count("joint-map")) options.joint_map = geometry::read_joint_map(vm["joint-map"].as<std::string>());
   const geometry::Motion motion = geometry::load_motion(vm["motion"].as<std::string>(), *body, options);
   geometry::MeshSequence seq =
-      geometry::animate(*body, beta, geometry::body_poses(motion, *body, beta), options.fps);
+      geometry::animate(*body, beta, geometry::body_poses(motion, *body, beta, options.joint_map), options.fps);
   if (vm.count("dynamics")) {
     geometry::SoftTissueOptions soft;
     soft.seed = vm["dynamics-seed"].as<std::uint64_t>();
@@ -55,7 +58,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 
 Command animate_command() {
   return {"animate", "pose a body with a procedural clip or a BVH file, as a mesh sequence", describe, run,
-          "[--body SPEC] [--beta ...] [--motion walk|FILE.bvh] --out DIR"};
+          "[--body SPEC] [--beta ...] [--motion walk|FILE.bvh|FILE.npz] [--joint-map FILE] --out DIR"};
 }
 
 }  // namespace tstn::cli

@@ -1,5 +1,6 @@
 // tstn transfer: an identity takes a motion, with any registered method: the network (the shipped
-// model by default), the single-frame network, deformation transfer or contact-preserving transfer.
+// model by default), the single-frame network, deformation transfer, contact-preserving transfer or a
+// copy yardstick.
 #include <algorithm>
 
 #include "cli.h"
@@ -20,12 +21,13 @@ namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
-      ("method", po::value<std::string>()->default_value("tstn"), "tstn, npt, dt or cpst")
+      ("method", po::value<std::string>()->default_value("tstn"), method_name_list().c_str())
       ("model", po::value<std::string>(), "tstn, npt: checkpoint (tstn default: the shipped model, or $TSTN_MODEL)")
       ("identity", po::value<std::string>(), "the identity's mesh (networks: any pose; dt, cpst: the source's rest pose)")
       ("identity-beta", po::value<std::string>(), "or: the identity's shape parameters on the body, at rest")
       ("motion", po::value<std::string>()->required(),
        "a mesh sequence (folder, pattern, list), or a procedural clip, .bvh or AMASS .npz posed on the body")
+      ("joint-map", po::value<std::string>(), "mocap: 'BODY_JOINT SOURCE_JOINT' lines over the guessed joint map")
       ("source-rest", po::value<std::string>(), "dt, cpst: the moving body's rest mesh (default: the body's, from --source-beta)")
       ("source-beta", po::value<std::string>()->default_value(""), "shape of the body that performs a clip or mocap")
       ("body", po::value<std::string>(), "the body for clips, mocap and cpst's body parts (default: the model's)")
@@ -78,6 +80,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   geometry::MotionSourceOptions motion_options;
   motion_options.max_frames = vm["frames"].as<int>();
   motion_options.seconds = vm["seconds"].as<double>();
+  if (vm.count("joint-map")) motion_options.joint_map = geometry::read_joint_map(vm["joint-map"].as<std::string>());
   const geometry::MeshSequence motion = geometry::load_motion_sequence(
       source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); }, source_beta,
       motion_options);
@@ -116,7 +119,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 
 Command transfer_command() {
   return {"transfer", "give an identity the motion of a sequence (network, dt or cpst)", describe, run,
-          "--identity MESH|--identity-beta B --motion SEQ|CLIP|BVH --out DIR [--method tstn|npt|dt|cpst]"};
+          "--identity MESH|--identity-beta B --motion SEQ|CLIP|BVH --out DIR [--method NAME]"};
 }
 
 }  // namespace tstn::cli

@@ -29,7 +29,53 @@ std::vector<int> smpl_parents(int J) {
   return p;
 }
 
+// An SMPL-like T-pose (zero rotations), Y up, facing +Z, metres: approximate proportions of an
+// adult, not the SMPL model's own joints. Retargeting uses its bone directions and leg length, so
+// a motion needs no model file to drive another body.
+JointPositions smpl_template_joints(const std::vector<int>& parents) {
+  const int J = static_cast<int>(parents.size());
+  JointPositions P = JointPositions::Zero(J, 3);
+  const double body[22][3] = {
+      {0, 0, 0},          {0.07, -0.09, 0},   {-0.07, -0.09, 0},  {0, 0.11, -0.01},   {0.10, -0.47, 0},
+      {-0.10, -0.47, 0},  {0, 0.24, 0},       {0.10, -0.87, -0.03}, {-0.10, -0.87, -0.03}, {0, 0.30, 0.01},
+      {0.11, -0.93, 0.10}, {-0.11, -0.93, 0.10}, {0, 0.52, -0.01}, {0.07, 0.44, 0},    {-0.07, 0.44, 0},
+      {0, 0.62, 0.04},    {0.17, 0.46, -0.01}, {-0.17, 0.46, -0.01}, {0.43, 0.46, -0.02}, {-0.43, 0.46, -0.02},
+      {0.68, 0.46, -0.01}, {-0.68, 0.46, -0.01}};
+  for (int j = 0; j < std::min(J, 22); ++j) P.row(j) << body[j][0], body[j][1], body[j][2];
+  // Beyond the body: hands and finger joints 3 cm apart along the arm, spread across the palm;
+  // the jaw and eyes in front of the head.
+  for (int j = 22; j < J; ++j) {
+    const int p = parents[static_cast<std::size_t>(j)];
+    if (p == 15) {
+      P.row(j) = P.row(15) + (j == 22 ? Eigen::RowVector3d(0, -0.05, 0.06) : Eigen::RowVector3d(j == 23 ? 0.03 : -0.03, 0.03, 0.08));
+      continue;
+    }
+    const double side = P(p, 0) > 0 ? 1.0 : -1.0;
+    const double spread = p == 20 || p == 21 ? 0.02 * ((j - 22) / 3 % 5 - 2) : 0.0;  // a finger's first joint
+    P.row(j) = P.row(p) + Eigen::RowVector3d(side * 0.03, 0, spread);
+  }
+  return P;
+}
+
 }  // namespace
+
+Motion smpl_template_motion(int num_joints) {
+  const std::vector<int> parents = smpl_parents(num_joints);
+  if (static_cast<int>(parents.size()) != num_joints) {
+    throw InvalidInput(std::to_string(num_joints) + " SMPL-family joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)");
+  }
+  Motion m;
+  m.skeleton.names = smpl_joint_names(num_joints);
+  m.skeleton.parents = parents;
+  m.end_sites.assign(static_cast<std::size_t>(num_joints), std::nullopt);
+  const JointPositions P = smpl_template_joints(parents);
+  m.offsets.resize(num_joints, 3);
+  for (int j = 0; j < num_joints; ++j) {
+    const int p = parents[static_cast<std::size_t>(j)];
+    m.offsets.row(j) = p < 0 ? Eigen::RowVector3d(P.row(j)) : Eigen::RowVector3d(P.row(j) - P.row(p));
+  }
+  return m;
+}
 
 Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& options) {
   const NpzFile npz(path);
@@ -42,19 +88,15 @@ Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& opt
   const Eigen::Index T = poses.rows();
   const Eigen::MatrixXd trans = npz.matrix("trans", T, 3);
   const Eigen::MatrixXd rate = npz.matrix("mocap_framerate", 1, 1);
-  int J = static_cast<int>(poses.cols() / 3);
-  Motion m;
+  const int J = static_cast<int>(poses.cols() / 3);
+  if (static_cast<int>(smpl_parents(J).size()) != J) {
+    throw InvalidInput("'poses' has " + std::to_string(J) + " joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)", {file});
+  }
+  Motion m = smpl_template_motion(J);
+  const std::vector<int>& parents = m.skeleton.parents;
   m.source = file;
   m.fps = rate(0, 0);
   if (!(m.fps > 0)) throw InvalidInput("'mocap_framerate' must be positive", {file});
-  const std::vector<int> parents = smpl_parents(J);
-  if (static_cast<int>(parents.size()) != J) {
-    throw InvalidInput("'poses' has " + std::to_string(J) + " joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)", {file});
-  }
-  m.skeleton.names = smpl_joint_names(J);
-  m.skeleton.parents = parents;
-  m.offsets = JointPositions::Zero(J, 3);
-  m.end_sites.assign(static_cast<std::size_t>(J), std::nullopt);
   if (options.body) {
     if (options.body->skeleton().size() != J) {
       throw InvalidInput("the motion has " + std::to_string(J) + " joints but the body model " +

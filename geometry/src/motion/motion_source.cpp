@@ -8,6 +8,7 @@
 #include "tstn/geometry/motion/amass.h"
 #include "tstn/geometry/motion/biovision.h"
 #include "tstn/geometry/motion/procedural_clips.h"
+#include "tstn/geometry/motion/random_motion.h"
 #include "tstn/geometry/motion/retarget.h"
 
 namespace tstn::geometry {
@@ -34,6 +35,15 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
     clip.fps = options.fps;
     clip.speed = options.speed;
     m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
+  } else if (const auto seed = random_motion_seed(source)) {
+    ClipOptions clip;
+    clip.seconds = options.seconds;
+    if (options.max_frames > 0) {
+      clip.seconds = std::min(clip.seconds, (options.first_frame + options.max_frames + 1) / options.fps);
+    }
+    clip.fps = options.fps;
+    clip.speed = options.speed;
+    m = random_motion(*seed, clip);
   } else {
     std::string ext = std::filesystem::path(source).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -46,11 +56,11 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
       std::string known;
       for (const auto& c : clips) known += c + ", ";
       throw InvalidInput("unknown motion source '" + source + "'", {},
-                         "use a procedural clip (" + known + "), a .bvh file or an AMASS .npz");
+                         "use a procedural clip (" + known + "random:SEED), a .bvh file or an AMASS .npz");
     } else {
-      BiovisionReadOptions bvh;
-      bvh.metres_per_unit = options.bvh_unit;
-      m = resample(read_biovision(source, bvh), options.fps, sample_limit(options));
+      Motion raw = read_biovision(source);
+      raw = scale_motion(std::move(raw), options.bvh_unit > 0 ? options.bvh_unit : detect_metres_per_unit(raw));
+      m = resample(raw, options.fps, sample_limit(options));
     }
   }
   if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {
@@ -63,12 +73,14 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
   return m;
 }
 
-std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta) {
+std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta,
+                             const JointMap& joint_map) {
   if (motion.skeleton.names == body.skeleton().names && motion.skeleton.parents == body.skeleton().parents) {
     return motion.frames;
   }
   RetargetOptions options;
   options.body_name = body.name();
+  options.joint_map = joint_map;
   return retarget(motion, body.skeleton(), body.joints(beta), options);
 }
 
@@ -94,7 +106,7 @@ MeshSequence load_motion_sequence(const std::string& source, const std::function
   if (!is_motion_to_pose(source)) return read_sequence(source);
   const BodyModel& b = body();
   const Motion motion = load_motion(source, b, options);
-  return animate(b, beta, body_poses(motion, b, beta), options.fps);
+  return animate(b, beta, body_poses(motion, b, beta, options.joint_map), options.fps);
 }
 
 }  // namespace tstn::geometry

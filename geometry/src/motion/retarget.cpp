@@ -2,28 +2,17 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/motion/biovision.h"
 
 namespace tstn::geometry {
 namespace {
-
-// 3ds Max release name -> MotionBuilder release name.
-const std::map<std::string, std::string>& max_to_motionbuilder() {
-  static const std::map<std::string, std::string> m = {
-      {"LeftHip", "LeftUpLeg"},      {"LeftKnee", "LeftLeg"},       {"LeftAnkle", "LeftFoot"},
-      {"LeftToe", "LeftToeBase"},    {"RightHip", "RightUpLeg"},    {"RightKnee", "RightLeg"},
-      {"RightAnkle", "RightFoot"},   {"RightToe", "RightToeBase"},  {"lowerback", "LowerBack"},
-      {"Chest", "Spine"},            {"Chest2", "Spine1"},          {"lowerneck", "Neck"},
-      {"Neck", "Neck1"},             {"LeftCollar", "LeftShoulder"}, {"LeftShoulder", "LeftArm"},
-      {"LeftElbow", "LeftForeArm"},  {"LeftWrist", "LeftHand"},     {"lhand", "LeftFingerBase"},
-      {"RightCollar", "RightShoulder"}, {"RightShoulder", "RightArm"},
-      {"RightElbow", "RightForeArm"}, {"RightWrist", "RightHand"},  {"rhand", "RightFingerBase"}};
-  return m;
-}
 
 // The frame spanned by an up direction and a lateral one (Gram-Schmidt), as columns x, y, z.
 Eigen::Matrix3d frame(const Eigen::Vector3d& up, const Eigen::Vector3d& lateral) {
@@ -36,111 +25,44 @@ Eigen::Matrix3d frame(const Eigen::Vector3d& up, const Eigen::Vector3d& lateral)
   return F;
 }
 
-}  // namespace
-
-Skeleton canonical_cmu_skeleton(const Skeleton& skeleton) {
-  if (skeleton.find("LeftUpLeg") >= 0 || skeleton.find("LeftHip") < 0) return skeleton;
-  Skeleton out = skeleton;
-  for (auto& name : out.names) {
-    const auto it = max_to_motionbuilder().find(name);
-    if (it != max_to_motionbuilder().end()) name = it->second;
-  }
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
 
-JointMap cmu_joint_map(const std::string& body_name) {
-  if (body_name == "procedural") {
-    return {{"pelvis", "Hips"},          {"spine", "LowerBack"},      {"chest", "Spine1"},
-            {"neck", "Neck"},            {"head", "Head"},            {"l_clavicle", "LeftShoulder"},
-            {"l_shoulder", "LeftArm"},   {"l_elbow", "LeftForeArm"},  {"l_wrist", "LeftHand"},
-            {"r_clavicle", "RightShoulder"}, {"r_shoulder", "RightArm"},
-            {"r_elbow", "RightForeArm"}, {"r_wrist", "RightHand"},    {"l_hip", "LeftUpLeg"},
-            {"l_knee", "LeftLeg"},       {"l_ankle", "LeftFoot"},     {"l_toe", "LeftToeBase"},
-            {"r_hip", "RightUpLeg"},     {"r_knee", "RightLeg"},      {"r_ankle", "RightFoot"},
-            {"r_toe", "RightToeBase"}};
-  }
-  if (body_name == "makehuman") {
-    // The cmu_mb rig uses the MotionBuilder names themselves.
-    JointMap m;
-    for (const char* n :
-         {"Hips", "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RHipJoint",
-          "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase", "LowerBack", "Spine", "Spine1",
-          "Neck", "Neck1", "Head", "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
-          "LeftFingerBase", "LThumb", "RightShoulder", "RightArm", "RightForeArm", "RightHand",
-          "RightFingerBase", "RThumb"}) {
-      m[n] = n;
+// For each body joint, the source joint it follows (-1: none): the guessed map with the given one
+// over it. Every problem goes into one message.
+std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, const RetargetOptions& options) {
+  const Skeleton& source = motion.skeleton;
+  JointMapGuess guess = guess_joint_map(body, source);
+  for (const auto& [b, m] : options.joint_map) {
+    if (body.find(b) < 0) {
+      throw InvalidInput("the joint map names the body joint " + b + ", which the " + options.body_name + " skeleton lacks",
+                         {}, "its joints are: " + joined(body.names));
     }
-    m["LeftHandFinger1"] = "LFingers";
-    m["RightHandFinger1"] = "RFingers";
-    return m;
-  }
-  throw InvalidInput("there is no built-in CMU joint map for the body '" + body_name + "'", {},
-                     "pass a joint map");
-}
-
-JointMap smpl_joint_map(const std::string& body_name) {
-  JointMap m;
-  const char* sides[2][2] = {{"left", "l"}, {"right", "r"}};
-  if (body_name == "procedural") {
-    m = {{"pelvis", "pelvis"}, {"spine", "spine1"}, {"chest", "spine3"}, {"neck", "neck"}, {"head", "head"}};
-    for (const auto& s : sides) {
-      const std::string a = s[0], b = s[1];
-      m[b + "_clavicle"] = a + "_collar";
-      m[b + "_shoulder"] = a + "_shoulder";
-      m[b + "_elbow"] = a + "_elbow";
-      m[b + "_wrist"] = a + "_wrist";
-      m[b + "_hip"] = a + "_hip";
-      m[b + "_knee"] = a + "_knee";
-      m[b + "_ankle"] = a + "_ankle";
-      m[b + "_toe"] = a + "_foot";
+    if (!m.empty() && source.find(m) < 0) {
+      throw InvalidInput("the joint map names the motion's joint " + m + " (for " + b + "), which the motion lacks",
+                         {motion.source}, "its joints are: " + joined(source.names));
     }
-    return m;
+    guess.map[b] = m;
+    guess.unplaced.erase(std::remove_if(guess.unplaced.begin(), guess.unplaced.end(),
+                                        [&b](const std::string& u) { return u.compare(0, b.size() + 2, b + " (") == 0; }),
+                         guess.unplaced.end());
   }
-  if (body_name == "makehuman") {
-    m = {{"Hips", "pelvis"}, {"LowerBack", "spine1"}, {"Spine", "spine2"}, {"Spine1", "spine3"},
-         {"Neck", "neck"}, {"Head", "head"}};
-    for (const auto& [side, cmu] : {std::pair<std::string, std::string>{"left", "Left"}, {"right", "Right"}}) {
-      m[cmu + "Shoulder"] = side + "_collar";
-      m[cmu + "Arm"] = side + "_shoulder";
-      m[cmu + "ForeArm"] = side + "_elbow";
-      m[cmu + "Hand"] = side + "_wrist";
-      m[cmu + "UpLeg"] = side + "_hip";
-      m[cmu + "Leg"] = side + "_knee";
-      m[cmu + "Foot"] = side + "_ankle";
-      m[cmu + "ToeBase"] = side + "_foot";
-    }
-    return m;
+  if (!guess.unplaced.empty()) {
+    throw InvalidInput("cannot map the motion onto the " + options.body_name + " skeleton: no joint of the motion was found for " +
+                           joined(guess.unplaced),
+                       {motion.source},
+                       "the motion's joints are: " + joined(source.names) + "; pass a joint map (--joint-map FILE): " +
+                           kJointMapFormat);
   }
-  throw InvalidInput("there is no built-in SMPL joint map for the body '" + body_name + "'", {}, "pass a joint map");
-}
-
-namespace {
-
-// For each body joint, the source joint it follows (-1: none). Every problem goes into one message.
-std::vector<int> resolve_joints(const Motion& motion, const Skeleton& source, const Skeleton& body, const JointMap& map,
-                                const RetargetOptions& options) {
   std::vector<int> src(static_cast<std::size_t>(body.size()), -1);
-  std::string missing;
-  for (const auto& [body_name, source_name] : map) {
-    const int b = body.find(body_name);
-    const int m = source.find(source_name);
-    if (b < 0) continue;  // a map may name joints this body lacks (MakeHuman's finger bones)
-    if (m < 0) {
-      missing += (missing.empty() ? "" : ", ") + source_name + " (for " + body_name + ")";
-      continue;
-    }
-    src[static_cast<std::size_t>(b)] = m;
-  }
-  if (src[0] < 0 && missing.empty()) missing = "a joint for the body's root " + body.names[0];
-  if (!missing.empty()) {
-    std::string have;
-    for (const auto& n : motion.skeleton.names) have += (have.empty() ? "" : ", ") + n;
-    throw InvalidInput("cannot map the motion onto the " + options.body_name + " skeleton: it lacks " + missing,
-                       {motion.source}, "its joints are: " + have + "; pass a joint map");
+  for (const auto& [b, m] : guess.map) {
+    if (!m.empty()) src[static_cast<std::size_t>(body.find(b))] = source.find(m);
   }
   return src;
 }
-
 // Each body joint's rest-pose correction C_b, which turns the body's rest bone direction into the
 // source's (C_b d_body = d_source). S: the source's rest joints.
 std::vector<Eigen::Matrix3d> rest_corrections(const Skeleton& body, const JointPositions& body_joints,
@@ -189,7 +111,10 @@ std::vector<Eigen::Matrix3d> rest_corrections(const Skeleton& body, const JointP
       db += dir_body(c).normalized();
       ds += dir_src(c).normalized();
     }
-    C = Eigen::Quaterniond::FromTwoVectors(db, ds).toRotationMatrix();
+    // The least rotation relative to the parent's correction, so that a source resting turned
+    // away from the body turns every bone with its root instead of twisting the limbs.
+    const Eigen::Matrix3d Cp = p < 0 ? Eigen::Matrix3d::Identity() : correction[static_cast<std::size_t>(p)];
+    C = Cp * Eigen::Quaterniond::FromTwoVectors(db, Cp.transpose() * ds).toRotationMatrix();
   }
   return correction;
 }
@@ -237,26 +162,186 @@ Pose body_pose(const Skeleton& body, const std::vector<int>& src, const std::vec
 // A root's height above the lowest of the joints.
 double hip_height(const JointPositions& P, int root) { return P(root, 1) - P.col(1).minCoeff(); }
 
+// Hip to ankle (or to knee, without feet), the mean of both sides; 0 without legs.
+double leg_length(const JointPositions& P, const SkeletonAnchors& a) {
+  double sum = 0;
+  int sides = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (a.thigh[s] < 0 || a.shin[s] < 0) continue;
+    double length = (P.row(a.shin[s]) - P.row(a.thigh[s])).norm();
+    if (a.foot[s] >= 0) length += (P.row(a.foot[s]) - P.row(a.shin[s])).norm();
+    sum += length;
+    ++sides;
+  }
+  return sides ? sum / sides : 0.0;
+}
+
+// Joint positions of one frame.
+JointPositions posed(const Motion& m, int t) {
+  std::vector<Eigen::Matrix3d> G(static_cast<std::size_t>(m.skeleton.size()));
+  std::vector<Eigen::Vector3d> position(G.size());
+  source_globals(m, m.skeleton, m.frames[static_cast<std::size_t>(t)], G, position);
+  JointPositions P(m.skeleton.size(), 3);
+  for (int j = 0; j < m.skeleton.size(); ++j) P.row(j) = position[static_cast<std::size_t>(j)].transpose();
+  return P;
+}
+
+// At most `n` frame indices spread over the motion.
+std::vector<int> some_frames(const Motion& m, int n) {
+  std::vector<int> out;
+  const int T = m.num_frames();
+  const int step = std::max(1, T / n);
+  for (int t = 0; t < T; t += step) out.push_back(t);
+  return out;
+}
+
+Eigen::Vector3d unit_y(const JointPositions& P, int from, int to) {
+  return Eigen::Vector3d((P.row(to) - P.row(from)).transpose()).normalized();
+}
+
+// How far a pose is from standing upright: 0 with vertical legs and spine, up to 2 per bone.
+double lean(const JointPositions& P, const SkeletonAnchors& a) {
+  double score = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (a.thigh[s] >= 0 && a.shin[s] >= 0) score += 1 + unit_y(P, a.thigh[s], a.shin[s]).y();
+    if (a.shin[s] >= 0 && a.foot[s] >= 0) score += 1 + unit_y(P, a.shin[s], a.foot[s]).y();
+  }
+  // The spine and neck bone by bone, so that the chosen rest does not bow the head.
+  std::vector<int> chain = {a.root};
+  chain.insert(chain.end(), a.spine.begin(), a.spine.end());
+  chain.insert(chain.end(), a.neck.begin(), a.neck.end());
+  chain.push_back(a.head);
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    if (chain[k - 1] >= 0 && chain[k] >= 0 && (P.row(chain[k]) - P.row(chain[k - 1])).norm() > 1e-9) {
+      score += 1 - unit_y(P, chain[k - 1], chain[k]).y();
+    }
+  }
+  return score;
+}
+
+// The motion's rest when its zero-rotation pose stands upright (CMU, SMPL), else its most upright
+// frame.
+Motion with_standing_rest(const Motion& m, const SkeletonAnchors& a) {
+  if (lean(m.rest_joints(), a) < 0.6) return m;
+  int best = 0;
+  double best_lean = std::numeric_limits<double>::infinity();
+  for (int t : some_frames(m, 500)) {
+    const double l = lean(posed(m, t), a);
+    if (l < best_lean) {
+      best_lean = l;
+      best = t;
+    }
+  }
+  return rest_from_frame(m, best);
+}
+
 }  // namespace
 
-std::vector<Pose> retarget(const Motion& motion, const Skeleton& body, const JointPositions& body_joints,
-                           const RetargetOptions& options) {
-  motion.validate();
-  if (motion.offsets.cwiseAbs().maxCoeff() == 0.0) {
-    throw InvalidInput("the motion has no rest skeleton (all offsets are zero)", {motion.source},
-                       "for AMASS, pass the SMPL-family model it was captured with, or use that body");
+Motion to_y_up(const Motion& motion) {
+  const SkeletonAnchors a = find_anchors(motion.skeleton);
+  const int low[2] = {a.foot[0] >= 0 ? a.foot[0] : a.shin[0], a.foot[1] >= 0 ? a.foot[1] : a.shin[1]};
+  if (a.head < 0 || low[0] < 0 || low[1] < 0 || motion.frames.empty()) return motion;
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  for (int t : some_frames(motion, 200)) {
+    const JointPositions P = posed(motion, t);
+    up += (P.row(a.head) - 0.5 * (P.row(low[0]) + P.row(low[1]))).transpose();
   }
-  const Skeleton source = canonical_cmu_skeleton(motion.skeleton);
-  const bool smpl = source.find("pelvis") >= 0 && source.find("left_hip") >= 0;
-  const JointMap map = !options.joint_map.empty() ? options.joint_map
-                       : smpl ? smpl_joint_map(options.body_name) : cmu_joint_map(options.body_name);
-  const std::vector<int> src = resolve_joints(motion, source, body, map, options);
+  Eigen::Index axis = 0;
+  up.cwiseAbs().maxCoeff(&axis);
+  const double sign = up(axis) > 0 ? 1.0 : -1.0;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  if (axis == 0) R = Eigen::AngleAxisd(sign * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (axis == 1 && sign < 0) R = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  if (axis == 2) R = Eigen::AngleAxisd(-sign * M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  if (R.isIdentity()) return motion;
+  // Conjugating every rotation by R and turning every vector turns each posed joint by R.
+  Motion out = motion;
+  const Eigen::Quaterniond q(R);
+  out.offsets = (motion.offsets * R.transpose()).eval();
+  for (auto& e : out.end_sites) {
+    if (e) e = R * *e;
+  }
+  for (auto& f : out.frames) {
+    for (auto& r : f.rotations) r = q * r * q.conjugate();
+    f.translation = R * f.translation;
+  }
+  return out;
+}
+
+Motion rest_from_frame(const Motion& motion, int frame) {
+  if (frame < 0 || frame >= motion.num_frames()) {
+    throw InvalidInput("frame " + std::to_string(frame) + " is outside the motion's " + std::to_string(motion.num_frames()) +
+                       " frames", {motion.source});
+  }
+  const Skeleton& s = motion.skeleton;
+  const std::size_t J = static_cast<std::size_t>(s.size());
+  std::vector<Eigen::Matrix3d> G(J);
+  std::vector<Eigen::Vector3d> position(J);
+  source_globals(motion, s, motion.frames[static_cast<std::size_t>(frame)], G, position);
+  Motion out = motion;
+  for (std::size_t j = 0; j < J; ++j) {
+    const int p = s.parents[j];
+    if (p >= 0) out.offsets.row(static_cast<Eigen::Index>(j)) = (G[static_cast<std::size_t>(p)] * motion.offsets.row(static_cast<Eigen::Index>(j)).transpose()).transpose();
+    if (out.end_sites[j]) out.end_sites[j] = G[j] * *motion.end_sites[j];
+  }
+  std::vector<Eigen::Quaterniond> Gq(J);
+  for (std::size_t j = 0; j < J; ++j) Gq[j] = Eigen::Quaterniond(G[j]).normalized();
+  // L'_j = G_p(ref) L_j G_j(ref)^T keeps every global rotation's action on the old offsets.
+  for (auto& f : out.frames) {
+    for (std::size_t j = 0; j < J; ++j) {
+      const int p = s.parents[j];
+      const Eigen::Quaterniond Gp = p < 0 ? Eigen::Quaterniond::Identity() : Gq[static_cast<std::size_t>(p)];
+      f.rotations[j] = (Gp * f.rotations[j].normalized() * Gq[j].conjugate()).normalized();
+    }
+  }
+  return out;
+}
+
+double detect_metres_per_unit(const Motion& motion) {
+  const double legs = leg_length(motion.rest_joints(), find_anchors(motion.skeleton));
+  if (!(legs > 0)) return 1.0;
+  double best = 1.0, best_error = std::numeric_limits<double>::infinity();
+  for (double unit : {1.0, 0.1, 0.01, 0.001, 0.0254, 0.3048, kCmuUnit}) {
+    const double error = std::abs(std::log(legs * unit / 0.85));
+    if (error < best_error) {
+      best_error = error;
+      best = unit;
+    }
+  }
+  return best;
+}
+
+Motion scale_motion(Motion motion, double factor) {
+  motion.offsets *= factor;
+  for (auto& e : motion.end_sites) {
+    if (e) *e *= factor;
+  }
+  for (auto& f : motion.frames) f.translation *= factor;
+  return motion;
+}
+
+std::vector<Pose> retarget(const Motion& input, const Skeleton& body, const JointPositions& body_joints,
+                           const RetargetOptions& options) {
+  input.validate();
+  if (input.offsets.cwiseAbs().maxCoeff() == 0.0) {
+    throw InvalidInput("the motion has no rest skeleton (all offsets are zero)", {input.source},
+                       "give a motion with joint offsets");
+  }
+  const SkeletonAnchors source_anchors = find_anchors(input.skeleton);
+  const Motion motion = with_standing_rest(to_y_up(input), source_anchors);
+  const Skeleton& source = motion.skeleton;
+  const std::vector<int> src = resolve_joints(motion, body, options);
   const JointPositions S = motion.rest_joints();
   const std::vector<Eigen::Matrix3d> correction = rest_corrections(body, body_joints, S, src);
 
-  // Hip heights above the lowest rest joint scale the root translation.
-  const double source_height = hip_height(S, src[0]);
-  const double scale = source_height > 1e-9 ? hip_height(body_joints, 0) / source_height : 1.0;
+  // The root translation scales with the legs (hip heights without legs).
+  const double source_legs = leg_length(S, source_anchors);
+  const double body_legs = leg_length(body_joints, find_anchors(body));
+  double scale = source_legs > 1e-9 && body_legs > 1e-9 ? body_legs / source_legs : 0.0;
+  if (scale == 0.0) {
+    const double source_height = hip_height(S, src[0]);
+    scale = source_height > 1e-9 ? hip_height(body_joints, 0) / source_height : 1.0;
+  }
   // Floors: the lowest joint the source reaches over the whole motion, and the body's lowest rest
   // joint. The body's root keeps the source root's scaled height above the floor.
   double source_floor = std::numeric_limits<double>::infinity();

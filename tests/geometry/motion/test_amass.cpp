@@ -5,7 +5,10 @@
 #include <random>
 
 #include "npz_writer.h"
+#include "tstn/geometry/bodies/linear_blend_skinning.h"
+#include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/motion/amass.h"
+#include "tstn/geometry/motion/motion_source.h"
 #include "tstn/geometry/motion/retarget.h"
 #include "test_support.h"
 
@@ -34,13 +37,41 @@ TEST(Amass, ReadsPosesTransAndRate) {
   // Z-up to Y-up: AMASS's +Z (up) becomes +Y.
   const Eigen::Vector3d t(trans[3], trans[4], trans[5]);
   EXPECT_LT((m.frames[1].translation - Eigen::Vector3d(t.x(), t.z(), -t.y())).norm(), 1e-12);
-  // No rest skeleton without a body model: retargeting refuses with a way out.
-  expect_error<InvalidInput>([&] { retarget(m, m.skeleton, JointPositions::Zero(24, 3), {}); }, {"no rest skeleton", "SMPL"});
   test::write_npz(dir / "b.npz", {{"poses", {T, 3 * J}, poses}, {"mocap_framerate", {}, {60.0}}}, false);
   expect_error<InvalidInput>([&] { read_amass(dir / "b.npz"); }, {"no key 'trans'", "poses, mocap_framerate"});
   test::write_npz(dir / "c.npz", {{"poses", {T, 3 * J}, poses}, {"trans", {T, 2}, std::vector<double>(10, 0.0)},
                                   {"mocap_framerate", {}, {60.0}}}, false);
   expect_error<InvalidInput>([&] { read_amass(dir / "c.npz"); }, {"'trans' has shape (5, 2), expected (5, 3)"});
+}
+
+// Without the SMPL model file the rotations alone drive another body: standing, a knee bent, and
+// the root moved by the legs' ratio.
+TEST(Amass, WithoutAModelTheRotationsDriveAnyBody) {
+  TempDir dir;
+  const int T = 3, J = 24;
+  std::vector<double> poses(static_cast<std::size_t>(T * J * 3), 0.0), trans(static_cast<std::size_t>(T * 3), 0.0);
+  for (int t = 0; t < T; ++t) poses[static_cast<std::size_t>(t * 72)] = M_PI / 2;  // SMPL's Y up stands in AMASS's Z up
+  poses[static_cast<std::size_t>(72 + 3 * 4)] = 1.2;  // frame 1: the left knee bends
+  trans[6] = 1.0;                                      // frame 2: one metre along X
+  test::write_npz(dir / "a.npz", {{"poses", {T, 3 * J}, poses}, {"trans", {T, 3}, trans}, {"mocap_framerate", {}, {30.0}}},
+                  true);
+  const ProceduralBody body(ProceduralBodyOptions{600});
+  const JointPositions P = body.joints(Eigen::VectorXd());
+  const std::vector<Pose> out = body_poses(read_amass(dir / "a.npz"), body, Eigen::VectorXd());
+  ASSERT_EQ(out.size(), 3u);
+  const Skeleton& s = body.skeleton();
+  const JointPositions X0 = posed_joints(s, P, out[0]), X1 = posed_joints(s, P, out[1]), X2 = posed_joints(s, P, out[2]);
+  const int head = s.find("head"), l_knee = s.find("l_knee"), l_ankle = s.find("l_ankle"), l_wrist = s.find("l_wrist"),
+            l_shoulder = s.find("l_shoulder");
+  EXPECT_GT(X0(head, 1) - X0(l_ankle, 1), 1.2);                     // upright
+  EXPECT_NEAR(X0(l_wrist, 1), X0(l_shoulder, 1), 0.1);              // SMPL's rest is a T-pose
+  EXPECT_GT(X0(l_wrist, 0), X0(l_shoulder, 0) + 0.3);               // the left arm on the left
+  EXPECT_LT(X1(l_ankle, 2), X1(l_knee, 2) - 0.2);                   // the shin swings back
+  EXPECT_NEAR(X1(l_ankle, 1) - X1(l_knee, 1), -(P(l_knee, 1) - P(l_ankle, 1)) * std::cos(1.2), 0.05);
+  const double legs = ((P.row(l_knee) - P.row(s.find("l_hip"))).norm() + (P.row(l_ankle) - P.row(l_knee)).norm()) /
+                      (0.381 + 0.401);  // the template's thigh and shin
+  EXPECT_NEAR(X2(0, 0) - X0(0, 0), legs, 0.02);
+  EXPECT_NEAR(X2(0, 2), X0(0, 2), 1e-9);
 }
 
 }  // namespace

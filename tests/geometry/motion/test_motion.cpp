@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+
 #include "tstn/geometry/bodies/linear_blend_skinning.h"
 #include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/motion/biovision.h"
@@ -160,10 +162,11 @@ TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
     EXPECT_EQ(m.skeleton.size(), 31);
     EXPECT_NEAR(m.fps, 120.0, 0.01);
     // A CMU thigh is about 7.2 units, 0.41 m.
-    const Skeleton canon = canonical_cmu_skeleton(m.skeleton);
-    const int thigh = canon.find("LeftLeg");
+    const int thigh = std::max(m.skeleton.find("LeftLeg"), m.skeleton.find("LeftKnee"));  // the knee's offset
     ASSERT_GE(thigh, 0);
     EXPECT_NEAR(m.offsets.row(thigh).norm(), 0.41, 0.05);
+    // The unit is found from the legs alone.
+    EXPECT_EQ(detect_metres_per_unit(read_biovision(data / "mocap" / "cmu" / name)), kCmuUnit);
   }
 }
 
@@ -186,8 +189,16 @@ TEST(Motion, ResampleKeepsExactSamplesAndInterpolates) {
 TEST(Retarget, MappingASkeletonOntoItselfReproducesThePoses) {
   const Motion clip = procedural_clip("walk", body().skeleton(), body().joints(Eigen::VectorXd()));
   Motion renamed = clip;
-  const JointMap map = cmu_joint_map("procedural");
+  const JointMap map = {{"pelvis", "Hips"},          {"spine", "LowerBack"},      {"chest", "Spine1"},
+                        {"neck", "Neck"},            {"head", "Head"},            {"l_clavicle", "LeftShoulder"},
+                        {"l_shoulder", "LeftArm"},   {"l_elbow", "LeftForeArm"},  {"l_wrist", "LeftHand"},
+                        {"r_clavicle", "RightShoulder"}, {"r_shoulder", "RightArm"},
+                        {"r_elbow", "RightForeArm"}, {"r_wrist", "RightHand"},    {"l_hip", "LeftUpLeg"},
+                        {"l_knee", "LeftLeg"},       {"l_ankle", "LeftFoot"},     {"l_toe", "LeftToeBase"},
+                        {"r_hip", "RightUpLeg"},     {"r_knee", "RightLeg"},      {"r_ankle", "RightFoot"},
+                        {"r_toe", "RightToeBase"}};
   for (auto& name : renamed.skeleton.names) name = map.at(name);
+  EXPECT_EQ(guess_joint_map(body().skeleton(), renamed.skeleton).map, map);
   const JointPositions P = body().joints(Eigen::VectorXd());
   const std::vector<Pose> poses = retarget(renamed, body().skeleton(), P, {});
   ASSERT_EQ(poses.size(), clip.frames.size());
@@ -202,12 +213,19 @@ TEST(Retarget, MappingASkeletonOntoItselfReproducesThePoses) {
   }
 }
 
-TEST(Retarget, UnmappableMotionListsTheMissingNames) {
+TEST(Retarget, UnmappableMotionNamesTheJointsItCouldNotPlaceAndTheMapFormat) {
   Motion m = small_motion();
-  const std::string what = expect_error<InvalidInput>(
-      [&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), {}); },
-      {"lacks", "Hips (for pelvis)", "LeftUpLeg (for l_hip)", "its joints are: root, knee, foot"});
-  EXPECT_FALSE(what.empty());
+  expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), {}); },
+                             {"no joint of the motion was found for", "l_hip (left thigh)", "r_elbow (right forearm)",
+                              "the motion's joints are: root, knee, foot", "--joint-map", "BODY_JOINT SOURCE_JOINT"});
+  // A map naming a joint that neither skeleton has is refused with the names there are.
+  RetargetOptions options;
+  options.joint_map = {{"no_such_joint", "root"}};
+  expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
+                             {"no_such_joint", "its joints are: pelvis"});
+  options.joint_map = {{"l_hip", "missing"}};
+  expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
+                             {"missing (for l_hip)", "its joints are: root, knee, foot"});
 }
 
 TEST(Retarget, CmuMocapOnTheProceduralBodyKeepsFeetNearTheGround) {
@@ -227,14 +245,6 @@ TEST(Retarget, CmuMocapOnTheProceduralBodyKeepsFeetNearTheGround) {
       EXPECT_GT(height, 1.0);                 // upright
     }
   }
-}
-
-TEST(Canonical, MaxNamesBecomeMotionBuilderNames) {
-  Skeleton s;
-  s.names = {"Hips", "LeftHip", "Chest", "LeftCollar", "LeftShoulder"};
-  s.parents = {-1, 0, 0, 2, 3};
-  const Skeleton c = canonical_cmu_skeleton(s);
-  EXPECT_EQ(c.names, (std::vector<std::string>{"Hips", "LeftUpLeg", "Spine", "LeftShoulder", "LeftArm"}));
 }
 
 TEST(ProceduralClips, EveryClipIsSmoothAndMoves) {

@@ -15,6 +15,8 @@
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/mesh/primitives.h"
+#include "tstn/geometry/motion/biovision.h"
+#include "tstn/geometry/motion/procedural_clips.h"
 #include "tstn/network/training/trainer.h"
 #include "test_support.h"
 
@@ -269,9 +271,9 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   EXPECT_TRUE(contains(r.out, "shipped (tstn) failed")) << r.out;
   for (const char* ext : {".md", ".csv", ".json"}) EXPECT_TRUE(std::filesystem::exists(dir / "eval" / (std::string("table") + ext)));
   const auto j = nlohmann::json::parse(test::read_text(dir / "eval" / "table.json"));
-  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped", "truth"}));
+  EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped", "truth", "pose-copy", "identity-copy"}));
   for (const auto& row : j["rows"]) {
-    for (const char* method : {"dt", "cpst"}) {
+    for (const char* method : {"dt", "cpst", "pose-copy", "identity-copy"}) {
       for (const char* split : {"Train", "Val"}) {
         ASSERT_FALSE(row["values"][method][split].is_null()) << row["metric"] << " " << method << " " << split;
         EXPECT_GE(row["values"][method][split].get<double>(), 0.0);
@@ -286,7 +288,7 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   EXPECT_FALSE(std::filesystem::is_empty(dir / "eval" / "heat_maps"));
   const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});
   EXPECT_EQ(unknown.code, kFailure);
-  EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst")) << unknown.out;
+  EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst, pose-copy, identity-copy")) << unknown.out;
 }
 
 TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
@@ -322,9 +324,47 @@ TEST(Progress, PlainLinesCarryAPlausibleRate) {
   EXPECT_TRUE(contains(line, "(first)")) << line;
 }
 
+// Mocap whose joint names say nothing: the error shows the map format, a map file places it, and
+// a bad map file is named with its line.
+TEST(Cli, AnimateTakesAJointMapForWhatNamesCannotTell) {
+  TempDir dir;
+  const auto body = geometry::load_body_model("procedural:600");
+  geometry::Motion walk = geometry::procedural_clip("walk", body->skeleton(), body->joints(Eigen::VectorXd()));
+  std::string map;
+  for (auto& name : walk.skeleton.names) {
+    const std::string code = "j" + std::to_string(map.size());
+    map += name + " " + code + "\n";
+    name = code;
+  }
+  geometry::write_biovision(dir / "coded.bvh", walk);
+  test::write_text(dir / "map.txt", map);
+  test::write_text(dir / "bad.txt", "# a comment\npelvis\n");
+  const std::vector<std::string> base = {"animate", "--body", "procedural:600", "--motion", (dir / "coded.bvh").string(),
+                                         "--frames", "3"};
+  auto with = [&base](std::vector<std::string> more) {
+    std::vector<std::string> all = base;
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  };
+  const Result guessed = tstn(with({"--out", (dir / "a").string()}));
+  EXPECT_EQ(guessed.code, kFailure);
+  EXPECT_TRUE(contains(guessed.err, "l_knee (left shin)")) << guessed.err;
+  EXPECT_TRUE(contains(guessed.err, "--joint-map FILE")) << guessed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  const Result mapped = tstn(with({"--joint-map", (dir / "map.txt").string(), "--out", (dir / "b").string()}));
+  ASSERT_EQ(mapped.code, kSuccess) << mapped.err;
+  EXPECT_EQ(geometry::read_sequence((dir / "b").string()).num_frames(), 3);
+  const Result bad = tstn(with({"--joint-map", (dir / "bad.txt").string(), "--out", (dir / "c").string()}));
+  EXPECT_EQ(bad.code, kFailure);
+  EXPECT_TRUE(contains(bad.err, "bad.txt:2")) << bad.err;
+  const Result random = tstn({"animate", "--motion", "random:3", "--seconds", "0.5", "--out", (dir / "r").string()});
+  ASSERT_EQ(random.code, kSuccess) << random.err;
+  EXPECT_EQ(geometry::read_sequence((dir / "r").string()).num_frames(), 15);
+}
+
 TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   TempDir dir;
-  for (const char* method : {"dt", "cpst"}) {
+  for (const char* method : {"dt", "cpst", "pose-copy", "identity-copy"}) {
     SCOPED_TRACE(method);
     const Result r = tstn({"transfer", "--method", method, "--body", "procedural:600", "--identity-beta", "0,0,0,0,0,1",
                            "--motion", "wave", "--seconds", "0.2", "--out", (dir / method).string()});
@@ -335,7 +375,7 @@ TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   const Result unknown = tstn({"transfer", "--method", "nope", "--identity", (dir / "id.ply").string(), "--motion",
                                (dir / "dt").string(), "--out", (dir / "x").string()});
   EXPECT_EQ(unknown.code, kBadArguments);
-  EXPECT_TRUE(contains(unknown.err, "known: tstn, npt, dt, cpst")) << unknown.err;
+  EXPECT_TRUE(contains(unknown.err, "known: tstn, npt, dt, cpst, pose-copy, identity-copy")) << unknown.err;
   const Result no_rest = tstn({"transfer", "--method", "dt", "--identity", (dir / "id.ply").string(), "--motion",
                                (dir / "dt").string(), "--out", (dir / "x").string()});
   EXPECT_EQ(no_rest.code, kBadArguments);

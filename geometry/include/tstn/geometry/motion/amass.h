@@ -12,11 +12,16 @@ namespace tstn::geometry {
 
 struct AmassReadOptions {
   bool z_up = true;  // rotate from AMASS's Z-up to Y-up
-  // The SMPL-family model the motion was captured with: gives the rest skeleton (at the file's
-  // betas), which retargeting onto other bodies needs. Without it the offsets are zero and the
-  // motion can only drive a body with the same skeleton.
+  // The SMPL-family model the motion was captured with: gives the rest skeleton at the file's
+  // betas. Without it the rest skeleton is a template T-pose of adult proportions (SMPL's rest
+  // pose is a T-pose with zero rotations), which retargets the rotations onto any body, with the
+  // root translation scaled by the two skeletons' leg lengths.
   const BodyModel* body = nullptr;
 };
+
+// The SMPL-family skeleton (24 joints for SMPL, 52 for SMPL+H, 55 for SMPL-X) at the template
+// rest described above, with no frames. Throws tstn::InvalidInput for another joint count.
+Motion smpl_template_motion(int num_joints);
 
 // Throws tstn::IoError for a missing file and tstn::InvalidInput naming the key and the expected
 // shape when poses, trans or mocap_framerate are missing or misshapen.

@@ -1,7 +1,8 @@
 // Motion sources by name, as the command line and the dataset manifest give them, and posing a
 // body with them:
 //   walk, run, jump, squat, wave, kick, turn     procedural clips (procedural body only)
-//   FILE.bvh                                     mocap, retargeted by joint names
+//   random, random:SEED                          a random motion (random_motion.h), any body
+//   FILE.bvh                                     mocap, retargeted by joint names (any up axis and unit)
 //   FILE.npz                                     AMASS, retargeted by joint names
 // and what a command takes as "a motion": one of those posed on a body, or a mesh sequence.
 #pragma once
@@ -12,17 +13,20 @@
 
 #include "tstn/geometry/bodies/body_model.h"
 #include "tstn/geometry/mesh/mesh_sequence.h"
+#include "tstn/geometry/motion/joint_map.h"
 #include "tstn/geometry/motion/motion.h"
 
 namespace tstn::geometry {
 
 struct MotionSourceOptions {
   double fps = 30.0;          // output frame rate; sources are resampled to it
-  double seconds = 2.0;       // length of a procedural clip
+  double seconds = 2.0;       // length of a procedural clip or random motion
   double speed = 1.0;         // tempo of a procedural clip
   int max_frames = 0;         // keep at most this many frames after resampling (0: all)
   int first_frame = 0;        // drop the frames before this one (after resampling)
-  double bvh_unit = 1.0;      // metres per BVH unit (retargeting itself does not depend on it)
+  double bvh_unit = 0.0;      // metres per BVH unit; 0 guesses it from the leg length (retargeting
+                              // itself does not depend on it)
+  JointMap joint_map;         // replaces guessed pairs of the retargeting (joint_map.h)
 };
 
 // The motion, resampled and trimmed as the options say. Throws tstn::InvalidInput for an unknown
@@ -30,8 +34,9 @@ struct MotionSourceOptions {
 Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options = {});
 
 // The body's poses for each frame of the motion: the motion itself when it is on the body's
-// skeleton, a retargeting otherwise.
-std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta);
+// skeleton, a retargeting otherwise, with `joint_map` over the guessed joint map.
+std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta,
+                             const JointMap& joint_map = {});
 
 // Poses the shaped body frame by frame.
 MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const std::vector<Pose>& poses,

@@ -1,46 +1,51 @@
-// Retargeting: maps a motion on one skeleton (CMU mocap, AMASS) onto a body model's skeleton by
-// joint names (docs/design.md, Motion). Each mapped body joint takes the global rotation of its source
-// joint, corrected once for the difference between the two rest poses (bone directions, and a full
-// frame at the root); unmapped body joints follow their parent. The root translation is scaled by
-// the ratio of the two skeletons' hip heights, and heights are measured from each one's floor (the
-// lowest joint the source reaches in the motion; the body's lowest rest joint), so the body stands
-// on the floor whatever the origin of either.
+// Retargeting: maps a motion on one skeleton (CMU mocap in any release, Character Creator, SMPL
+// and AMASS, ...) onto a body model's skeleton (docs/design.md, Motion). The joint map is guessed
+// from joint names (tstn/geometry/motion/joint_map.h); a given map replaces the pairs it names.
+// The motion is first turned so that its up axis is +Y, and when its zero-rotation pose is no
+// standing pose (Character Creator's bone frames put the legs above the hips), the most upright
+// frame of the motion becomes its rest. Each mapped body joint then takes the global rotation of its
+// source joint, corrected once for the difference between the two rest poses (bone directions, and
+// a full frame at the root); unmapped body joints follow their parent. The root translation is
+// scaled by the ratio of the two skeletons' leg lengths, and heights are measured from each one's
+// floor (the lowest joint the source reaches in the motion; the body's lowest rest joint), so the
+// body stands on the floor whatever the origin, unit or up axis of either.
 #pragma once
 
-#include <map>
 #include <string>
 #include <vector>
 
+#include "tstn/geometry/motion/joint_map.h"
 #include "tstn/geometry/motion/motion.h"
 
 namespace tstn::geometry {
 
-// body joint name -> source joint name
-using JointMap = std::map<std::string, std::string>;
-
-// Renames the joints of a CMU skeleton in the 3ds Max convention (LeftHip, Chest, LeftCollar, ...)
-// to the MotionBuilder convention (LeftUpLeg, Spine, LeftShoulder, ...); a MotionBuilder skeleton
-// is returned unchanged.
-Skeleton canonical_cmu_skeleton(const Skeleton& skeleton);
-
-// The built-in maps from (canonical) CMU names onto the procedural body and the MakeHuman cmu_mb
-// rig. Throws tstn::InvalidInput for another body name.
-JointMap cmu_joint_map(const std::string& body_name);
-
-// The built-in maps from SMPL-family joint names (AMASS) onto the procedural and MakeHuman bodies.
-JointMap smpl_joint_map(const std::string& body_name);
-
 struct RetargetOptions {
-  // Empty: smpl_joint_map for a source with SMPL names, else cmu_joint_map after
-  // canonical_cmu_skeleton.
-  JointMap joint_map;
-  std::string body_name = "procedural";
+  JointMap joint_map;               // replaces the guessed pairs it names
+  std::string body_name = "body";   // for messages
 };
 
+// The motion with its up axis turned to +Y: the axis (of +-X, +-Y, +-Z) nearest to the mean
+// direction from the feet to the head over the frames. Offsets, rotations and translations are
+// all turned, so joint positions turn rigidly. Unchanged when the skeleton has no head or feet.
+Motion to_y_up(const Motion& motion);
+
+// The same joint positions in every frame, with frame `frame`'s pose as the rest: its rotations
+// become the identity and the offsets become that frame's posed offsets.
+Motion rest_from_frame(const Motion& motion, int frame);
+
+// Metres per unit of a skeleton, guessed from its leg length (hip to ankle, about 0.85 m): one of
+// metres, decimetres, centimetres, millimetres, inches, feet and CMU units (kCmuUnit). 1 when the
+// skeleton has no legs.
+double detect_metres_per_unit(const Motion& motion);
+
+// The motion with its offsets, end sites and translations multiplied by `factor`.
+Motion scale_motion(Motion motion, double factor);
+
 // Returns one pose per motion frame for a body with skeleton `body` and rest joints `body_joints`.
-// Throws tstn::InvalidInput listing every mapped name the motion lacks (and the names it has), and
-// for a motion without a rest skeleton.
-std::vector<Pose> retarget(const Motion& motion, const Skeleton& body,
-                           const JointPositions& body_joints, const RetargetOptions& options);
+// Throws tstn::InvalidInput naming every body joint it could not place (with the motion's joint
+// names and the joint-map format), for a map that names a joint either skeleton lacks, and for a
+// motion without a rest skeleton.
+std::vector<Pose> retarget(const Motion& motion, const Skeleton& body, const JointPositions& body_joints,
+                           const RetargetOptions& options);
 
 }  // namespace tstn::geometry
