@@ -37,11 +37,13 @@ echo "$(date -u +%Y-%m-%dT%H:%MZ) scale $scale, commit $commit, $machine" >> "$o
 
 case "$scale" in
   cpu)
-    if [ ! -d "$shared/makehuman" ]; then
-      echo "benchmark.sh: the cpu protocol needs $shared/makehuman and $shared/mocap/cmu (pass --data)" >&2
+    if [ ! -d "$shared/makehuman" ] || [ ! -d "$shared/mocap/cmu-cc" ]; then
+      echo "benchmark.sh: the cpu protocol needs $shared/makehuman, $shared/mocap/cmu and $shared/mocap/cmu-cc (pass --data)" >&2
       exit 1
     fi
-    generate=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions "$shared/mocap/cmu" --frames 120 --skip 1)
+    # Every shared clip, whole, split by CMU subject (docs/benchmark.md), five performers per clip.
+    generate=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions "$shared/mocap/cmu" "$shared/mocap/cmu-cc"
+              --frames 0 --skip 1 --validation-subjects 6,131 --performers 5)
     schedule=(--epochs 20 --steps 100 --validation 64)
     pairs=12
     ;;

@@ -1,6 +1,8 @@
 // tstn generate: a dataset of identities x motions for training and evaluation.
 #include <sys/resource.h>
 
+#include <sstream>
+
 #include "cli.h"
 #include "command.h"
 #include "progress.h"
@@ -27,7 +29,12 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("identities", po::value<std::string>()->default_value("18+9"), "training+validation identities")
       ("motions", po::value<std::vector<std::string>>()->multitoken(),
        "procedural clip names, .bvh files or folders of them (default: the seven procedural clips)")
-      ("frames", po::value<int>()->default_value(60), "frames kept of each motion")
+      ("frames", po::value<int>()->default_value(60), "frames kept of each motion (0: whole mocap files)")
+      ("validation-subjects", po::value<std::string>(),
+       "mocap named SUBJECT_TRIAL.bvh: comma-separated subjects whose files are validation motions "
+       "(default: every third file)")
+      ("performers", po::value<int>()->default_value(0),
+       "identities performing each motion, taken in turn (0: every identity of its split)")
       ("fps", po::value<double>()->default_value(30.0), "frame rate")
       ("skip", po::value<double>()->default_value(0.0), "mocap: seconds skipped at the start of each file")
       ("no-dynamics", "leave out the soft-tissue secondary motion")
@@ -56,6 +63,19 @@ int run(const po::variables_map& vm, CommandContext& context) {
     plan.frames_per_motion = vm["frames"].as<int>();
     plan.fps = vm["fps"].as<double>();
     plan.skip_seconds = vm["skip"].as<double>();
+    plan.performers_per_motion = vm["performers"].as<int>();
+    if (vm.count("validation-subjects")) {
+      std::istringstream list(vm["validation-subjects"].as<std::string>());
+      for (std::string s; std::getline(list, s, ',');) {
+        try {
+          std::size_t used = 0;
+          plan.validation_subjects.push_back(std::stoi(s, &used));
+          if (used != s.size() || plan.validation_subjects.back() < 0) throw std::invalid_argument(s);
+        } catch (const std::exception&) {
+          throw po::invalid_option_value("--validation-subjects " + s + " (write subject numbers, e.g. 6,131)");
+        }
+      }
+    }
     plan.dynamics = !vm.count("no-dynamics");
     plan.seed = vm["seed"].as<std::uint64_t>();
     spec = geometry::plan_dataset(plan);

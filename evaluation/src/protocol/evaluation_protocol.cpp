@@ -57,8 +57,8 @@ std::vector<TableRow> table_one_rows() {
 std::vector<Triple> pick_triples(const geometry::DatasetReader& reader, geometry::Split split, int count,
                                  std::uint64_t seed) {
   std::vector<Triple> all;
-  const auto ids = reader.identities(split);
   for (int m : reader.motions(split)) {
+    const auto& ids = reader.performers(m);
     for (int s : ids) {
       for (int t : ids) {
         if (s != t) all.push_back({s, t, m});

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
@@ -52,8 +53,10 @@ nlohmann::json spec_to_json(const DatasetSpec& spec) {
   }
   j["motions"] = nlohmann::ordered_json::array();
   for (const auto& m : spec.motions) {
-    j["motions"].push_back({{"name", m.name}, {"split", split_name(m.split)}, {"source", m.source},
-                            {"speed", m.speed}, {"first_frame", m.first_frame}});
+    nlohmann::ordered_json e = {{"name", m.name}, {"split", split_name(m.split)}, {"source", m.source},
+                                {"speed", m.speed}, {"first_frame", m.first_frame}};
+    if (!m.performers.empty()) e["performers"] = m.performers;
+    j["motions"].push_back(e);
   }
   return nlohmann::json::parse(j.dump());
 }
@@ -97,14 +100,25 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
       m.source = e.at("source").get<std::string>();
       m.speed = e.at("speed").get<double>();
       m.first_frame = e.at("first_frame").get<int>();
+      if (e.contains("performers")) m.performers = e.at("performers").get<std::vector<std::string>>();
       spec.motions.push_back(std::move(m));
     }
   } catch (const nlohmann::json::exception& e) {
     throw InvalidInput("the manifest's '" + key + "' is missing or malformed (" + e.what() + ")", {file},
                        "regenerate the dataset with tstn generate");
   }
-  if (!(spec.fps > 0) || spec.frames_per_motion < 1 || spec.identities.empty() || spec.motions.empty()) {
-    throw InvalidInput("the manifest needs a positive fps and frame count, identities and motions", {file});
+  if (!(spec.fps > 0) || spec.frames_per_motion < 0 || spec.identities.empty() || spec.motions.empty()) {
+    throw InvalidInput("the manifest needs a positive fps, a frame count of 0 or more, identities and motions", {file});
+  }
+  for (const auto& m : spec.motions) {
+    for (const auto& name : m.performers) {
+      const bool known = std::any_of(spec.identities.begin(), spec.identities.end(),
+                                     [&](const IdentitySpec& i) { return i.name == name && i.split == m.split; });
+      if (!known) {
+        throw InvalidInput("motion " + m.name + " names the performer " + name + ", no identity of its split", {file},
+                           "regenerate the dataset with tstn generate");
+      }
+    }
   }
   return spec;
 }
@@ -165,15 +179,55 @@ std::string float_bytes(const Vertices& V) {
   return bytes_of(f.data(), f.size());
 }
 
+// SUBJECT_TRIAL from a CMU file name such as 01_01.bvh or 001_01.bvh.
+std::pair<int, int> subject_and_trial(const std::string& file) {
+  const std::string stem = fs::path(file).stem().string();
+  const std::size_t bar = stem.find('_');
+  auto number = [](const std::string& s) {
+    return !s.empty() && s.size() <= 6 && s.find_first_not_of("0123456789") == std::string::npos ? std::stoi(s) : -1;
+  };
+  const int subject = bar == std::string::npos ? -1 : number(stem.substr(0, bar));
+  const int trial = bar == std::string::npos ? -1 : number(stem.substr(bar + 1));
+  if (subject < 0 || trial < 0) {
+    throw InvalidInput("the file name does not read SUBJECT_TRIAL.bvh", {file},
+                       "name mocap files by CMU subject and trial (01_01.bvh) to split them by subject");
+  }
+  return {subject, trial};
+}
+
+// Motion k of a split is performed by the split's identities k*P ... k*P+P-1, modulo their count.
+void assign_performers(DatasetSpec& spec, int per_motion) {
+  for (Split split : {Split::kTrain, Split::kValidation}) {
+    std::vector<std::string> ids;
+    for (const auto& i : spec.identities) {
+      if (i.split == split) ids.push_back(i.name);
+    }
+    if (static_cast<int>(ids.size()) <= per_motion) continue;  // all of them: the list stays empty
+    std::size_t k = 0;
+    for (auto& m : spec.motions) {
+      if (m.split != split) continue;
+      for (int p = 0; p < per_motion; ++p) m.performers.push_back(ids[(k * static_cast<std::size_t>(per_motion) + static_cast<std::size_t>(p)) % ids.size()]);
+      ++k;
+    }
+  }
+}
+
 }  // namespace
+
+bool performs(const IdentitySpec& identity, const MotionSpec& motion) {
+  if (identity.split != motion.split) return false;
+  return motion.performers.empty() ||
+         std::find(motion.performers.begin(), motion.performers.end(), identity.name) != motion.performers.end();
+}
 
 DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
   if (options.train_identities < 1 || options.validation_identities < 0) {
     throw InvalidInput("a dataset needs at least one training identity");
   }
-  if (options.frames_per_motion < 1 || !(options.fps > 0)) {
-    throw InvalidInput("frames per motion and fps must be positive");
+  if (options.frames_per_motion < 0 || !(options.fps > 0)) {
+    throw InvalidInput("frames per motion must be 0 (whole files) or more, and fps positive");
   }
+  if (options.performers_per_motion < 0) throw InvalidInput("performers per motion must be 0 (all) or more");
   DatasetSpec spec;
   spec.body = options.body;
   spec.decimate = options.decimate;
@@ -218,15 +272,23 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
     }
   }
   for (const auto& c : clips) {
-    spec.motions.push_back({c, Split::kTrain, c, 1.0, 0});
-    spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps))});
+    spec.motions.push_back({c, Split::kTrain, c, 1.0, 0, {}});
+    spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps)), {}});
   }
   std::sort(files.begin(), files.end());
   const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));
+  std::set<std::pair<int, int>> captures;
   for (std::size_t k = 0; k < files.size(); ++k) {
-    const Split split = (k % 3 == 1) ? Split::kValidation : Split::kTrain;
-    spec.motions.push_back({motion_name(files[k]), split, files[k], 1.0, skip});
+    Split split = (k % 3 == 1) ? Split::kValidation : Split::kTrain;
+    if (!options.validation_subjects.empty()) {
+      const auto capture = subject_and_trial(files[k]);
+      if (!captures.insert(capture).second) continue;  // the same capture in another convention
+      const auto& v = options.validation_subjects;
+      split = std::find(v.begin(), v.end(), capture.first) != v.end() ? Split::kValidation : Split::kTrain;
+    }
+    spec.motions.push_back({motion_name(files[k]), split, files[k], 1.0, skip, {}});
   }
+  if (options.performers_per_motion > 0) assign_performers(spec, options.performers_per_motion);
   std::map<std::string, int> seen;
   for (auto& m : spec.motions) {
     if (seen[m.name]++) m.name += "-" + std::to_string(seen[m.name]);
@@ -301,7 +363,7 @@ MeshSequence pose_sequence(const DatasetSpec& spec, const MotionSpec& m, const B
     o.speed = m.speed;
     o.first_frame = m.first_frame;
     o.max_frames = spec.frames_per_motion;
-    o.seconds = (m.first_frame + spec.frames_per_motion) / spec.fps;
+    if (spec.frames_per_motion > 0) o.seconds = (m.first_frame + spec.frames_per_motion) / spec.fps;
     it = motions.emplace(m.name, load_motion(m.source, body, o)).first;
   }
   MeshSequence seq = animate(body, beta, body_poses(it->second, body, beta), spec.fps);
@@ -324,7 +386,7 @@ void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const Pro
 
   DatasetProgress state;
   for (const auto& i : spec.identities) {
-    for (const auto& m : spec.motions) state.total += i.split == m.split;
+    for (const auto& m : spec.motions) state.total += performs(i, m);
   }
   nlohmann::ordered_json sequences = nlohmann::ordered_json::array();
   std::map<std::string, Motion> motions;
@@ -339,7 +401,7 @@ void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const Pro
       soft = soft_tissue_model(*body, beta, o);
     }
     for (const MotionSpec& m : spec.motions) {
-      if (m.split != identity.split) continue;
+      if (!performs(identity, m)) continue;
       state.current = identity.name + " " + m.name;
       if (progress) progress(state);
       const MeshSequence seq = pose_sequence(spec, m, *body, beta, soft, motions);

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -68,6 +69,8 @@ struct DatasetReader::Data {
   std::vector<std::unique_ptr<Mapping>> rests;                  // per identity
   std::map<std::pair<int, int>, std::unique_ptr<Mapping>> seqs;  // (identity, motion)
   std::vector<int> frames;                                      // per motion
+  std::vector<std::vector<int>> performers;                      // per motion: identities
+  std::vector<std::vector<int>> performed;                       // per identity: motions
   std::map<std::string, std::string> checksums;                  // relative path -> fnv1a64
 };
 
@@ -124,9 +127,11 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
     }
   }
   d.frames.assign(d.spec.motions.size(), -1);
+  d.performers.assign(d.spec.motions.size(), {});
+  d.performed.assign(d.spec.identities.size(), {});
   for (std::size_t i = 0; i < d.spec.identities.size(); ++i) {
     for (std::size_t m = 0; m < d.spec.motions.size(); ++m) {
-      if (d.spec.identities[i].split != d.spec.motions[m].split) continue;
+      if (!performs(d.spec.identities[i], d.spec.motions[m])) continue;
       auto map = open_checked(internal::sequence_file(d.spec.identities[i], d.spec.motions[m]));
       if (map->size() % frame_bytes != 0 || map->size() == 0) {
         throw ModelError("the sequence is not a whole number of frames", {map->path().string()});
@@ -137,6 +142,8 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
                          std::to_string(d.frames[m]), {map->path().string()});
       }
       d.frames[m] = count;
+      d.performers[m].push_back(static_cast<int>(i));
+      d.performed[i].push_back(static_cast<int>(m));
       d.seqs.emplace(std::make_pair(static_cast<int>(i), static_cast<int>(m)), std::move(map));
     }
   }
@@ -173,11 +180,16 @@ std::vector<int> DatasetReader::motions(Split split) const {
   return out;
 }
 
+const std::vector<int>& DatasetReader::performers(int motion) const {
+  num_frames(motion);  // the range check
+  return data_->performers[static_cast<std::size_t>(motion)];
+}
+
 const float* DatasetReader::frames(int identity, int motion, int first_frame, int count) const {
   const auto it = data_->seqs.find({identity, motion});
   if (it == data_->seqs.end()) {
     throw InvalidInput("identity " + std::to_string(identity) + " has no sequence of motion " + std::to_string(motion),
-                       {data_->folder.string()}, "identities only perform the motions of their own split");
+                       {data_->folder.string()}, "identities only perform the motions of their own split (and of those, the ones that list them)");
   }
   const int total = data_->frames[static_cast<std::size_t>(motion)];
   if (first_frame < 0 || count < 1 || first_frame + count > total) {
@@ -218,22 +230,24 @@ Mesh DatasetReader::rest_mesh(int identity) const {
 
 std::vector<WindowIndex> DatasetReader::windows(Split split, const WindowOptions& options) const {
   if (options.length < 1 || options.stride < 1) throw InvalidInput("window length and stride must be positive");
-  const std::vector<int> ids = identities(split);
   const std::vector<int> ms = motions(split);
   std::vector<WindowIndex> out;
-  for (int s : ids) {
-    for (int t : ids) {
+  for (int s : identities(split)) {
+    for (int t : identities(split)) {
       if (s == t && !options.include_same) continue;
+      const std::vector<int>& poses = data_->performed[static_cast<std::size_t>(t)];
       for (int m : ms) {
+        const auto& who = data_->performers[static_cast<std::size_t>(m)];
+        if (std::find(who.begin(), who.end(), s) == who.end() || std::find(who.begin(), who.end(), t) == who.end()) continue;
         const int T = data_->frames[static_cast<std::size_t>(m)];
         for (int f = 0; f + options.length <= T; f += options.stride) {
           WindowIndex w{s, t, m, f, -1, 0};
           if (!options.rest_identity) {
-            // The identity's pose: a frame of one of the split's motions, from a hash of the window
-            // and the seed, so that any subset of windows is reproducible on its own.
+            // The identity's pose: a frame of one of the motions it performs, from a hash of the
+            // window and the seed, so that any subset of windows is reproducible on its own.
             std::uint64_t h = mix(options.seed);
             for (int key : {s, t, m, f}) h = mix(h ^ static_cast<std::uint64_t>(key));
-            w.identity_motion = ms[static_cast<std::size_t>(h % ms.size())];
+            w.identity_motion = poses[static_cast<std::size_t>(h % poses.size())];
             h = mix(h);
             w.identity_frame = static_cast<int>(h % static_cast<std::uint64_t>(data_->frames[static_cast<std::size_t>(w.identity_motion)]));
           }

@@ -46,8 +46,9 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
                          {motion.source}, "its joints are: " + joined(source.names));
     }
     guess.map[b] = m;
+    const std::string placed = b + " (";
     guess.unplaced.erase(std::remove_if(guess.unplaced.begin(), guess.unplaced.end(),
-                                        [&b](const std::string& u) { return u.compare(0, b.size() + 2, b + " (") == 0; }),
+                                        [&placed](const std::string& u) { return u.compare(0, placed.size(), placed) == 0; }),
                          guess.unplaced.end());
   }
   if (!guess.unplaced.empty()) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 
 #include "tstn/geometry/bodies/load_body_model.h"
@@ -68,6 +70,63 @@ TEST(DatasetPlan, MocapFilesSplitDisjointly) {
   EXPECT_EQ(train.size(), 3u);
   EXPECT_EQ(val.size(), 2u);
   for (const auto& s : val) EXPECT_EQ(train.count(s), 0u);
+}
+
+TEST(DatasetPlan, MocapSplitsBySubjectAndCountsACaptureOnce) {
+  TempDir dir;
+  // The same capture in two conventions (CMU's 01_01 and Character Creator's 001_01), and others.
+  for (const char* f : {"a/01_01.bvh", "a/131_02.bvh", "b/001_01.bvh", "b/006_03.bvh", "b/002_01.bvh"}) {
+    fs::create_directories((dir / f).parent_path());
+    test::write_text(dir / f, "not read by the plan\n");
+  }
+  DatasetPlanOptions o = tiny();
+  o.motions = {(dir / "a").string(), (dir / "b").string()};
+  o.validation_subjects = {6, 131};
+  const DatasetSpec spec = plan_dataset(o);
+  std::map<std::string, Split> split;
+  for (const auto& m : spec.motions) split[m.name] = m.split;
+  EXPECT_EQ(split, (std::map<std::string, Split>{{"01-01", Split::kTrain}, {"131-02", Split::kValidation},
+                                                 {"002-01", Split::kTrain}, {"006-03", Split::kValidation}}));
+  test::write_text(dir / "b" / "walk.bvh", "x\n");
+  expect_error<InvalidInput>([&] { plan_dataset(o); }, {"walk.bvh", "SUBJECT_TRIAL"});
+}
+
+// Performers bound the disk: each motion is performed by P identities in turn, and only pairs of
+// its performers are windows and triples.
+TEST(Dataset, PerformersLimitTheSequencesAndThePairs) {
+  DatasetPlanOptions o = tiny();
+  o.train_identities = 3;
+  o.motions = {"walk", "squat", "wave"};
+  o.performers_per_motion = 2;
+  const DatasetSpec spec = plan_dataset(o);
+  std::vector<std::vector<std::string>> train_performers;
+  for (const auto& m : spec.motions) {
+    if (m.split == Split::kTrain) train_performers.push_back(m.performers);
+    else EXPECT_TRUE(m.performers.empty());  // one validation identity: all of them
+  }
+  EXPECT_EQ(train_performers, (std::vector<std::vector<std::string>>{
+                                  {"train00", "train01"}, {"train02", "train00"}, {"train01", "train02"}}));
+  TempDir dir;
+  generate_dataset(spec, dir / "ds");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "ds" / "seq")) files += e.is_regular_file();
+  EXPECT_EQ(files, 3u * 2u + 3u);  // 3 training motions x 2 performers, 3 validation motions x 1
+  const DatasetReader r(dir / "ds");
+  EXPECT_EQ(r.spec().motions[0].performers, spec.motions[0].performers);  // through the manifest
+  WindowOptions w;
+  w.length = 4;
+  w.stride = 4;
+  const auto windows = r.windows(Split::kTrain, w);
+  EXPECT_EQ(windows.size(), 3u * 2u * 2u);  // each motion: 2 ordered pairs, starts 0 and 4
+  for (const auto& x : windows) {
+    const auto& who = r.performers(x.motion);
+    EXPECT_NE(std::find(who.begin(), who.end(), x.source), who.end());
+    EXPECT_NE(std::find(who.begin(), who.end(), x.target), who.end());
+    const auto& poses = r.performers(x.identity_motion);
+    EXPECT_NE(std::find(poses.begin(), poses.end(), x.target), poses.end());  // a frame it has
+    EXPECT_NO_THROW(r.frames(x.target, x.identity_motion, x.identity_frame, 1));
+  }
+  EXPECT_THROW(r.frames(1, 2, 0, 1), InvalidInput);  // train01 does not perform squat
 }
 
 TEST(Dataset, ReaderSeesWhatWasGenerated) {

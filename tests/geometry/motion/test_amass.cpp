@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <random>
 
 #include "npz_writer.h"
@@ -72,6 +73,46 @@ TEST(Amass, WithoutAModelTheRotationsDriveAnyBody) {
                       (0.381 + 0.401);  // the template's thigh and shin
   EXPECT_NEAR(X2(0, 0) - X0(0, 0), legs, 0.02);
   EXPECT_NEAR(X2(0, 2), X0(0, 2), 1e-9);
+}
+
+// Real mocap through the AMASS path: a CMU clip retargeted onto the SMPL template, written as an
+// AMASS file (Z up, axis-angle) and read back without a model, drives the body as the clip itself
+// does.
+TEST(Amass, ACmuClipWrittenAsAmassDrivesTheBodyAsTheClipDoes) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  const ProceduralBody body(ProceduralBodyOptions{600});
+  MotionSourceOptions options;
+  options.fps = 15;
+  const std::string clip = (data / "mocap" / "cmu" / "131_03.bvh").string();
+  const Motion bvh = load_motion(clip, body, options);
+  const Motion smpl = smpl_template_motion(24);
+  const std::vector<Pose> on_smpl = retarget(bvh, smpl.skeleton, smpl.rest_joints(), {});
+  const int T = static_cast<int>(on_smpl.size()), J = 24;
+  const Eigen::Matrix3d to_z_up = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  std::vector<double> poses, trans;
+  for (const Pose& p : on_smpl) {
+    for (int j = 0; j < J; ++j) {
+      Eigen::Quaterniond q = p.rotations[static_cast<std::size_t>(j)];
+      if (j == 0) q = Eigen::Quaterniond(to_z_up) * q;
+      const Eigen::AngleAxisd aa(q.normalized());
+      for (int k = 0; k < 3; ++k) poses.push_back(aa.angle() * aa.axis()(k));
+    }
+    const Eigen::Vector3d t = to_z_up * p.translation;  // the template's pelvis is the origin
+    trans.insert(trans.end(), {t.x(), t.y(), t.z()});
+  }
+  TempDir dir;
+  test::write_npz(dir / "clip.npz", {{"poses", {T, 3 * J}, poses}, {"trans", {T, 3}, trans},
+                                     {"mocap_framerate", {}, {15.0}}}, true);
+  const std::vector<Pose> direct = body_poses(bvh, body, Eigen::VectorXd());
+  const std::vector<Pose> through = body_poses(read_amass(dir / "clip.npz"), body, Eigen::VectorXd());
+  ASSERT_EQ(direct.size(), through.size());
+  const JointPositions P = body.joints(Eigen::VectorXd());
+  double worst = 0;
+  for (std::size_t t = 0; t < direct.size(); ++t) {
+    worst = std::max(worst, (posed_joints(body.skeleton(), P, direct[t]) - posed_joints(body.skeleton(), P, through[t]))
+                                .rowwise().norm().maxCoeff());
+  }
+  EXPECT_LT(worst, 0.05);  // metres, over every joint and frame of a hop
 }
 
 }  // namespace

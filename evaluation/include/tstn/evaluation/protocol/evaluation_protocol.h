@@ -72,7 +72,7 @@ enum TableRowIndex { kHdfRow, kRmsdRow, kVelocityRow, kDirectionRow, kEdgeRow, k
                      kTimeRow };
 std::vector<TableRow> table_one_rows();
 
-// Every ordered pair of different identities of `split` with every motion of it, shuffled by
+// Every ordered pair of different performers of every motion of `split`, shuffled by
 // `seed`, the first `count` kept.
 std::vector<Triple> pick_triples(const geometry::DatasetReader& reader, geometry::Split split, int count,
                                  std::uint64_t seed);

@@ -1,5 +1,6 @@
 // Datasets of identities x motions (docs/design.md, Dataset). Every identity performs every motion of
-// its split; the ground truth for (identity A moving in motion m, identity B) is B's sequence of m.
+// its split, or of a motion with listed performers only those identities do; the ground truth for
+// (identity A moving in motion m, identity B) is B's sequence of m, for two performers of m.
 // On disk, a folder holds:
 //   manifest.json         the DatasetSpec, the template size and a checksum of every file
 //   faces.i32             #F x 3 int32, little-endian
@@ -30,7 +31,12 @@ struct MotionSpec {
   std::string source;      // a procedural clip name or a .bvh path
   double speed = 1.0;      // procedural clips: tempo
   int first_frame = 0;     // frames skipped at the start (after resampling)
+  // The identities that perform it, by name; empty: every identity of its split.
+  std::vector<std::string> performers;
 };
+
+// Whether `identity` performs `motion`: the same split, and among its performers when it lists them.
+bool performs(const IdentitySpec& identity, const MotionSpec& motion);
 
 struct DatasetSpec {
   std::string body = "procedural";  // as load_body_model takes it
@@ -38,7 +44,7 @@ struct DatasetSpec {
   std::vector<IdentitySpec> identities;
   std::vector<MotionSpec> motions;
   double fps = 30.0;
-  int frames_per_motion = 60;       // frames kept of each motion
+  int frames_per_motion = 60;       // frames kept of each motion (0: whole mocap files)
   bool dynamics = true;             // soft-tissue secondary motion
   std::uint64_t seed = 1;           // identities' shapes and the soft-tissue variation
 };
@@ -51,18 +57,29 @@ struct DatasetPlanOptions {
   // Procedural clip names, .bvh files or folders of them. Empty: the seven procedural clips.
   std::vector<std::string> motions;
   double fps = 30.0;
-  int frames_per_motion = 60;
+  int frames_per_motion = 60;       // 0: whole mocap files
   double skip_seconds = 0.0;        // mocap: skip this much at the start of each file
   bool dynamics = true;
   std::uint64_t seed = 1;
+  // Mocap named SUBJECT_TRIAL.bvh (CMU: 01_01.bvh, 001_01.bvh): the subjects whose files are
+  // validation motions; the others are training motions, and a (subject, trial) met twice counts
+  // once. Empty: every third file is a validation motion.
+  std::vector<int> validation_subjects;
+  // Performers per motion, taken in turn from the split's identities (0: all of them), to bound
+  // the disk a dataset of many long motions takes.
+  int performers_per_motion = 0;
 };
 
 // Draws identities and splits the motions:
 //  - shapes are drawn from the seed within each body's plausible range;
 //  - procedural clips: every clip is a training motion at tempo 1, and a validation motion at
 //    tempo 1.2 starting half a second in, so that no validation frame is a training frame;
-//  - mocap files, sorted by name: every third (the 2nd, 5th, ...) is a validation motion.
-// Throws tstn::InvalidInput for an empty motion list or a folder without .bvh files.
+//  - mocap files, sorted by path: every third (the 2nd, 5th, ...) is a validation motion, or with
+//    validation_subjects those of the listed subjects;
+//  - with performers_per_motion, motion k of a split is performed by identities k*P to k*P+P-1
+//    of that split, modulo their number.
+// Throws tstn::InvalidInput for an empty motion list, a folder without .bvh files, or a file name
+// without its subject when subjects split the motions.
 DatasetSpec plan_dataset(const DatasetPlanOptions& options);
 
 struct DatasetProgress {

@@ -50,6 +50,8 @@ class DatasetReader {
   int num_frames(int motion) const;
   std::vector<int> identities(Split split) const;
   std::vector<int> motions(Split split) const;
+  // The identities that perform motion m, in index order.
+  const std::vector<int>& performers(int motion) const;
 
   // T x #V x 3 floats of identity i in motion m, starting at frame t, straight from the mapping.
   // Throws tstn::InvalidInput when the range is outside the sequence.
@@ -59,8 +61,8 @@ class DatasetReader {
   MeshSequence sequence(int identity, int motion) const;
   Mesh rest_mesh(int identity) const;
 
-  // Every window of the split: pairs of (source, target) identities of the split, motions of the
-  // split, starts every `stride` frames. Deterministic for the options.
+  // Every window of the split: pairs of (source, target) identities that both perform a motion of
+  // the split, starts every `stride` frames. Deterministic for the options.
   std::vector<WindowIndex> windows(Split split, const WindowOptions& options = {}) const;
 
   // Recomputes every file's checksum; throws tstn::ModelError naming the first file that differs.
