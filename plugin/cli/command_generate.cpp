@@ -28,7 +28,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("decimate", po::value<int>()->default_value(0), "decimate the template to this many vertices (0: no)")
       ("identities", po::value<std::string>()->default_value("18+9"), "training+validation identities")
       ("motions", po::value<std::vector<std::string>>()->multitoken(),
-       "procedural clip names, .bvh files or folders of them (default: the seven procedural clips)")
+       "procedural clip names, random:SEED, .bvh or AMASS .npz files, or folders of .bvh files "
+       "(default: the seven procedural clips)")
       ("frames", po::value<int>()->default_value(60), "frames kept of each motion (0: whole mocap files)")
       ("validation-subjects", po::value<std::string>(),
        "mocap named SUBJECT_TRIAL.bvh: comma-separated subjects whose files are validation motions "

@@ -21,6 +21,7 @@
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/geometry/motion/procedural_clips.h"
+#include "tstn/geometry/motion/random_motion.h"
 
 namespace fs = std::filesystem;
 
@@ -252,9 +253,14 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
   const auto& names = procedural_clip_names();
   std::vector<std::string> sources = options.motions;
   if (sources.empty()) sources = names;
+  std::vector<std::string> randoms;
   for (const auto& s : sources) {
     if (std::find(names.begin(), names.end(), s) != names.end()) {
       clips.push_back(s);
+      continue;
+    }
+    if (random_motion_seed(s)) {
+      randoms.push_back(s);
       continue;
     }
     std::error_code ec;
@@ -265,15 +271,21 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
       }
       if (found.empty()) throw InvalidInput("the folder holds no .bvh files", {s});
       files.insert(files.end(), found.begin(), found.end());
-    } else if (lower(fs::path(s).extension().string()) == ".bvh") {
+    } else if (const std::string ext = lower(fs::path(s).extension().string()); ext == ".bvh" || ext == ".npz") {
       files.push_back(s);
     } else {
-      throw InvalidInput("unknown motion source '" + s + "'", {}, "give procedural clip names, .bvh files or folders");
+      throw InvalidInput("unknown motion source '" + s + "'", {},
+                         "give procedural clip names, random:SEED, .bvh or AMASS .npz files, or folders of .bvh files");
     }
   }
   for (const auto& c : clips) {
     spec.motions.push_back({c, Split::kTrain, c, 1.0, 0, {}});
     spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps)), {}});
+  }
+  for (std::size_t k = 0; k < randoms.size(); ++k) {
+    std::string name = randoms[k];
+    std::replace(name.begin(), name.end(), ':', '-');
+    spec.motions.push_back({name, k % 3 == 1 ? Split::kValidation : Split::kTrain, randoms[k], 1.0, 0, {}});
   }
   std::sort(files.begin(), files.end());
   const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));

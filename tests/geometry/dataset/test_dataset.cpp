@@ -57,6 +57,14 @@ TEST(DatasetPlan, SplitsIdentitiesAndMotions) {
   DatasetPlanOptions bad = tiny();
   bad.motions = {"moonwalk"};
   EXPECT_THROW(plan_dataset(bad), InvalidInput);
+  // Random motions: every third a validation motion, named by their seed.
+  DatasetPlanOptions random = tiny();
+  random.motions = {"random:1", "random:2", "random:3"};
+  const DatasetSpec r = plan_dataset(random);
+  ASSERT_EQ(r.motions.size(), 3u);
+  EXPECT_EQ(r.motions[1].name, "random-2");
+  EXPECT_EQ(r.motions[1].split, Split::kValidation);
+  EXPECT_EQ(r.motions[2].source, "random:3");
 }
 
 TEST(DatasetPlan, MocapFilesSplitDisjointly) {

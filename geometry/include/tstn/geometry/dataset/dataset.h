@@ -28,7 +28,7 @@ struct IdentitySpec {
 struct MotionSpec {
   std::string name;
   Split split = Split::kTrain;
-  std::string source;      // a procedural clip name or a .bvh path
+  std::string source;      // a procedural clip name, random:SEED, or a .bvh or .npz path
   double speed = 1.0;      // procedural clips: tempo
   int first_frame = 0;     // frames skipped at the start (after resampling)
   // The identities that perform it, by name; empty: every identity of its split.
@@ -54,7 +54,8 @@ struct DatasetPlanOptions {
   int decimate = 0;
   int train_identities = 18;        // the paper's split: 18 training and 9 validation identities
   int validation_identities = 9;
-  // Procedural clip names, .bvh files or folders of them. Empty: the seven procedural clips.
+  // Procedural clip names, random:SEED, .bvh or AMASS .npz files, or folders of .bvh files. Empty:
+  // the seven procedural clips.
   std::vector<std::string> motions;
   double fps = 30.0;
   int frames_per_motion = 60;       // 0: whole mocap files
@@ -74,6 +75,7 @@ struct DatasetPlanOptions {
 //  - shapes are drawn from the seed within each body's plausible range;
 //  - procedural clips: every clip is a training motion at tempo 1, and a validation motion at
 //    tempo 1.2 starting half a second in, so that no validation frame is a training frame;
+//  - random motions, in the order given: every third (the 2nd, 5th, ...) is a validation motion;
 //  - mocap files, sorted by path: every third (the 2nd, 5th, ...) is a validation motion, or with
 //    validation_subjects those of the listed subjects;
 //  - with performers_per_motion, motion k of a split is performed by identities k*P to k*P+P-1
