@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "input.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/core/version.h"
@@ -135,6 +136,7 @@ int run_command(const Command& command, const std::vector<std::string>& args, st
       return kSuccess;
     }
     po::notify(vm);
+    validate_options(vm);
   } catch (const po::error& e) {
     err << "tstn " << it->name << ": error: " << e.what() << "\n"
         << "usage: tstn " << it->name << " " << it->usage << "\n"

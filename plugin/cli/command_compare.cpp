@@ -72,7 +72,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
                      {"rmsd", number(c.rmsd)}, {"rmsd_mean", number(c.rmsd_mean)}, {"rmsd_frame", c.rmsd_frame},
                      {"edge_error", number(c.edge_error)}, {"edge_frame", c.edge_frame},
                      {"within", over.empty()}, {"exceeded", over}};
-    context.out << j.dump(2) << "\n";
+    context.out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // file names may not be UTF-8
   } else {
     context.out << (over.empty() ? "within: " : "BEYOND: ") << eval::summary(c);
     for (const auto& o : over) context.out << "; " << o;

@@ -11,6 +11,7 @@
 #include "tstn/evaluation/metrics/rmsd.h"
 #include "tstn/evaluation/report/render.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/dataset/dataset.h"
@@ -127,7 +128,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (model && vertices == 0) body_spec = model->body;
   if (vertices != 0 && (vertices < 500 || vertices > 15000)) throw po::invalid_option_value("--vertices (500 to 15000)");
   const std::filesystem::path out = vm["out"].as<std::string>();
-  std::filesystem::create_directories(out);
+  geometry::create_folder(out);
   std::ostream& o = context.out;
 
   const std::filesystem::path dataset = out / "dataset";

@@ -56,7 +56,7 @@ std::vector<geometry::Split> parse_splits(const std::string& splits) {
 }
 
 void write_tables(const std::filesystem::path& folder, const std::string& stem, const eval::ResultsTable& table) {
-  std::filesystem::create_directories(folder);
+  geometry::create_folder(folder);
   auto write = [&](const std::string& ext, const std::string& text) {
     geometry::write_file_atomically(folder / (stem + ext), [&](std::ostream& s) { s << text; });
   };

@@ -128,7 +128,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const Facts facts{in, options.mesh.group, geometry::topology_report(in.faces(), num_vertices),
                     in.mesh ? geometry::bounding_box(in.mesh->mesh.V) : geometry::bounding_box(in.sequence->sequence)};
   if (vm.count("json")) {
-    context.out << facts_json(facts).dump(2) << "\n";
+    context.out << facts_json(facts).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // file names may not be UTF-8
   } else {
     print_facts(facts, context.out);
   }

@@ -71,9 +71,9 @@ int launch(int nproc, const po::variables_map& vm, CommandContext& context) {
   return launch_local_workers(nproc, args, context.err);
 }
 
-network::NetworkOptions network_options(const po::variables_map& vm, const network::DatasetExamples& examples) {
+network::NetworkOptions network_options(const po::variables_map& vm, int num_vertices) {
   network::NetworkOptions net;
-  net.num_vertices = static_cast<int>(examples.num_vertices());
+  net.num_vertices = num_vertices;
   net.window = vm["window"].as<int>();
   net.width = vm["width"].as<int>();
   net.temporal = network::parse_temporal(vm["temporal"].as<std::string>());
@@ -140,7 +140,17 @@ std::string rank_figures(const network::TrainingSessionResult& result, int rank,
   return figures.str();
 }
 
+// The architecture's own bounds, checked before the dataset is read: a bad value is a bad argument.
+void check_architecture(const po::variables_map& vm) {
+  try {
+    network_options(vm, 1000).validate();  // any template size: the bounds do not depend on it
+  } catch (const InvalidInput& e) {
+    throw po::error(e.reason() + (e.hint().empty() ? "" : ". " + e.hint()));
+  }
+}
+
 int run(const po::variables_map& vm, CommandContext& context) {
+  check_architecture(vm);
   if (const int nproc = vm["nproc"].as<int>(); nproc > 0) return launch(nproc, vm, context);
   const int threads = vm["threads"].as<int>();
   if (threads < 0) throw po::invalid_option_value("--threads (0 or more)");
@@ -155,7 +165,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const network::TrainOptions train = train_options(vm, *examples);
   const network::TrainingSessionOptions options = session_options(vm);
   const network::DistributedOptions dist = distributed_options(vm);
-  network::Trainer trainer(network_options(vm, *examples), train, examples);
+  network::Trainer trainer(network_options(vm, static_cast<int>(examples->num_vertices())), train, examples);
   std::shared_ptr<network::ProcessGroup> group;
   if (dist.world_size > 1) {
     group = std::make_shared<network::GlooProcessGroup>(dist);

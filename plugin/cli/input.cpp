@@ -1,6 +1,11 @@
 #include "input.h"
 
+#include <cmath>
+#include <regex>
+#include <sstream>
+
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn::cli {
 
@@ -32,6 +37,59 @@ geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& 
 
 Eigen::VectorXd beta_from(const std::string& text) {
   return text.empty() ? Eigen::VectorXd() : geometry::parse_beta(text);
+}
+
+namespace {
+
+namespace po = boost::program_options;
+
+template <typename T>
+const T* value_of(const po::variables_map& vm, const char* name) {
+  const auto it = vm.find(name);
+  if (it == vm.end() || it->second.empty()) return nullptr;
+  return boost::any_cast<T>(&it->second.value());
+}
+
+[[noreturn]] void refuse(const char* name, const std::string& value, const std::string& takes) {
+  throw po::error("--" + std::string(name) + " " + value + ": " + takes);
+}
+
+}  // namespace
+
+void validate_options(const po::variables_map& vm) {
+  for (const char* name : {"fps", "seconds", "speed"}) {
+    if (const double* v = value_of<double>(vm, name); v && !(std::isfinite(*v) && *v > 0)) {
+      std::ostringstream text;
+      text << *v;
+      refuse(name, text.str(), "takes a positive number");
+    }
+  }
+  for (const char* name : {"threads", "decimate", "frames", "first-frame", "stride", "performers"}) {
+    if (const int* v = value_of<int>(vm, name); v && *v < 0) refuse(name, std::to_string(*v), "takes 0 or more");
+  }
+  for (const char* name : {"width", "height"}) {
+    if (const int* v = value_of<int>(vm, name); v && *v < 1) refuse(name, std::to_string(*v), "takes 1 or more");
+  }
+  if (const std::string* device = value_of<std::string>(vm, "device")) {
+    static const std::regex form("cpu|auto|cuda(:[0-9]{1,3})?");
+    if (!std::regex_match(*device, form)) refuse("device", *device, "takes cpu, cuda, cuda:N or auto");
+  }
+  if (const std::string* body = value_of<std::string>(vm, "body")) {
+    try {
+      geometry::check_body_spec(*body);
+    } catch (const Error& e) {
+      refuse("body", *body, e.reason() + "; " + e.hint());
+    }
+  }
+  for (const char* name : {"beta", "source-beta", "identity-beta"}) {
+    if (const std::string* beta = value_of<std::string>(vm, name)) {
+      try {
+        beta_from(*beta);
+      } catch (const Error& e) {
+        refuse(name, *beta, e.reason());
+      }
+    }
+  }
 }
 
 }  // namespace tstn::cli

@@ -29,4 +29,11 @@ geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& 
 // "B0,B1,..." to beta; an empty text is the mean shape.
 Eigen::VectorXd beta_from(const std::string& text);
 
+// The checks every command's options get after parsing and before any work, so that a value no
+// command can use is a bad argument (exit 2) rather than a failure after work: rates, lengths and
+// speeds positive and finite; counts of threads, vertices and frames 0 or more; image sizes
+// positive; a device that reads cpu, auto, cuda or cuda:N; a body description of a known form; shape
+// parameters that parse. Throws po::error naming the option and what it takes.
+void validate_options(const boost::program_options::variables_map& vm);
+
 }  // namespace tstn::cli

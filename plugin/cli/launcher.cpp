@@ -10,6 +10,7 @@
 #include <random>
 
 #include "cli.h"
+#include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 
 extern char** environ;
@@ -25,7 +26,7 @@ int launch_local_workers(int nproc, const std::vector<std::string>& args, std::o
   std::random_device random;
   const fs::path folder = fs::temp_directory_path() / ("tstn-rendezvous-" + std::to_string(getpid()) + "-" +
                                                        std::to_string(random()));
-  fs::create_directories(folder);
+  geometry::create_folder(folder);
   const std::string store = "file:" + (folder / "store").string();
   std::vector<pid_t> pids;
   for (int rank = 0; rank < nproc; ++rank) {

@@ -12,6 +12,7 @@
 #include "tstn/evaluation/report/heat_map.h"
 #include "tstn/evaluation/report/render.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/core/median.h"
@@ -173,7 +174,7 @@ void EvaluationProtocol::write_heat_map(const Triple& tr, const std::string& lab
                                         const geometry::MeshSequence& prediction) const {
   namespace fs = std::filesystem;
   const fs::path& folder = options_.heat_maps;
-  fs::create_directories(folder);
+  geometry::create_folder(folder);
   const std::size_t t = truth.frames.size() / 2;
   const geometry::MeshSequence aligned = geometry::align_centroids(truth, prediction);
   const Eigen::VectorXd error = per_vertex_error(truth.frames[t], aligned.frames[t]);

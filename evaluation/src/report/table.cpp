@@ -103,7 +103,7 @@ std::string ResultsTable::json() const {
     j["rows"].push_back(row);
   }
   j["notes"] = notes_;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // labels may not be UTF-8
 }
 
 }  // namespace tstn::eval

@@ -22,30 +22,48 @@ BodyModel::Ptr load_body_model(const std::string& spec, int decimate_to) {
 }
 
 namespace {
-BodyModel::Ptr load_full_body_model(const std::string& spec) {
+
+struct BodySpec {
+  std::string kind, arg;
+  int vertices = ProceduralBodyOptions{}.target_vertices;
+};
+
+BodySpec parse_body_spec(const std::string& spec) {
   const std::size_t colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
-  const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  if (kind == "procedural") {
-    ProceduralBodyOptions options;
-    if (!arg.empty() && !internal::parse_int(arg, options.target_vertices)) {
-      throw InvalidInput("body '" + spec + "': '" + arg + "' is not a vertex count",
-                         {}, "write procedural or procedural:3000");
+  BodySpec b{spec.substr(0, colon), colon == std::string::npos ? "" : spec.substr(colon + 1)};
+  if (b.kind == "procedural") {
+    if (!b.arg.empty() && !internal::parse_int(b.arg, b.vertices)) {
+      throw InvalidInput("body '" + spec + "': '" + b.arg + "' is not a vertex count", {}, "write procedural or procedural:3000");
     }
+    if (b.vertices < 500 || b.vertices > 15000) {
+      throw InvalidInput("body '" + spec + "': the procedural body has 500 to 15000 vertices, not " + std::to_string(b.vertices),
+                         {}, "write procedural:3000, say");
+    }
+  } else if (b.kind == "makehuman" || b.kind == "smpl") {
+    if (b.arg.empty()) {
+      throw InvalidInput("body '" + spec + "' names no " + (b.kind == "smpl" ? "file" : "folder"), {},
+                         b.kind == "smpl" ? "write smpl:FILE.npz" : "write makehuman:FOLDER");
+    }
+  } else {
+    throw InvalidInput("unknown body model '" + spec + "'", {}, "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");
+  }
+  return b;
+}
+
+BodyModel::Ptr load_full_body_model(const std::string& spec) {
+  const BodySpec b = parse_body_spec(spec);
+  if (b.kind == "procedural") {
+    ProceduralBodyOptions options;
+    options.target_vertices = b.vertices;
     return std::make_shared<ProceduralBody>(options);
   }
-  if (kind == "makehuman") {
-    if (arg.empty()) throw InvalidInput("body '" + spec + "' names no folder", {}, "write makehuman:FOLDER");
-    return std::make_shared<MakeHumanBody>(arg);
-  }
-  if (kind == "smpl") {
-    if (arg.empty()) throw InvalidInput("body '" + spec + "' names no file", {}, "write smpl:FILE.npz");
-    return std::make_shared<SmplBody>(arg);
-  }
-  throw InvalidInput("unknown body model '" + spec + "'", {},
-                     "use procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz");
+  if (b.kind == "makehuman") return std::make_shared<MakeHumanBody>(b.arg);
+  return std::make_shared<SmplBody>(b.arg);
 }
+
 }  // namespace
+
+void check_body_spec(const std::string& spec) { parse_body_spec(spec); }
 
 Eigen::VectorXd parse_beta(const std::string& text) {
   std::vector<double> values;

@@ -79,6 +79,15 @@ void rename_into_place(const std::filesystem::path& temporary, const std::filesy
 
 }  // namespace
 
+void create_folder(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder, ec)) {
+    throw IoError("cannot create the folder" + (ec ? ": " + ec.message() : std::string(": a file is in the way")),
+                  {folder.string()}, "choose a writable place for the output");
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& path, const StreamWriter& write) {
   rename_into_place(write_temporary(path, write), path);
 }

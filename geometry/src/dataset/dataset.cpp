@@ -40,7 +40,28 @@ std::string fnv1a64(std::string_view bytes) {
   return out;
 }
 
+namespace {
+
+// The manifest is JSON, which holds UTF-8 only: a name that is not is refused, naming it, rather
+// than written altered (the manifest could not regenerate the dataset) or failing inside the writer.
+void check_utf8(const std::string& text, const char* what) {
+  try {
+    (void)nlohmann::json(text).dump();
+  } catch (const nlohmann::json::type_error&) {
+    throw InvalidInput(std::string(what) + " is not valid UTF-8, which the dataset's JSON manifest needs",
+                       {printable(text)}, "rename it");
+  }
+}
+
+}  // namespace
+
 nlohmann::json spec_to_json(const DatasetSpec& spec) {
+  check_utf8(spec.body, "the body description");
+  for (const auto& i : spec.identities) check_utf8(i.name, "an identity's name");
+  for (const auto& m : spec.motions) {
+    check_utf8(m.name, "a motion's name");
+    check_utf8(m.source, "the motion source");
+  }
   nlohmann::ordered_json j;
   j["body"] = spec.body;
   j["decimate"] = spec.decimate;
@@ -322,8 +343,12 @@ class DatasetWriter {
     }
     partial_ = parent_ / ("." + folder.filename().string() + ".partial-" + std::to_string(::getpid()));
     fs::remove_all(partial_, ec);
-    fs::create_directories(partial_ / "rest");
-    fs::create_directories(partial_ / "seq");
+    for (const char* sub : {"rest", "seq"}) {
+      if (fs::create_directories(partial_ / sub, ec); ec) {
+        throw IoError("cannot create the dataset's temporary folder: " + ec.message(), {folder.string()},
+                      "check that '" + parent_.string() + "' is a writable folder");
+      }
+    }
   }
   ~DatasetWriter() {
     std::error_code ec;
@@ -346,13 +371,18 @@ class DatasetWriter {
     const std::string text = manifest.dump(1) + "\n";
     write_file_atomically(partial_ / "manifest.json", [&text](std::ostream& out) { out << text; });
     std::error_code ec;
+    auto move = [this](const fs::path& from, const fs::path& to) {
+      std::error_code error;
+      fs::rename(from, to, error);
+      if (error) throw IoError("cannot move the finished dataset into place: " + error.message(), {folder_.string()});
+    };
     if (fs::exists(folder_, ec)) {
       const fs::path old = parent_ / ("." + folder_.filename().string() + ".old-" + std::to_string(::getpid()));
-      fs::rename(folder_, old);
-      fs::rename(partial_, folder_);
+      move(folder_, old);
+      move(partial_, folder_);
       fs::remove_all(old, ec);
     } else {
-      fs::rename(partial_, folder_);
+      move(partial_, folder_);
     }
     finished_ = true;
   }
@@ -391,6 +421,7 @@ void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const Pro
   if (fs::exists(folder, ec) && !replace) {
     throw IoError("the dataset folder exists already", {folder.string()}, "choose another --out or pass --force");
   }
+  (void)internal::spec_to_json(spec);  // refuses names the manifest cannot hold, before any work
   const BodyModel::Ptr body = load_body_model(spec.body, spec.decimate);
   DatasetWriter writer(folder);
   const Faces& F = body->faces();

@@ -73,6 +73,73 @@ TEST(Cli, BadArgumentsExitWith2) {
   EXPECT_TRUE(contains(r.err, "--ply")) << r.err;
 }
 
+// A value no command can use is a bad argument, found before any work: exit 2, the option named,
+// nothing written.
+TEST(Cli, SemanticallyBadOptionsExitWith2BeforeAnyWork) {
+  TempDir dir;
+  const std::string out = (dir / "out").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"animate", "--fps", "0", "--out", out}, "--fps 0"},
+      {{"animate", "--seconds", "nan", "--out", out}, "--seconds"},
+      {{"animate", "--body", "foo", "--out", out}, "unknown body model 'foo'"},
+      {{"animate", "--body", "procedural:10", "--out", out}, "500 to 15000"},
+      {{"animate", "--beta", "1,x", "--out", out}, "--beta 1,x"},
+      {{"animate", "--decimate", "-5", "--out", out}, "--decimate -5: takes 0 or more"},
+      {{"transfer", "--method", "dt", "--body", "procedural:600", "--identity-beta", "0", "--motion", "wave",
+        "--device", "tpu", "--out", out}, "--device tpu"},
+      {{"transfer", "--method", "dt", "--body", "procedural:600", "--identity-beta", "0", "--motion", "wave",
+        "--threads", "-3", "--out", out}, "--threads -3"},
+      {{"train", "--data", (dir / "no-data").string(), "--width", "5", "--out", (dir / "m.pt").string()}, "width must be at least 8"},
+      {{"render", (dir / "none.obj").string(), "--width", "0", "--out", (dir / "x.png").string()}, "--width 0"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args[0] + " " + message);
+    const Result r = tstn(args);
+    EXPECT_EQ(r.code, kBadArguments);
+    EXPECT_TRUE(contains(r.err, message)) << r.err;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// File names that are not UTF-8: --json output replaces the bytes, a manifest refuses them up front.
+TEST(Cli, FileNamesThatAreNotUtf8) {
+  TempDir dir;
+  const std::string odd = (dir / "odd\xff.obj").string();
+  geometry::write_mesh(odd, geometry::make_cube());
+  const Result info = tstn({"info", odd, "--json"});
+  ASSERT_EQ(info.code, kSuccess) << info.err;
+  EXPECT_NO_THROW(nlohmann::json::parse(info.out));
+  const auto body = geometry::load_body_model("procedural:600");
+  geometry::write_biovision(dir / "walk\xfe.bvh",
+                            geometry::procedural_clip("walk", body->skeleton(), body->joints(Eigen::VectorXd())));
+  const Result gen = tstn({"generate", "--body", "procedural:600", "--identities", "1+0", "--motions",
+                           (dir / "walk\xfe.bvh").string(), "--frames", "4", "--out", (dir / "ds").string(), "-q"});
+  EXPECT_EQ(gen.code, kFailure);
+  EXPECT_TRUE(contains(gen.err, "not valid UTF-8")) << gen.err;
+  EXPECT_TRUE(contains(gen.err, "\\xfe")) << gen.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "ds"));
+  for (const auto& name : dir.entries()) EXPECT_EQ(name.find(".ds.partial"), std::string::npos) << name;
+}
+
+// An output folder that cannot be made (under /proc) is an error naming it, not an internal one.
+TEST(Cli, UnwritableOutputFoldersAreNamed) {
+  TempDir dir;
+  const std::string data = (dir / "data").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+0", "--frames", "4", "--motions", "walk",
+                  "--out", data, "-q"}).code, kSuccess);
+  const std::vector<std::vector<std::string>> cases = {
+      {"generate", "--body", "procedural:600", "--identities", "1+0", "--frames", "2", "--motions", "walk", "--out", "/proc/tstn-ds"},
+      {"evaluate", "--data", data, "--pairs", "1", "dt", "--out", "/proc/tstn-eval"},
+      {"animate", "--frames", "2", "--out", "/proc/tstn-frames"}};
+  for (const auto& args : cases) {
+    SCOPED_TRACE(args[0]);
+    const Result r = tstn(args);
+    EXPECT_EQ(r.code, kFailure);
+    EXPECT_TRUE(contains(r.err, "/proc/tstn-")) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  }
+}
+
 TEST(Cli, FailuresExitWith1AndNameTheFile) {
   TempDir dir;
   const Result r = tstn({"info", (dir / "missing.obj").string()});

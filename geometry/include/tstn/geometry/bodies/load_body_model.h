@@ -15,6 +15,10 @@ namespace tstn::geometry {
 // throws for its data.
 BodyModel::Ptr load_body_model(const std::string& spec, int decimate_to = 0);
 
+// Checks a description's form without loading anything: a known kind, a folder or file named, a
+// procedural vertex count in range. Throws tstn::InvalidInput as load_body_model does.
+void check_body_spec(const std::string& spec);
+
 // Parses "0.5,-1,2" into beta. Throws tstn::InvalidInput naming the bad entry.
 Eigen::VectorXd parse_beta(const std::string& text);
 

@@ -17,6 +17,10 @@ using StreamWriter = std::function<void(std::ostream&)>;
 // fails; rethrows what `write` throws. In every failing case the temporary file is removed.
 void write_file_atomically(const std::filesystem::path& path, const StreamWriter& write);
 
+// Creates `folder` and its parents when missing. Throws tstn::IoError naming it when they cannot be
+// made (a path under /proc, a file in the way, no permission).
+void create_folder(const std::filesystem::path& folder);
+
 // All-or-nothing output of several files (the frames of a sequence): each add() writes a temporary
 // file, commit() renames them all into place. Until commit() nothing is visible; if any add() throws
 // or the set is destroyed uncommitted, every temporary file is removed and no target is touched.
