@@ -20,30 +20,27 @@ long sample_limit(const MotionSourceOptions& options) {
   return options.max_frames > 0 ? static_cast<long>(options.first_frame) + options.max_frames : 0;
 }
 
+// A generated motion's frame k depends on k / fps alone: make no more of it than the trim keeps.
+ClipOptions clip_options(const MotionSourceOptions& options) {
+  ClipOptions clip;
+  clip.seconds = options.seconds;
+  if (options.max_frames > 0) {
+    clip.seconds = std::min(clip.seconds, (options.first_frame + options.max_frames + 1) / options.fps);
+  }
+  clip.fps = options.fps;
+  clip.speed = options.speed;
+  return clip;
+}
+
 }  // namespace
 
 Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options) {
   Motion m;
   const auto& clips = procedural_clip_names();
   if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
-    ClipOptions clip;
-    clip.seconds = options.seconds;
-    // A clip's frame k depends on k / fps alone: make no more of it than the trim keeps.
-    if (options.max_frames > 0) {
-      clip.seconds = std::min(clip.seconds, (options.first_frame + options.max_frames + 1) / options.fps);
-    }
-    clip.fps = options.fps;
-    clip.speed = options.speed;
-    m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip);
+    m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip_options(options));
   } else if (const auto seed = random_motion_seed(source)) {
-    ClipOptions clip;
-    clip.seconds = options.seconds;
-    if (options.max_frames > 0) {
-      clip.seconds = std::min(clip.seconds, (options.first_frame + options.max_frames + 1) / options.fps);
-    }
-    clip.fps = options.fps;
-    clip.speed = options.speed;
-    m = random_motion(*seed, clip);
+    m = random_motion(*seed, clip_options(options));
   } else {
     std::string ext = std::filesystem::path(source).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

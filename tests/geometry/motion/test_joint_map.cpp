@@ -17,6 +17,7 @@
 #include "tstn/geometry/motion/procedural_clips.h"
 #include "tstn/geometry/motion/random_motion.h"
 #include "tstn/geometry/motion/retarget.h"
+#include "joint_tables.h"
 #include "test_support.h"
 
 namespace tstn::geometry {
@@ -94,14 +95,7 @@ TEST(JointMap, NamesSplitAtCaseChangesPunctuationAndDigits) {
 
 // The tables tstn once shipped by hand are what the guess finds.
 TEST(JointMap, CmuReleasesOnTheProceduralBodyGiveTheHandMadeTable) {
-  const JointMap expected = {{"pelvis", "Hips"},          {"spine", "LowerBack"},      {"chest", "Spine1"},
-                             {"neck", "Neck"},            {"head", "Head"},            {"l_clavicle", "LeftShoulder"},
-                             {"l_shoulder", "LeftArm"},   {"l_elbow", "LeftForeArm"},  {"l_wrist", "LeftHand"},
-                             {"r_clavicle", "RightShoulder"}, {"r_shoulder", "RightArm"},
-                             {"r_elbow", "RightForeArm"}, {"r_wrist", "RightHand"},    {"l_hip", "LeftUpLeg"},
-                             {"l_knee", "LeftLeg"},       {"l_ankle", "LeftFoot"},     {"l_toe", "LeftToeBase"},
-                             {"r_hip", "RightUpLeg"},     {"r_knee", "RightLeg"},      {"r_ankle", "RightFoot"},
-                             {"r_toe", "RightToeBase"}};
+  const JointMap& expected = test::procedural_to_motionbuilder();
   const JointMapGuess mb = guess_joint_map(body().skeleton(), motionbuilder());
   EXPECT_EQ(mb.map, expected);
   EXPECT_TRUE(mb.unplaced.empty());

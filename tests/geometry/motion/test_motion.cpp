@@ -11,6 +11,7 @@
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/geometry/motion/procedural_clips.h"
 #include "tstn/geometry/motion/retarget.h"
+#include "joint_tables.h"
 #include "test_support.h"
 
 namespace tstn::geometry {
@@ -189,14 +190,7 @@ TEST(Motion, ResampleKeepsExactSamplesAndInterpolates) {
 TEST(Retarget, MappingASkeletonOntoItselfReproducesThePoses) {
   const Motion clip = procedural_clip("walk", body().skeleton(), body().joints(Eigen::VectorXd()));
   Motion renamed = clip;
-  const JointMap map = {{"pelvis", "Hips"},          {"spine", "LowerBack"},      {"chest", "Spine1"},
-                        {"neck", "Neck"},            {"head", "Head"},            {"l_clavicle", "LeftShoulder"},
-                        {"l_shoulder", "LeftArm"},   {"l_elbow", "LeftForeArm"},  {"l_wrist", "LeftHand"},
-                        {"r_clavicle", "RightShoulder"}, {"r_shoulder", "RightArm"},
-                        {"r_elbow", "RightForeArm"}, {"r_wrist", "RightHand"},    {"l_hip", "LeftUpLeg"},
-                        {"l_knee", "LeftLeg"},       {"l_ankle", "LeftFoot"},     {"l_toe", "LeftToeBase"},
-                        {"r_hip", "RightUpLeg"},     {"r_knee", "RightLeg"},      {"r_ankle", "RightFoot"},
-                        {"r_toe", "RightToeBase"}};
+  const JointMap& map = test::procedural_to_motionbuilder();
   for (auto& name : renamed.skeleton.names) name = map.at(name);
   EXPECT_EQ(guess_joint_map(body().skeleton(), renamed.skeleton).map, map);
   const JointPositions P = body().joints(Eigen::VectorXd());
