@@ -5,8 +5,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 if(TSTN_SANITIZE)
-  # The sanitized build has no libtorch, PCL, Boost or FLANN: geometry and evaluation only.
+  # The sanitized build has no libtorch, Boost or FLANN: geometry, evaluation, the methods without
+  # the network, and the adapters (PCL's common component).
   find_package(CGAL REQUIRED)
+  find_package(PCL 1.12 REQUIRED COMPONENTS common)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(ZLIB REQUIRED)
   find_package(PNG REQUIRED)

@@ -3,15 +3,23 @@
 include(GNUInstallDirs)
 
 # The TransferMethod interface, the registry of methods, the shipped model's location, and the
-# evaluation protocol over registered methods. libtorch stays in network_method.cpp.
+# evaluation protocol over registered methods. libtorch stays in network_method.cpp; the sanitized
+# build (TSTN_SANITIZE, no libtorch) registers the network methods all the same, and creating one
+# says that this build leaves them out (network_unavailable.cpp).
+if(TSTN_SANITIZE)
+  set(tstn_network_methods network_unavailable.cpp)
+else()
+  set(tstn_network_methods network_method.cpp)
+endif()
 tstn_module(tstn_methods ALIAS tstn::methods SUBJECT methods SOURCES
-  default_model.cpp evaluate_methods.cpp network_method.cpp registry.cpp transfer_method.cpp)
+  default_model.cpp evaluate_methods.cpp ${tstn_network_methods} registry.cpp transfer_method.cpp)
 target_compile_definitions(tstn_methods PRIVATE
   TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
   TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
-target_link_libraries(tstn_methods
-  PUBLIC tstn::geometry_baselines tstn::evaluation_protocol
-  PRIVATE tstn::network_inference)
+target_link_libraries(tstn_methods PUBLIC tstn::geometry_baselines tstn::evaluation_protocol)
+if(NOT TSTN_SANITIZE)
+  target_link_libraries(tstn_methods PRIVATE tstn::network_inference)
+endif()
 
 # The CGAL adapter: header-only templates over the Surface_mesh's point type.
 add_library(tstn_cgal INTERFACE)
@@ -23,6 +31,11 @@ set_target_properties(tstn_cgal PROPERTIES EXPORT_NAME cgal)
 tstn_module(tstn_pcl ALIAS tstn::pcl SUBJECT pcl SOURCES polygon_mesh.cpp)
 target_include_directories(tstn_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(tstn_pcl PUBLIC tstn_methods ${PCL_COMMON_LIBRARIES})
+
+# The sanitized build stops here: the adapters' suite runs under the sanitizers without libtorch.
+if(TSTN_SANITIZE)
+  return()
+endif()
 
 # Umbrella targets for consumers: a module's targets together, and tstn::tstn for all of them.
 add_library(tstn_geometry INTERFACE)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The suites without libtorch (geometry and evaluation) built with clang under AddressSanitizer and
-# UndefinedBehaviorSanitizer and run, then every fuzz target for a while:
+# The suites without libtorch (geometry, evaluation, the CGAL and PCL adapters) built with clang under
+# AddressSanitizer and UndefinedBehaviorSanitizer and run, then every fuzz target for a while:
 #   scripts/sanitize.sh [FUZZ_SECONDS]      (default 30 a target; 0 skips fuzzing)
 # Build folder: build-sanitize/ (or $TSTN_SANITIZE_BUILD_DIR). scripts/setup.sh test runs this.
 set -euo pipefail

@@ -42,8 +42,9 @@ tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
 tstn_test(evaluation/report LIBS tstn::evaluation_report)
 tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
 
-# TSTN_SANITIZE: the suites above under ASan and UBSan, and the fuzz targets.
+# TSTN_SANITIZE: the suites above and the adapters' under ASan and UBSan, and the fuzz targets.
 if(TSTN_SANITIZE)
+  tstn_test(plugin/adapters LIBS tstn::cgal tstn::pcl)
   add_subdirectory(fuzz)
   return()
 endif()

@@ -74,11 +74,13 @@ geometry::Mesh to_mesh(const ::pcl::PolygonMesh& mesh, const std::string& what) 
                          {}, "triangulate the mesh first");
     }
     for (int k = 0; k < 3; ++k) {
-      if (v[static_cast<std::size_t>(k)] >= n) {
-        throw InvalidInput(what + ": polygon " + std::to_string(p) + " refers to point " +
-                           std::to_string(v[static_cast<std::size_t>(k)]) + " of " + std::to_string(n));
+      // pcl::index_t is signed or unsigned by PCL's build options: compare as a wide signed number.
+      const long long index = static_cast<long long>(v[static_cast<std::size_t>(k)]);
+      if (index < 0 || index >= static_cast<long long>(n)) {
+        throw InvalidInput(what + ": polygon " + std::to_string(p) + " refers to point " + std::to_string(index) + " of " +
+                           std::to_string(n));
       }
-      out.F(static_cast<Eigen::Index>(p), k) = static_cast<int>(v[static_cast<std::size_t>(k)]);
+      out.F(static_cast<Eigen::Index>(p), k) = static_cast<int>(index);
     }
   }
   return out;

@@ -6,6 +6,7 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <cstring>
+#include <type_traits>
 
 #include "tstn/cgal/surface_mesh.h"
 #include "tstn/geometry/baselines/deformation_transfer.h"
@@ -159,6 +160,10 @@ TEST(PclAdapter, DoubleFieldsAndExtraFieldsSurvive) {
   expect_error<InvalidInput>([&] { tstn::pcl::to_mesh(pm, "the scan"); }, {"the scan", "polygon 0 has 4 vertices"});
   pm.polygons[0].vertices = {0, 1, 9};
   expect_error<InvalidInput>([&] { tstn::pcl::to_mesh(pm); }, {"point 9 of 3"});
+  if constexpr (std::is_signed_v<::pcl::index_t>) {  // Debian's PCL: a negative index is no huge one
+    pm.polygons[0].vertices = {0, 1, -1};
+    expect_error<InvalidInput>([&] { tstn::pcl::to_mesh(pm); }, {"point -1 of 3"});
+  }
   pm.cloud.fields.pop_back();
   pm.cloud.fields.pop_back();
   expect_error<InvalidInput>([&] { tstn::pcl::to_mesh(pm); }, {"no \"z\" field"});
