@@ -62,18 +62,13 @@ JointPositions smpl_template_joints(const std::vector<int>& parents) {
 Motion smpl_template_motion(int num_joints) {
   const std::vector<int> parents = smpl_parents(num_joints);
   if (static_cast<int>(parents.size()) != num_joints) {
-    throw InvalidInput(std::to_string(num_joints) + " SMPL-family joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)");
+    throw InvalidInput(std::to_string(num_joints) + " joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)");
   }
   Motion m;
   m.skeleton.names = smpl_joint_names(num_joints);
   m.skeleton.parents = parents;
   m.end_sites.assign(static_cast<std::size_t>(num_joints), std::nullopt);
-  const JointPositions P = smpl_template_joints(parents);
-  m.offsets.resize(num_joints, 3);
-  for (int j = 0; j < num_joints; ++j) {
-    const int p = parents[static_cast<std::size_t>(j)];
-    m.offsets.row(j) = p < 0 ? Eigen::RowVector3d(P.row(j)) : Eigen::RowVector3d(P.row(j) - P.row(p));
-  }
+  m.offsets = offsets_from_joints(m.skeleton, smpl_template_joints(parents));
   return m;
 }
 
@@ -89,11 +84,12 @@ Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& opt
   const Eigen::MatrixXd trans = npz.matrix("trans", T, 3);
   const Eigen::MatrixXd rate = npz.matrix("mocap_framerate", 1, 1);
   const int J = static_cast<int>(poses.cols() / 3);
-  if (static_cast<int>(smpl_parents(J).size()) != J) {
-    throw InvalidInput("'poses' has " + std::to_string(J) + " joints; expected 24 (SMPL), 52 (SMPL+H) or 55 (SMPL-X)", {file});
+  Motion m;
+  try {
+    m = smpl_template_motion(J);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("'poses' has " + e.reason(), {file});
   }
-  Motion m = smpl_template_motion(J);
-  const std::vector<int>& parents = m.skeleton.parents;
   m.source = file;
   m.fps = rate(0, 0);
   if (!(m.fps > 0)) throw InvalidInput("'mocap_framerate' must be positive", {file});
@@ -107,11 +103,7 @@ Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& opt
       const Eigen::MatrixXd b = npz.matrix("betas", -1, 1);
       beta = b.col(0).head(std::min<Eigen::Index>(b.rows(), options.body->num_shape_parameters()));
     }
-    const JointPositions P = options.body->joints(beta);
-    for (int j = 0; j < J; ++j) {
-      m.offsets.row(j) = parents[static_cast<std::size_t>(j)] < 0 ? Eigen::RowVector3d(P.row(j))
-                                                                  : Eigen::RowVector3d(P.row(j) - P.row(parents[static_cast<std::size_t>(j)]));
-    }
+    m.offsets = offsets_from_joints(m.skeleton, options.body->joints(beta));
   }
   const Eigen::Matrix3d up = options.z_up ? Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix()
                                           : Eigen::Matrix3d::Identity();

@@ -17,6 +17,15 @@ JointPositions Motion::rest_joints() const {
   return P;
 }
 
+JointPositions offsets_from_joints(const Skeleton& skeleton, const JointPositions& P) {
+  JointPositions offsets = P;
+  for (Eigen::Index j = 0; j < P.rows(); ++j) {
+    const int p = skeleton.parents[static_cast<std::size_t>(j)];
+    if (p >= 0) offsets.row(j) -= P.row(p);
+  }
+  return offsets;
+}
+
 void Motion::validate() const {
   skeleton.validate(source.empty() ? "motion" : source);
   const int J = skeleton.size();

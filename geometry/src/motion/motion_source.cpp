@@ -56,8 +56,8 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
                          "use a procedural clip (" + known + "random:SEED), a .bvh file or an AMASS .npz");
     } else {
       Motion raw = read_biovision(source);
-      raw = scale_motion(std::move(raw), options.bvh_unit > 0 ? options.bvh_unit : detect_metres_per_unit(raw));
-      m = resample(raw, options.fps, sample_limit(options));
+      const double unit = options.bvh_unit > 0 ? options.bvh_unit : detect_metres_per_unit(raw);
+      m = resample(scale_motion(std::move(raw), unit), options.fps, sample_limit(options));
     }
   }
   if (options.first_frame < 0 || options.first_frame >= m.num_frames()) {

@@ -225,18 +225,9 @@ Motion procedural_clip(const std::string& name, const Skeleton& skeleton, const 
   m.skeleton = skeleton;
   m.source = "procedural:" + name;
   m.fps = options.fps;
-  m.offsets.resize(kCount, 3);
-  for (int j = 0; j < kCount; ++j) {
-    const int p = skeleton.parents[static_cast<std::size_t>(j)];
-    m.offsets.row(j) = p < 0 ? joints.row(j) : Eigen::RowVector3d(joints.row(j) - joints.row(p));
-  }
+  m.offsets = offsets_from_joints(skeleton, joints.topRows(kCount));
   m.end_sites.assign(kCount, std::nullopt);
-  if (options.seconds * options.fps > kMaxMotionFrames) {
-    throw InvalidInput("a clip of " + std::to_string(options.seconds) + " s at " + std::to_string(options.fps) +
-                           " fps has more than " + std::to_string(static_cast<long>(kMaxMotionFrames)) + " frames",
-                       {}, "ask for a shorter clip or a lower frame rate");
-  }
-  const int frames = std::max(1, static_cast<int>(std::lround(options.seconds * options.fps)));
+  const int frames = clip_frames(options);
   // Scale translations with the body: the clips are authored for a 0.95 m hip height.
   const double scale = joints(kPelvis, 1) / 0.95;
   for (int k = 0; k < frames; ++k) {
@@ -245,6 +236,15 @@ Motion procedural_clip(const std::string& name, const Skeleton& skeleton, const 
     m.frames.push_back(to_pose(a));
   }
   return m;
+}
+
+int clip_frames(const ClipOptions& options) {
+  if (options.seconds * options.fps > kMaxMotionFrames) {
+    throw InvalidInput("a clip of " + std::to_string(options.seconds) + " s at " + std::to_string(options.fps) +
+                           " fps has more than " + std::to_string(static_cast<long>(kMaxMotionFrames)) + " frames",
+                       {}, "ask for a shorter clip or a lower frame rate");
+  }
+  return std::max(1, static_cast<int>(std::lround(options.seconds * options.fps)));
 }
 
 }  // namespace tstn::geometry

@@ -67,11 +67,7 @@ Motion random_motion(std::uint64_t seed, const ClipOptions& options) {
   if (!(options.fps > 0) || !(options.seconds > 0) || !(options.speed > 0)) {
     throw InvalidInput("a random motion needs a positive length, frame rate and speed");
   }
-  if (options.seconds * options.fps > kMaxMotionFrames) {
-    throw InvalidInput("a random motion of " + std::to_string(options.seconds) + " s at " + std::to_string(options.fps) +
-                           " fps has more than " + std::to_string(static_cast<long>(kMaxMotionFrames)) + " frames",
-                       {}, "ask for a shorter motion or a lower frame rate");
-  }
+  const int frames = clip_frames(options);
   Motion m = smpl_template_motion(24);
   m.source = "random:" + std::to_string(seed);
   m.fps = options.fps;
@@ -88,7 +84,6 @@ Motion random_motion(std::uint64_t seed, const ClipOptions& options) {
   const Curve heading(seed, 1000), drift_x(seed, 1001), drift_z(seed, 1002);
   const JointPositions rest = m.rest_joints();
   const double rest_floor = rest.col(1).minCoeff();
-  const int frames = std::max(1, static_cast<int>(std::lround(options.seconds * options.fps)));
   for (int k = 0; k < frames; ++k) {
     const double t = options.speed * k / options.fps;
     Pose p = Pose::identity(J);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "tstn/geometry/bodies/linear_blend_skinning.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/motion/biovision.h"
 
@@ -177,16 +178,6 @@ double leg_length(const JointPositions& P, const SkeletonAnchors& a) {
   return sides ? sum / sides : 0.0;
 }
 
-// Joint positions of one frame.
-JointPositions posed(const Motion& m, int t) {
-  std::vector<Eigen::Matrix3d> G(static_cast<std::size_t>(m.skeleton.size()));
-  std::vector<Eigen::Vector3d> position(G.size());
-  source_globals(m, m.skeleton, m.frames[static_cast<std::size_t>(t)], G, position);
-  JointPositions P(m.skeleton.size(), 3);
-  for (int j = 0; j < m.skeleton.size(); ++j) P.row(j) = position[static_cast<std::size_t>(j)].transpose();
-  return P;
-}
-
 // At most `n` frame indices spread over the motion.
 std::vector<int> some_frames(const Motion& m, int n) {
   std::vector<int> out;
@@ -223,11 +214,12 @@ double lean(const JointPositions& P, const SkeletonAnchors& a) {
 // The motion's rest when its zero-rotation pose stands upright (CMU, SMPL), else its most upright
 // frame.
 Motion with_standing_rest(const Motion& m, const SkeletonAnchors& a) {
-  if (lean(m.rest_joints(), a) < 0.6) return m;
+  const JointPositions rest = m.rest_joints();
+  if (lean(rest, a) < 0.6) return m;
   int best = 0;
   double best_lean = std::numeric_limits<double>::infinity();
   for (int t : some_frames(m, 500)) {
-    const double l = lean(posed(m, t), a);
+    const double l = lean(posed_joints(m.skeleton, rest, m.frames[static_cast<std::size_t>(t)]), a);
     if (l < best_lean) {
       best_lean = l;
       best = t;
@@ -243,8 +235,9 @@ Motion to_y_up(const Motion& motion) {
   const int low[2] = {a.foot[0] >= 0 ? a.foot[0] : a.shin[0], a.foot[1] >= 0 ? a.foot[1] : a.shin[1]};
   if (a.head < 0 || low[0] < 0 || low[1] < 0 || motion.frames.empty()) return motion;
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  const JointPositions rest = motion.rest_joints();
   for (int t : some_frames(motion, 200)) {
-    const JointPositions P = posed(motion, t);
+    const JointPositions P = posed_joints(motion.skeleton, rest, motion.frames[static_cast<std::size_t>(t)]);
     up += (P.row(a.head) - 0.5 * (P.row(low[0]) + P.row(low[1]))).transpose();
   }
   Eigen::Index axis = 0;

@@ -293,7 +293,9 @@ void expect_plausible(const BodyModel& b, const std::vector<fs::path>& clips) {
     EXPECT_GT(p.upright, 0.5);
     EXPECT_GT(p.grounded, 0.25);
     EXPECT_GT(p.sides, 0.8);
-    if (p.bent >= 10) EXPECT_GT(p.knees_forward, 0.8) << p.bent << " bent knees";
+    if (p.bent >= 10) {
+      EXPECT_GT(p.knees_forward, 0.8) << p.bent << " bent knees";
+    }
   }
 }
 
@@ -309,7 +311,9 @@ TEST(RandomMotion, IsSeededSmoothAndPlausibleOnAnyBody) {
     for (int j = 0; j < a.skeleton.size(); ++j) {
       EXPECT_EQ(a.frames[t].rotations[j].coeffs(), b.frames[t].rotations[j].coeffs());
       differs = std::max(differs, a.frames[t].rotations[j].angularDistance(c.frames[t].rotations[j]));
-      if (t < shorter.num_frames()) EXPECT_EQ(a.frames[t].rotations[j].coeffs(), shorter.frames[t].rotations[j].coeffs());
+      if (t < shorter.num_frames()) {
+        EXPECT_EQ(a.frames[t].rotations[j].coeffs(), shorter.frames[t].rotations[j].coeffs());
+      }
       if (t > 0) max_step = std::max(max_step, a.frames[t].rotations[j].angularDistance(a.frames[t - 1].rotations[j]));
     }
   }

@@ -32,6 +32,10 @@ struct Motion {
   void validate() const;
 };
 
+// Each joint's offset from its parent for rest joints P on `skeleton` (the root's is its position):
+// the inverse of Motion::rest_joints.
+JointPositions offsets_from_joints(const Skeleton& skeleton, const JointPositions& P);
+
 // The most frames a motion is resampled or generated to: 10^7, about 3.9 days at 30 fps. The
 // input's own frame time or length sets the count, so a damaged file must not set the memory.
 inline constexpr double kMaxMotionFrames = 1e7;

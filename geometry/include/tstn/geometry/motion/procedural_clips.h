@@ -19,6 +19,10 @@ struct ClipOptions {
   double speed = 1.0;    // tempo multiplier
 };
 
+// The frames a generated motion of these options has (at least 1). Throws tstn::InvalidInput for
+// more than kMaxMotionFrames.
+int clip_frames(const ClipOptions& options);
+
 // A clip on the procedural body's skeleton with rest joints `joints` (a body's joints(beta)).
 // Throws tstn::InvalidInput for an unknown name (listing the known ones) or a skeleton without the
 // procedural body's joint names.
