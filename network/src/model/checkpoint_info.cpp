@@ -17,6 +17,10 @@ std::string encode_checkpoint_info(const CheckpointInfo& info) {
     << "\npointwise_hidden=" << o.pointwise_hidden << "\npooled_discriminator=" << o.pooled_discriminator
     << "\nstep=" << info.step << "\nepoch=" << info.epoch << "\nseed=" << info.seed << "\nbody=" << info.body
     << "\ndecimate=" << info.decimate << "\n";
+  // Written only when set, so that a paper model's metadata reads as it always did.
+  if (o.global_codes) s << "global_codes=1\n";
+  if (o.decoder != DecoderKind::kSpadain) s << "decoder=" << to_string(o.decoder) << "\n";
+  if (o.output != OutputKind::kAbsolute) s << "output=" << to_string(o.output) << "\n";
   if (!info.checksum.empty()) s << "checksum=" << info.checksum << "\n";
   return s.str();
 }
@@ -51,6 +55,9 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
     o.lstm_layers = std::stoi(get("lstm_layers"));
     o.pointwise_hidden = std::stoi(get("pointwise_hidden"));
     o.pooled_discriminator = get("pooled_discriminator") == "1";
+    o.global_codes = kv.count("global_codes") && kv["global_codes"] == "1";
+    if (kv.count("decoder")) o.decoder = parse_decoder(kv["decoder"]);
+    if (kv.count("output")) o.output = parse_output(kv["output"]);
     info.step = std::stoll(get("step"));
     info.epoch = std::stoi(get("epoch"));
     info.seed = std::stoull(get("seed"));

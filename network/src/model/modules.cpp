@@ -107,11 +107,30 @@ torch::Tensor DecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& 
   return 2.0 * torch::tanh(fc4_->forward(h));
 }
 
+MlpDecoderImpl::MlpDecoderImpl(int c, int w)
+    : fc1_(register_module("fc1", Pointwise(c, w))),
+      fc2_(register_module("fc2", Pointwise(w, w / 2))),
+      fc3_(register_module("fc3", Pointwise(w / 2, w / 4))),
+      fc4_(register_module("fc4", Pointwise(w / 4, 3))) {}
+
+torch::Tensor MlpDecoderImpl::forward(const torch::Tensor& z) {
+  auto h = torch::relu(fc1_->forward(z));
+  h = torch::relu(fc2_->forward(h));
+  h = torch::relu(fc3_->forward(h));
+  return 2.0 * torch::tanh(fc4_->forward(h));
+}
+
 GeneratorImpl::GeneratorImpl(const NetworkOptions& options) : options_(options) {
   options.validate();
   spatial_ = register_module("spatial", SpatialEncoder(options.width));
   if (options.temporal != Temporal::kNone) temporal_ = register_module("temporal", TemporalEncoder(options));
-  decoder_ = register_module("decoder", Decoder(options.decoder_channels()));
+  // Registered after the paper's modules, so that a paper model's seeded initialisation is unchanged.
+  if (options.decoder == DecoderKind::kMlp) {
+    mlp_decoder_ = register_module("decoder", MlpDecoder(options.decoder_channels(), options.width));
+  } else {
+    decoder_ = register_module("decoder", Decoder(options.decoder_channels()));
+  }
+  if (options.global_codes) identity_spatial_ = register_module("identity_spatial", SpatialEncoder(options.width));
 }
 
 torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
@@ -145,8 +164,19 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
     parts.push_back(temporal_->forward(pose, features).expand({B * T, 3, Nid}));
   }
   parts.push_back(id);
+  if (options_.global_codes) {
+    // N == N_id here (validate() refuses pose_pool=max with global codes).
+    const auto id_features = identity_spatial_->forward(id);  // [B T, W, N]
+    parts.push_back(id_features);
+    parts.push_back(std::get<0>(features.max(2, /*keepdim=*/true)).expand({B * T, options_.width, Nid}));
+    parts.push_back(std::get<0>(id_features.max(2, /*keepdim=*/true)).expand({B * T, options_.width, Nid}));
+    parts.push_back(frames);
+  }
   const auto z = torch::cat(parts, 1);  // [B T, C, N_id]
-  return decoder_->forward(z, id).reshape({B, T, 3, Nid}).transpose(2, 3);
+  const auto decoded = options_.decoder == DecoderKind::kMlp ? mlp_decoder_->forward(z) : decoder_->forward(z, id);
+  auto out = decoded.reshape({B, T, 3, Nid}).transpose(2, 3);  // [B, T, N_id, 3] metres
+  if (options_.output == OutputKind::kDisplacement) out = out + pose_in;
+  return out;
 }
 
 DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(options) {

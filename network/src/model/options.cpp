@@ -18,6 +18,10 @@ void NetworkOptions::validate() const {
   if (!pooled_discriminator && num_vertices == 0) {
     throw InvalidInput("the MLP discriminator needs the template's vertex count", {}, "or use the pooled discriminator");
   }
+  if (pose_pool == PosePool::kMax && (global_codes || output == OutputKind::kDisplacement)) {
+    throw InvalidInput("global_codes and output=displacement use the pose frame's own vertices, which pose_pool=max "
+                       "lets differ from the identity's", {}, "use pose_pool=none with them");
+  }
   if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
     throw InvalidInput("hidden sizes and layer counts must be positive");
   }
@@ -37,7 +41,9 @@ void NetworkOptions::validate() const {
   at_most("pointwise_hidden", pointwise_hidden, 4096);
 }
 
-int NetworkOptions::decoder_channels() const { return width + (temporal == Temporal::kNone ? 0 : 3) + 3; }
+int NetworkOptions::decoder_channels() const {
+  return width + (temporal == Temporal::kNone ? 0 : 3) + 3 + (global_codes ? 3 * width + 3 : 0);
+}
 
 NetworkOptions single_frame_options(int num_vertices, int width) {
   NetworkOptions o;
@@ -66,5 +72,21 @@ PosePool parse_pose_pool(const std::string& name) {
 }
 
 std::string to_string(PosePool p) { return p == PosePool::kMax ? "max" : "none"; }
+
+DecoderKind parse_decoder(const std::string& name) {
+  if (name == "spadain") return DecoderKind::kSpadain;
+  if (name == "mlp") return DecoderKind::kMlp;
+  throw InvalidInput("unknown decoder '" + name + "'", {}, "use spadain (the paper's) or mlp");
+}
+
+std::string to_string(DecoderKind d) { return d == DecoderKind::kMlp ? "mlp" : "spadain"; }
+
+OutputKind parse_output(const std::string& name) {
+  if (name == "absolute") return OutputKind::kAbsolute;
+  if (name == "displacement") return OutputKind::kDisplacement;
+  throw InvalidInput("unknown output '" + name + "'", {}, "use absolute (the paper's) or displacement");
+}
+
+std::string to_string(OutputKind o) { return o == OutputKind::kDisplacement ? "displacement" : "absolute"; }
 
 }  // namespace tstn::network

@@ -92,6 +92,60 @@ TEST(Modules, GradientReachesEveryParameter) {
   }
 }
 
+// The options beyond the paper: every combination runs, learns through every parameter, and adds
+// exactly the parameters it says.
+TEST(Modules, GlobalCodesMlpDecoderAndDisplacementOutput) {
+  torch::manual_seed(2);
+  const NetworkOptions paper = small(Temporal::kGlobal, 4);
+  EXPECT_TRUE(paper.paper_decoder());
+  for (bool codes : {false, true}) {
+    for (DecoderKind decoder : {DecoderKind::kSpadain, DecoderKind::kMlp}) {
+      for (OutputKind output : {OutputKind::kAbsolute, OutputKind::kDisplacement}) {
+        SCOPED_TRACE(std::to_string(codes) + " " + to_string(decoder) + " " + to_string(output));
+        NetworkOptions o = paper;
+        o.global_codes = codes;
+        o.decoder = decoder;
+        o.output = output;
+        EXPECT_EQ(o.decoder_channels(), 32 + 3 + 3 + (codes ? 3 * 32 + 3 : 0));
+        Generator g(o);
+        const auto pose = torch::randn({2, 4, 40, 3});
+        const auto out = g->forward(pose, torch::randn({2, 40, 3}));
+        ASSERT_EQ(out.sizes(), (std::vector<int64_t>{2, 4, 40, 3}));
+        out.pow(2).sum().backward();
+        for (const auto& p : g->named_parameters()) {
+          ASSERT_TRUE(p.value().grad().defined()) << p.key();
+          EXPECT_GT(p.value().grad().abs().sum().item<double>(), 0.0) << p.key();
+        }
+        if (codes) {
+          Generator without([&] { NetworkOptions x = o; x.global_codes = false; return x; }());
+          if (decoder == DecoderKind::kMlp) {
+            // E_s on the identity, and the MLP's first layer's wider input (3 W + 3 more, to W).
+            EXPECT_EQ(count_parameters(*g) - count_parameters(*without),
+                      count_parameters(*SpatialEncoder(32)) + (3 * 32 + 3) * 32);
+          } else {
+            // The SPAdaIN decoder is as wide as its input, so it grows with it.
+            EXPECT_GT(count_parameters(*g) - count_parameters(*without), count_parameters(*SpatialEncoder(32)));
+          }
+        }
+        if (output == OutputKind::kDisplacement) {
+          // A zero last layer predicts no displacement: the pose frame itself.
+          torch::NoGradGuard no_grad;
+          for (auto& p : g->named_parameters()) {
+            if (p.key().rfind("decoder.fc4.", 0) == 0) p.value().zero_();
+          }
+          EXPECT_TRUE(torch::allclose(g->forward(pose, torch::randn({2, 40, 3})), pose));
+        }
+      }
+    }
+  }
+  NetworkOptions pooled = small(Temporal::kPointwise, 4);
+  pooled.pose_pool = PosePool::kMax;
+  pooled.global_codes = true;
+  EXPECT_THROW(pooled.validate(), InvalidInput);  // the pose's vertices are not the identity's
+  EXPECT_THROW(parse_decoder("transformer"), InvalidInput);
+  EXPECT_THROW(parse_output("relative"), InvalidInput);
+}
+
 TEST(Modules, ThePaperSizedModelHasThePapersParameterCount) {
   NetworkOptions o;
   o.num_vertices = 6890;

@@ -99,6 +99,18 @@ class DecoderImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Decoder);
 
+// The MLP decoder (NetworkOptions::decoder = mlp): pointwise C -> W -> W/2 -> W/4 -> 3 with ReLU,
+// 2 tanh at the end, as the SPAdaIN decoder's range.
+class MlpDecoderImpl : public torch::nn::Module {
+ public:
+  MlpDecoderImpl(int channels, int width);
+  torch::Tensor forward(const torch::Tensor& z);  // [B, C, N] -> [B, 3, N]
+
+ private:
+  Pointwise fc1_{nullptr}, fc2_{nullptr}, fc3_{nullptr}, fc4_{nullptr};
+};
+TORCH_MODULE(MlpDecoder);
+
 // E_s, E_t and G together: the identity takes the pose window's motion.
 class GeneratorImpl : public torch::nn::Module {
  public:
@@ -111,8 +123,10 @@ class GeneratorImpl : public torch::nn::Module {
  private:
   NetworkOptions options_;
   SpatialEncoder spatial_{nullptr};
+  SpatialEncoder identity_spatial_{nullptr};  // global_codes: E_s on the identity
   TemporalEncoder temporal_{nullptr};
   Decoder decoder_{nullptr};
+  MlpDecoder mlp_decoder_{nullptr};  // decoder = mlp, registered as "decoder"
 };
 TORCH_MODULE(Generator);
 

@@ -8,6 +8,8 @@ namespace tstn::network {
 
 enum class Temporal { kGlobal, kPointwise, kNone };
 enum class PosePool { kNone, kMax };
+enum class DecoderKind { kSpadain, kMlp };
+enum class OutputKind { kAbsolute, kDisplacement };
 
 struct NetworkOptions {
   int num_vertices = 0;          // N of the template; the global temporal encoder and D's MLP need it
@@ -20,11 +22,26 @@ struct NetworkOptions {
   int lstm_layers = 3;           // E_t global: LSTM layers
   int pointwise_hidden = 32;     // E_t pointwise: per-vertex LSTM size
   bool pooled_discriminator = false;  // D as a vertex-count-independent pooled network
+  // Beyond the paper (its configuration is the default of each):
+  // the decoder also takes the identity's own per-vertex features (E_s on the identity), the
+  // max-pooled global codes of the pose frame and of the identity, and the pose frame's raw
+  // coordinates, the inputs of a plain PointNet-style yardstick that generalises to new bodies;
+  bool global_codes = false;
+  // the decoder: the paper's SPAdaIN blocks, as wide as their input C (so they widen with the
+  // global codes), or a pointwise MLP C -> W -> W/2 -> W/4 -> 3 (ReLU);
+  DecoderKind decoder = DecoderKind::kSpadain;
+  // the output: absolute coordinates, or a displacement added to the pose frame.
+  OutputKind output = OutputKind::kAbsolute;
 
   // Throws tstn::InvalidInput saying which option is out of range or which combination cannot work.
   void validate() const;
-  // The decoder's input channels: width + 3 (E_t, unless none) + 3 (identity xyz).
+  // The decoder's input channels: width + 3 (E_t, unless none) + 3 (identity xyz), and with
+  // global_codes 3 width + 3 more (identity features, both global codes, pose xyz).
   int decoder_channels() const;
+  // Whether the options are the paper's architecture (none of the options beyond it).
+  bool paper_decoder() const {
+    return !global_codes && decoder == DecoderKind::kSpadain && output == OutputKind::kAbsolute;
+  }
 };
 
 // The single-frame NPT-style baseline: T = 1 and no temporal encoder.
@@ -34,5 +51,9 @@ Temporal parse_temporal(const std::string& name);
 std::string to_string(Temporal temporal);
 PosePool parse_pose_pool(const std::string& name);
 std::string to_string(PosePool pool);
+DecoderKind parse_decoder(const std::string& name);  // spadain, mlp
+std::string to_string(DecoderKind decoder);
+OutputKind parse_output(const std::string& name);    // absolute, displacement
+std::string to_string(OutputKind output);
 
 }  // namespace tstn::network
