@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "command.h"
+#include "input.h"
 #include "progress.h"
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/dataset/dataset.h"
@@ -65,18 +66,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     plan.fps = vm["fps"].as<double>();
     plan.skip_seconds = vm["skip"].as<double>();
     plan.performers_per_motion = vm["performers"].as<int>();
-    if (vm.count("validation-subjects")) {
-      std::istringstream list(vm["validation-subjects"].as<std::string>());
-      for (std::string s; std::getline(list, s, ',');) {
-        try {
-          std::size_t used = 0;
-          plan.validation_subjects.push_back(std::stoi(s, &used));
-          if (used != s.size() || plan.validation_subjects.back() < 0) throw std::invalid_argument(s);
-        } catch (const std::exception&) {
-          throw po::invalid_option_value("--validation-subjects " + s + " (write subject numbers, e.g. 6,131)");
-        }
-      }
-    }
+    plan.validation_subjects = subjects_from(vm, "validation-subjects");
     plan.dynamics = !vm.count("no-dynamics");
     plan.seed = vm["seed"].as<std::uint64_t>();
     spec = geometry::plan_dataset(plan);

@@ -1,7 +1,9 @@
 // tstn train: trains the network on a dataset folder, with checkpoints, resume and a JSONL log.
+#include <cmath>
 #include <sstream>
 
 #include "cli.h"
+#include "input.h"
 #include "launcher.h"
 #include "command.h"
 #include "progress.h"
@@ -30,17 +32,30 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("width", po::value<int>()->default_value(1024), "decoder bottleneck width (1024 in the paper)")
       ("temporal", po::value<std::string>()->default_value("global"), "global, pointwise or none")
       ("pose-pool", po::value<std::string>()->default_value("none"), "none or max")
+      ("global-codes", "beyond the paper: the decoder also takes the identity's features, global max-pooled codes of "
+                       "the pose and the identity, and the pose's coordinates")
+      ("decoder", po::value<std::string>()->default_value("spadain"), "spadain (the paper's) or mlp")
+      ("output", po::value<std::string>()->default_value("absolute"),
+       "absolute (the paper's) or displacement (added to the pose frame)")
       ("global-hidden", po::value<int>()->default_value(1024), "E_t global: first layer size")
       ("lstm-hidden", po::value<int>()->default_value(256), "E_t global: LSTM size")
       ("lstm-layers", po::value<int>()->default_value(3), "E_t global: LSTM layers")
       ("pooled-discriminator", "a vertex-count-independent discriminator")
       ("lr", po::value<double>()->default_value(1e-3), "Adam learning rate, for G and D")
+      ("schedule", po::value<std::string>()->default_value("constant"),
+       "constant (the paper's) or cosine: decay to --final-lr x --lr at the last step")
+      ("warmup", po::value<int>()->default_value(0), "steps of linear learning-rate warm-up from 0")
+      ("final-lr", po::value<double>()->default_value(0.0), "cosine: the last step's rate as a fraction of --lr")
+      ("clip", po::value<double>()->default_value(0.0), "clip G's and D's gradient norms to this (0: off)")
       ("w-rec", po::value<double>()->default_value(1.0), "weight of L_rec (0: off)")
       ("w-int", po::value<double>()->default_value(1.0), "weight of L_int (0: off)")
       ("w-ext", po::value<double>()->default_value(1.0), "weight of L_ext (0: off)")
       ("w-adv", po::value<double>()->default_value(1.0), "weight of L_adv (0: off, and D is not trained)")
       ("ext-budget", po::value<int>()->default_value(2048), "vertices L_ext uses exactly; a random subset above")
       ("validation", po::value<int>()->default_value(64), "validation windows per epoch")
+      ("selection-subjects", po::value<std::string>(),
+       "model selection without Val: training motions of these subjects (SUBJECT_TRIAL names, e.g. 7) "
+       "leave training and are the windows validated each epoch")
       ("rest-identity", "show identities at rest instead of in another frame's pose")
       ("seed", po::value<std::uint64_t>()->default_value(1), "seed of initialisation and sampling")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
@@ -82,6 +97,9 @@ network::NetworkOptions network_options(const po::variables_map& vm, int num_ver
   net.lstm_hidden = vm["lstm-hidden"].as<int>();
   net.lstm_layers = vm["lstm-layers"].as<int>();
   net.pooled_discriminator = vm.count("pooled-discriminator") > 0;
+  net.global_codes = vm.count("global-codes") > 0;
+  net.decoder = network::parse_decoder(vm["decoder"].as<std::string>());
+  net.output = network::parse_output(vm["output"].as<std::string>());
   return net;
 }
 
@@ -91,6 +109,10 @@ network::TrainOptions train_options(const po::variables_map& vm, const network::
   train.steps_per_epoch = vm["steps"].as<int>();
   train.batch = vm["batch"].as<int>();
   train.learning_rate = vm["lr"].as<double>();
+  train.schedule = network::parse_schedule(vm["schedule"].as<std::string>());
+  train.warmup_steps = vm["warmup"].as<int>();
+  train.final_lr_fraction = vm["final-lr"].as<double>();
+  train.clip_norm = vm["clip"].as<double>();
   train.weights = {vm["w-rec"].as<double>(), vm["w-int"].as<double>(), vm["w-ext"].as<double>(), vm["w-adv"].as<double>()};
   train.extrinsic_budget = vm["ext-budget"].as<int>();
   train.validation_examples = vm["validation"].as<int>();
@@ -140,13 +162,24 @@ std::string rank_figures(const network::TrainingSessionResult& result, int rank,
   return figures.str();
 }
 
-// The architecture's own bounds, checked before the dataset is read: a bad value is a bad argument.
+// The architecture's own bounds and the schedule's, checked before the dataset is read: a bad value
+// is a bad argument.
 void check_architecture(const po::variables_map& vm) {
   try {
     network_options(vm, 1000).validate();  // any template size: the bounds do not depend on it
   } catch (const InvalidInput& e) {
     throw po::error(e.reason() + (e.hint().empty() ? "" : ". " + e.hint()));
   }
+  try {
+    network::parse_schedule(vm["schedule"].as<std::string>());
+  } catch (const InvalidInput& e) {
+    throw po::error("--schedule: " + e.reason() + ". " + e.hint());
+  }
+  if (vm["warmup"].as<int>() < 0) throw po::invalid_option_value("--warmup (0 or more steps)");
+  const double final_lr = vm["final-lr"].as<double>(), clip = vm["clip"].as<double>();
+  if (!(final_lr >= 0 && final_lr <= 1)) throw po::invalid_option_value("--final-lr (a fraction from 0 to 1)");
+  if (!(clip >= 0) || !std::isfinite(clip)) throw po::invalid_option_value("--clip (a finite norm, 0 or more)");
+  subjects_from(vm, "selection-subjects");
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
@@ -161,6 +194,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   data.stride = vm["stride"].as<int>();
   data.rest_identity = vm.count("rest-identity") > 0;
   data.seed = vm["seed"].as<std::uint64_t>();
+  data.selection_subjects = subjects_from(vm, "selection-subjects");
   auto examples = std::make_shared<network::DatasetExamples>(vm["data"].as<std::string>(), data);
   const network::TrainOptions train = train_options(vm, *examples);
   const network::TrainingSessionOptions options = session_options(vm);

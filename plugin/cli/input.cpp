@@ -56,6 +56,22 @@ const T* value_of(const po::variables_map& vm, const char* name) {
 
 }  // namespace
 
+std::vector<int> subjects_from(const po::variables_map& vm, const char* name) {
+  std::vector<int> subjects;
+  if (!vm.count(name)) return subjects;
+  std::istringstream list(vm[name].as<std::string>());
+  for (std::string s; std::getline(list, s, ',');) {
+    try {
+      std::size_t used = 0;
+      subjects.push_back(std::stoi(s, &used));
+      if (used != s.size() || subjects.back() < 0) throw std::invalid_argument(s);
+    } catch (const std::exception&) {
+      throw po::invalid_option_value("--" + std::string(name) + " " + s + " (write subject numbers, e.g. 6,131)");
+    }
+  }
+  return subjects;
+}
+
 void validate_options(const po::variables_map& vm) {
   for (const char* name : {"fps", "seconds", "speed"}) {
     if (const double* v = value_of<double>(vm, name); v && !(std::isfinite(*v) && *v > 0)) {

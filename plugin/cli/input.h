@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <boost/program_options.hpp>
 
@@ -28,6 +29,9 @@ void add_body_options(boost::program_options::options_description& options);
 geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& vm);
 // "B0,B1,..." to beta; an empty text is the mean shape.
 Eigen::VectorXd beta_from(const std::string& text);
+
+// The comma-separated subject numbers of option `name` ("6,131"). Throws po::error naming the option.
+std::vector<int> subjects_from(const boost::program_options::variables_map& vm, const char* name);
 
 // The checks every command's options get after parsing and before any work, so that a value no
 // command can use is a bad argument (exit 2) rather than a failure after work: rates, lengths and

@@ -2,6 +2,9 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <set>
+
 #include "tstn/geometry/core/error.h"
 
 namespace tstn::network {
@@ -10,6 +13,39 @@ namespace {
 torch::Tensor view(const float* data, int64_t frames, int64_t vertices) {
   // from_blob does not own the mapping: clone so that the example outlives nothing it needs.
   return torch::from_blob(const_cast<float*>(data), {frames, vertices, 3}, torch::kFloat32).clone();
+}
+
+// The subject of a motion named SUBJECT_TRIAL or SUBJECT-TRIAL (its source file's stem first), or -1.
+int subject_of(const geometry::MotionSpec& motion) {
+  for (const std::string& name : {std::filesystem::path(motion.source).stem().string(), motion.name}) {
+    const std::size_t bar = name.find_first_of("_-");
+    const std::string head = name.substr(0, bar);
+    if (bar != std::string::npos && !head.empty() && head.size() <= 6 &&
+        head.find_first_not_of("0123456789") == std::string::npos) {
+      return std::stoi(head);
+    }
+  }
+  return -1;
+}
+
+// Moves the training windows of the selection subjects' motions out of `train` into the result.
+std::vector<geometry::WindowIndex> carve_selection(const geometry::DatasetReader& reader, const std::vector<int>& subjects,
+                                                   std::vector<geometry::WindowIndex>& train, const std::string& folder) {
+  const std::set<int> wanted(subjects.begin(), subjects.end());
+  std::set<int> held;
+  const std::vector<int> motions = reader.motions(geometry::Split::kTrain);
+  for (int m : motions) {
+    if (wanted.count(subject_of(reader.spec().motions.at(static_cast<std::size_t>(m))))) held.insert(m);
+  }
+  if (held.empty() || held.size() == motions.size()) {
+    throw InvalidInput(std::string(held.empty() ? "no" : "every") + " training motion belongs to the selection subjects",
+                       {folder}, "name training subjects that some, but not all, training motions (SUBJECT_TRIAL) come from");
+  }
+  std::vector<geometry::WindowIndex> selection;
+  std::vector<geometry::WindowIndex> kept;
+  for (const auto& w : train) (held.count(w.motion) ? selection : kept).push_back(w);
+  train.swap(kept);
+  return selection;
 }
 
 }  // namespace
@@ -23,8 +59,12 @@ DatasetExamples::DatasetExamples(const std::filesystem::path& folder, const Data
   w.rest_identity = options.rest_identity;
   w.seed = options.seed;
   train_ = reader_->windows(geometry::Split::kTrain, w);
-  validation_ = reader_->windows(geometry::Split::kValidation, w);
-  if (validation_.empty()) {
+  if (!options.selection_subjects.empty()) {
+    validation_ = carve_selection(*reader_, options.selection_subjects, train_, folder.string());
+  } else {
+    validation_ = reader_->windows(geometry::Split::kValidation, w);
+  }
+  if (validation_.empty() && options.selection_subjects.empty()) {
     w.include_same = true;
     validation_ = reader_->windows(geometry::Split::kValidation, w);
   }

@@ -45,6 +45,8 @@ std::string epoch_log_line(const EpochReport& r, std::int64_t step) {
   j["loss_adv"] = nine_digits(r.mean.adversarial);
   j["loss_d"] = nine_digits(r.mean.discriminator);
   j["loss_g"] = nine_digits(r.mean.generator_total);
+  j["lr"] = nine_digits(r.mean.learning_rate);
+  if (r.mean.gradient_norm > 0) j["grad_norm"] = nine_digits(r.mean.gradient_norm);
   j["val_rmsd"] = nine_digits(r.validation_rmsd);
   j["val_rec"] = nine_digits(r.validation_rec);
   j["seconds"] = nine_digits(r.seconds);

@@ -4,6 +4,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -36,15 +37,41 @@ void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::s
   if (a.width != b.width) differ("width", std::to_string(a.width), std::to_string(b.width));
   if (a.temporal != b.temporal) differ("temporal", to_string(a.temporal), to_string(b.temporal));
   if (a.pose_pool != b.pose_pool) differ("pose_pool", to_string(a.pose_pool), to_string(b.pose_pool));
+  if (a.global_codes != b.global_codes) differ("global_codes", std::to_string(a.global_codes), std::to_string(b.global_codes));
+  if (a.decoder != b.decoder) differ("decoder", to_string(a.decoder), to_string(b.decoder));
+  if (a.output != b.output) differ("output", to_string(a.output), to_string(b.output));
   if (a.global_hidden != b.global_hidden || a.lstm_hidden != b.lstm_hidden || a.lstm_layers != b.lstm_layers ||
       a.pointwise_hidden != b.pointwise_hidden || a.pooled_discriminator != b.pooled_discriminator) {
     differ("other hidden sizes", "", "different ones");
   }
 }
 
+void set_rate(torch::optim::Adam& optimizer, double rate) {
+  for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+}
+
 torch::Tensor stack(const std::vector<torch::Tensor>& v, const torch::Device& d) { return torch::stack(v).to(d); }
 
 }  // namespace
+
+std::string to_string(LrSchedule schedule) { return schedule == LrSchedule::kCosine ? "cosine" : "constant"; }
+
+LrSchedule parse_schedule(const std::string& name) {
+  if (name == "constant") return LrSchedule::kConstant;
+  if (name == "cosine") return LrSchedule::kCosine;
+  throw InvalidInput("unknown learning-rate schedule '" + name + "'", {}, "use constant or cosine");
+}
+
+double learning_rate_at(const TrainOptions& options, std::int64_t step) {
+  const double base = options.learning_rate;
+  if (step < options.warmup_steps) return base * static_cast<double>(step + 1) / static_cast<double>(options.warmup_steps);
+  if (options.schedule == LrSchedule::kConstant) return base;
+  const double total = static_cast<double>(options.epochs) * options.steps_per_epoch;
+  const double span = std::max(1.0, total - options.warmup_steps - 1);
+  const double progress = std::min(1.0, static_cast<double>(step - options.warmup_steps) / span);
+  const double low = base * options.final_lr_fraction;
+  return low + 0.5 * (base - low) * (1.0 + std::cos(M_PI * progress));
+}
 
 Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std::shared_ptr<const ExampleSource> source)
     : network_(network), options_(options), source_(std::move(source)), device_(select_device(options.device)) {
@@ -62,6 +89,11 @@ Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std
   if (source_->size(geometry::Split::kTrain) == 0) throw InvalidInput("there are no training windows");
   if (options_.batch < 1 || options_.steps_per_epoch < 1 || options_.epochs < 0) {
     throw InvalidInput("batch and steps per epoch must be positive");
+  }
+  if (!(options_.learning_rate > 0) || options_.warmup_steps < 0 || !(options_.final_lr_fraction >= 0) ||
+      options_.final_lr_fraction > 1 || !(options_.clip_norm >= 0) || !std::isfinite(options_.clip_norm)) {
+    throw InvalidInput("the learning rate must be positive, the warm-up 0 or more, the final fraction in [0, 1] and the clip "
+                       "norm a finite number 0 or more");
   }
   torch::manual_seed(options_.seed);
   generator_ = Generator(network_);
@@ -112,6 +144,9 @@ StepLosses Trainer::step() {
   }
   const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
   StepLosses out;
+  out.learning_rate = learning_rate_at(options_, step_);
+  set_rate(*g_optimizer_, out.learning_rate);
+  set_rate(*d_optimizer_, out.learning_rate);
   generator_->train();
   discriminator_->train();
   const bool adversarial = options_.weights.adversarial > 0;
@@ -128,6 +163,7 @@ StepLosses Trainer::step() {
     require_finite("D's loss", out.discriminator);
     loss.backward();
     if (group_) group_->average_gradients(discriminator_->parameters());
+    if (options_.clip_norm > 0) torch::nn::utils::clip_grad_norm_(discriminator_->parameters(), options_.clip_norm);
     d_optimizer_->step();
   }
   g_optimizer_->zero_grad();
@@ -159,11 +195,12 @@ StepLosses Trainer::step() {
   require_finite("G's loss", out.generator_total);  // before the step: the model stays as it was
   total.backward();
   if (group_) group_->average_gradients(generator_->parameters());
+  if (options_.clip_norm > 0) out.gradient_norm = torch::nn::utils::clip_grad_norm_(generator_->parameters(), options_.clip_norm);
   g_optimizer_->step();
   if (group_) {
     const auto mean = group_->average({out.reconstruction, out.intrinsic, out.extrinsic, out.adversarial,
                                        out.discriminator, out.generator_total});
-    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5]};
+    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5], out.learning_rate, out.gradient_norm};
   }
   ++step_;
   return out;
@@ -200,6 +237,8 @@ void Trainer::run(const std::function<void(int, const StepLosses&)>& on_step,
       report.mean.adversarial += l.adversarial / options_.steps_per_epoch;
       report.mean.discriminator += l.discriminator / options_.steps_per_epoch;
       report.mean.generator_total += l.generator_total / options_.steps_per_epoch;
+      report.mean.gradient_norm += l.gradient_norm / options_.steps_per_epoch;
+      report.mean.learning_rate = l.learning_rate;  // the epoch's last
       if (on_step) on_step(s + 1, l);
     }
     std::tie(report.validation_rmsd, report.validation_rec) = validate(options_.validation_examples);

@@ -73,5 +73,50 @@ TEST(TrainingOnData, ADamagedFrameIsRefusedBeforeTraining) {
   test::expect_error<ModelError>([&] { DatasetExamples examples(dir / "ds"); }, {"train00_walk.f32", "checksum"});
 }
 
+TEST(TrainingOnData, TheSelectionSplitIsCarvedFromTrainingSubjects) {
+  test::TempDir dir;
+  geometry::DatasetPlanOptions plan;
+  plan.body = "procedural:500";
+  plan.train_identities = 2;
+  plan.validation_identities = 1;
+  plan.motions = {"walk", "squat", "wave"};
+  plan.frames_per_motion = 6;
+  plan.dynamics = false;
+  geometry::DatasetSpec spec = geometry::plan_dataset(plan);
+  // Named as CMU captures: subject 7 has two of the three training motions, subject 3 one.
+  const std::vector<std::string> names = {"07_01", "07_02", "03_01"};
+  int next = 0;
+  for (auto& m : spec.motions) {
+    if (m.split == geometry::Split::kTrain) m.name = names.at(static_cast<std::size_t>(next++));
+  }
+  ASSERT_EQ(next, 3);
+  geometry::generate_dataset(spec, dir / "ds");
+  DatasetExampleOptions o;
+  o.window = 2;
+  const DatasetExamples all(dir / "ds", o);
+  const std::size_t per_motion = all.size(geometry::Split::kTrain) / 3;
+  ASSERT_GT(per_motion, 0u);
+  o.selection_subjects = {7};
+  const DatasetExamples seven(dir / "ds", o);
+  EXPECT_EQ(seven.size(geometry::Split::kValidation), 2 * per_motion);
+  EXPECT_EQ(seven.size(geometry::Split::kTrain), per_motion);
+  o.selection_subjects = {3, 99};
+  const DatasetExamples three(dir / "ds", o);
+  EXPECT_EQ(three.size(geometry::Split::kValidation), per_motion);
+  EXPECT_EQ(three.size(geometry::Split::kTrain), 2 * per_motion);
+  // A selection window is a training motion's frames, never a Val motion's.
+  const Example e = three.get(geometry::Split::kValidation, 0);
+  const auto& reader = three.reader();
+  const int motion = reader.motions(geometry::Split::kTrain).at(2);
+  const int source = reader.performers(motion).at(0);
+  const auto expected = centre_frames(torch::from_blob(const_cast<float*>(reader.frames(source, motion, 0, 2)),
+                                                       {2, reader.num_vertices(), 3}, torch::kFloat32).clone());
+  EXPECT_TRUE(torch::allclose(e.pose, expected));
+  o.selection_subjects = {99};
+  test::expect_error<InvalidInput>([&] { DatasetExamples none(dir / "ds", o); }, {"no training motion", "selection"});
+  o.selection_subjects = {3, 7};
+  test::expect_error<InvalidInput>([&] { DatasetExamples every(dir / "ds", o); }, {"every training motion"});
+}
+
 }  // namespace
 }  // namespace tstn::network

@@ -2,10 +2,13 @@
 
 #include <torch/torch.h>
 
+#include <cmath>
+
 #include "network_fixtures.h"
 #include "test_support.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/mesh/primitives.h"
+#include "tstn/network/model/checkpoint.h"
 #include "tstn/network/model/tensor_convert.h"
 #include "tstn/network/training/trainer.h"
 
@@ -72,6 +75,75 @@ TEST(Trainer, TrainingLowersTheValidationError) {
   u.run({}, {});
   const double after = u.validate(8).first;
   EXPECT_LT(after, 0.7 * before) << before << " -> " << after;
+}
+
+// The options beyond the paper travel in the checkpoint; a paper model's metadata names none.
+TEST(Trainer, WarmUpThenCosineDecay) {
+  TrainOptions o;
+  o.epochs = 2;
+  o.steps_per_epoch = 50;  // 100 steps
+  o.learning_rate = 1e-3;
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 0), 1e-3);  // the paper's: constant
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 99), 1e-3);
+  o.warmup_steps = 10;
+  EXPECT_NEAR(learning_rate_at(o, 0), 1e-4, 1e-12);  // linear from 0: step k uses (k+1)/10
+  EXPECT_NEAR(learning_rate_at(o, 4), 5e-4, 1e-12);
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 10), 1e-3);
+  o.schedule = LrSchedule::kCosine;
+  o.final_lr_fraction = 0.1;
+  EXPECT_DOUBLE_EQ(learning_rate_at(o, 10), 1e-3);    // the decay starts at the full rate
+  EXPECT_NEAR(learning_rate_at(o, 99), 1e-4, 1e-12);  // and ends at the fraction
+  for (std::int64_t k = 11; k < 100; ++k) EXPECT_LT(learning_rate_at(o, k), learning_rate_at(o, k - 1)) << k;
+  EXPECT_NEAR(learning_rate_at(o, 54), 1e-4 + 0.5 * 9e-4 * (1 + std::cos(M_PI * 44.0 / 89.0)), 1e-12);
+  EXPECT_EQ(parse_schedule(to_string(LrSchedule::kCosine)), LrSchedule::kCosine);
+  expect_error<InvalidInput>([] { parse_schedule("linear"); }, {"linear", "constant or cosine"});
+}
+
+TEST(Trainer, TheStepUsesTheScheduleAndClipsTheGradient) {
+  const auto data = synthetic();
+  TrainOptions o = quick(1, 4);
+  o.warmup_steps = 4;
+  o.clip_norm = 1e-3;  // far below any gradient norm here
+  Trainer t(tiny(), o, data);
+  for (int k = 0; k < 3; ++k) {
+    const StepLosses l = t.step();
+    EXPECT_NEAR(l.learning_rate, o.learning_rate * (k + 1) / 4.0, 1e-15) << k;
+    EXPECT_GT(l.gradient_norm, o.clip_norm) << "the reported norm is the one before clipping";
+    double squared = 0;
+    for (const auto& p : t.generator()->parameters()) {
+      if (p.grad().defined()) squared += p.grad().pow(2).sum().item<double>();
+    }
+    EXPECT_LE(std::sqrt(squared), o.clip_norm * (1 + 1e-4)) << "G's gradient after clipping, step " << k;
+  }
+  TrainOptions bad = quick(1, 1);
+  bad.final_lr_fraction = 2;
+  expect_error<InvalidInput>([&] { Trainer u(tiny(), bad, data); }, {"final fraction"});
+}
+
+TEST(Checkpoints, TheOptionsBeyondThePaperRoundTrip) {
+  TempDir dir;
+  const auto data = synthetic();
+  NetworkOptions o = tiny();
+  o.global_codes = true;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kDisplacement;
+  Trainer t(o, quick(1, 2), data);
+  t.run({}, {});
+  t.save(dir / "m.pt");
+  LoadedModel m = load_model(dir / "m.pt");
+  EXPECT_TRUE(m.info.network.global_codes);
+  EXPECT_EQ(m.info.network.decoder, DecoderKind::kMlp);
+  EXPECT_EQ(m.info.network.output, OutputKind::kDisplacement);
+  const Example e = data->get(geometry::Split::kValidation, 0);
+  torch::NoGradGuard no_grad;
+  EXPECT_TRUE(torch::equal(t.generator()->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0)),
+                           m.generator->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0))));
+  CheckpointInfo paper;
+  paper.network = tiny();
+  paper.network.num_vertices = 40;
+  const std::string text = encode_checkpoint_info(paper);
+  for (const char* key : {"global_codes", "decoder=", "output="}) EXPECT_EQ(text.find(key), std::string::npos) << key;
+  EXPECT_TRUE(decode_checkpoint_info(text, "m.pt").network.paper_decoder());
 }
 
 TEST(Checkpoints, MismatchesAndDamageAreRefused) {

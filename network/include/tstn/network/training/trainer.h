@@ -25,11 +25,21 @@ namespace tstn::network {
 
 class ProcessGroup;  // tstn/network/training/process_group.h
 
+enum class LrSchedule { kConstant, kCosine };
+
 struct TrainOptions {
   int epochs = 10;
   int steps_per_epoch = 100;      // the paper: 10^3 epochs x 10^3 examples
   int batch = 1;                  // windows per step (the paper: one)
   double learning_rate = 1e-3;
+  // Beyond the paper (which keeps the rate constant and never clips): a linear warm-up from 0 over
+  // `warmup_steps`, then, for kCosine, a cosine decay to learning_rate x final_lr_fraction at the
+  // last step (epochs x steps_per_epoch). Both G and D follow it. clip_norm > 0 rescales G's and D's
+  // gradients so that each one's global L2 norm is at most clip_norm.
+  LrSchedule schedule = LrSchedule::kConstant;
+  int warmup_steps = 0;
+  double final_lr_fraction = 0.0;
+  double clip_norm = 0.0;
   LossWeights weights;            // weight 0 switches a loss (and for adversarial, D) off
   int extrinsic_budget = 2048;    // vertices used exactly by L_ext
   int validation_examples = 64;   // validation windows per epoch (0: none)
@@ -39,14 +49,21 @@ struct TrainOptions {
   int decimate = 0;               // that inference can pose the same template
 };
 
+std::string to_string(LrSchedule schedule);
+LrSchedule parse_schedule(const std::string& name);  // constant or cosine; throws tstn::InvalidInput
+// The rate of 0-based step `step` under the options' schedule.
+double learning_rate_at(const TrainOptions& options, std::int64_t step);
+
 struct StepLosses {
   double reconstruction = 0, intrinsic = 0, extrinsic = 0, adversarial = 0, discriminator = 0;
   double generator_total = 0;
+  double learning_rate = 0;       // the rate this step used
+  double gradient_norm = 0;       // G's gradient norm before clipping (computed only with clip_norm)
 };
 
 struct EpochReport {
   int epoch = 0;                  // 1-based
-  StepLosses mean;                // over the epoch's steps
+  StepLosses mean;                // over the epoch's steps; learning_rate is the last step's
   double validation_rmsd = -1;    // metres, mean over validation windows and frames; -1 without
   double validation_rec = -1;     // L_rec on the validation windows
   double seconds = 0;
