@@ -2,6 +2,7 @@
 // model by default), the single-frame network, deformation transfer, contact-preserving transfer or a
 // copy yardstick.
 #include <algorithm>
+#include <cstdlib>
 
 #include "cli.h"
 #include "command.h"
@@ -22,7 +23,9 @@ namespace {
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
       ("method", po::value<std::string>()->default_value("tstn"), method_name_list().c_str())
-      ("model", po::value<std::string>(), "tstn, npt: checkpoint (tstn default: the shipped model, or $TSTN_MODEL)")
+      ("model", po::value<std::string>(),
+       "tstn, npt: checkpoint (tstn default: $TSTN_MODEL, else the shipped model trained on --body and "
+       "--decimate, else the procedural one)")
       ("identity", po::value<std::string>(), "the identity's mesh (networks: any pose; dt, cpst: the source's rest pose)")
       ("identity-beta", po::value<std::string>(), "or: the identity's shape parameters on the body, at rest")
       ("motion", po::value<std::string>()->required(),
@@ -41,6 +44,35 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto");
 }
 
+std::string describe_body(const std::string& spec, int decimate) {
+  return spec + (decimate > 0 ? ", decimated to " + std::to_string(decimate) + " vertices" : "");
+}
+
+// --model, else $TSTN_MODEL, else the shipped model trained on --body (with --decimate), else the
+// default shipped model. Refuses, listing the shipped models and their bodies, when none fits --body.
+std::string pick_model(const po::variables_map& vm) {
+  if (vm.count("model")) return vm["model"].as<std::string>();
+  if (std::getenv("TSTN_MODEL") || !vm.count("body")) {
+    const std::string path = default_model_path().string();
+    if (path.empty()) {
+      throw IoError("no model was given and the shipped one was not found",
+                    {std::string("data/models/") + kDefaultModelName}, "pass --model, set TSTN_MODEL, or train one (see the README)");
+    }
+    return path;
+  }
+  const std::string body = vm["body"].as<std::string>();
+  const int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
+  std::string shipped;
+  for (const auto& path : shipped_model_paths()) {
+    const network::CheckpointInfo info = network::load_model(path).info;
+    if (same_body(info.body, info.decimate, body, decimate)) return path.string();
+    shipped += "\n  " + path.filename().string() + ": --body " + describe_body(info.body, info.decimate);
+  }
+  throw InvalidInput("no shipped model was trained on the body " + describe_body(body, decimate) +
+                         (shipped.empty() ? "; no shipped model was found" : "; the shipped models are:" + shipped),
+                     {}, "pass that body and --decimate, --model FILE, or train one for this body (see the README)");
+}
+
 int run(const po::variables_map& vm, CommandContext& context) {
   network::configure_cpu_runtime(vm["threads"].as<int>());
   const std::string name = vm["method"].as<std::string>();
@@ -55,11 +87,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
   if (info.is_network) {
-    options.model = vm.count("model") ? vm["model"].as<std::string>() : default_model_path().string();
-    if (options.model.empty()) {
-      throw IoError("no model was given and the shipped one was not found",
-                    {std::string("data/models/") + kDefaultModelName}, "pass --model, set TSTN_MODEL, or train one (see the README)");
-    }
+    options.model = pick_model(vm);
     // The model names the body it was trained on: clips and identities default to it.
     const network::CheckpointInfo checkpoint = network::load_model(options.model).info;
     body_spec = checkpoint.body;

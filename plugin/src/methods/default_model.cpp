@@ -1,22 +1,63 @@
 #include "tstn/methods/default_model.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <utility>
+
+#include "tstn/geometry/bodies/procedural_body.h"
 #include <vector>
 
 namespace tstn {
 
-std::filesystem::path default_model_path() {
-  namespace fs = std::filesystem;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> model_folders() {
+  std::vector<fs::path> folders = {fs::path(TSTN_SOURCE_MODELS_DIR), fs::path(TSTN_INSTALL_MODELS_DIR)};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) folders.push_back(exe.parent_path().parent_path() / "share" / "tstn" / "models");
+  return folders;
+}
+
+// "procedural" -> ("procedural", "2000") (its default resolution), "procedural:3000" -> ("procedural",
+// "3000"); "makehuman:/a/b" -> ("makehuman", "").
+std::pair<std::string, std::string> body_key(const std::string& spec) {
+  const std::size_t colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  if (kind != "procedural") return {kind, ""};
+  return {kind, colon == std::string::npos ? std::to_string(geometry::ProceduralBodyOptions{}.target_vertices)
+                                           : spec.substr(colon + 1)};
+}
+
+}  // namespace
+
+fs::path default_model_path() {
   if (const char* env = std::getenv("TSTN_MODEL")) return env;
   std::error_code ec;
-  std::vector<fs::path> candidates = {fs::path(TSTN_SOURCE_MODELS_DIR) / kDefaultModelName,
-                                      fs::path(TSTN_INSTALL_MODELS_DIR) / kDefaultModelName};
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share" / "tstn" / "models" / kDefaultModelName);
-  for (const fs::path& candidate : candidates) {
-    if (fs::is_regular_file(candidate, ec)) return candidate;
+  for (const fs::path& folder : model_folders()) {
+    if (fs::is_regular_file(folder / kDefaultModelName, ec)) return folder / kDefaultModelName;
   }
   return {};
+}
+
+std::vector<fs::path> shipped_model_paths() {
+  std::error_code ec;
+  for (const fs::path& folder : model_folders()) {
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> models;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.path().extension() == ".pt" && entry.is_regular_file(ec)) models.push_back(entry.path());
+    }
+    std::sort(models.begin(), models.end());
+    if (!models.empty()) return models;
+  }
+  return {};
+}
+
+bool same_body(const std::string& spec_a, int decimate_a, const std::string& spec_b, int decimate_b) {
+  return body_key(spec_a) == body_key(spec_b) && decimate_a == decimate_b;
 }
 
 }  // namespace tstn

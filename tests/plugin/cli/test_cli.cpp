@@ -268,6 +268,13 @@ TEST(Cli, GenerateTrainTransfer) {
                             "--out", (dir / "y").string()});
   EXPECT_EQ(none.code, kFailure);
   EXPECT_TRUE(contains(none.err, "none.pt")) << none.err;
+  // Without --model, a body no shipped model was trained on is refused with the list of them.
+  const Result unshipped = tstn({"transfer", "--body", "procedural:3000", "--identity-beta", "0", "--motion", "walk",
+                                 "--out", (dir / "z").string()});
+  EXPECT_EQ(unshipped.code, kFailure);
+  EXPECT_TRUE(contains(unshipped.err, "no shipped model was trained on the body procedural:3000")) << unshipped.err;
+  EXPECT_TRUE(contains(unshipped.err, "tstn-procedural.pt: --body procedural")) << unshipped.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "z"));
 }
 
 // The shipped model was trained on a procedural template built by an earlier build: the body built

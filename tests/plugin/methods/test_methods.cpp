@@ -1,6 +1,8 @@
 // The TransferMethod interface and its registry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tstn/geometry/baselines/deformation_transfer.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/bodies/procedural_body.h"
@@ -119,6 +121,18 @@ TEST(Methods, ContactPreservingTransferRuns) {
   const TransferResult r = cpst->transfer(body().rest_mesh(beta(-1.0)), motion(beta(0.0), 2));
   ASSERT_EQ(r.sequence.num_frames(), 2);
   EXPECT_TRUE(r.sequence.frames[1].allFinite());
+}
+
+TEST(Methods, ShippedModelsAreMatchedByBodyKindResolutionAndDecimation) {
+  EXPECT_TRUE(same_body("procedural", 0, "procedural:2000", 0));  // the default resolution
+  EXPECT_FALSE(same_body("procedural", 0, "procedural:3000", 0));
+  EXPECT_TRUE(same_body("makehuman:/work/shared/data/makehuman", 2000, "makehuman:../data/makehuman", 2000));
+  EXPECT_FALSE(same_body("makehuman:/a", 2000, "makehuman:/a", 0));
+  EXPECT_FALSE(same_body("makehuman:/a", 0, "smpl:/a", 0));
+  const auto models = shipped_model_paths();
+  ASSERT_FALSE(models.empty());
+  EXPECT_NE(std::find(models.begin(), models.end(), default_model_path()), models.end());
+  for (const auto& m : models) EXPECT_EQ(m.extension(), ".pt") << m;
 }
 
 TEST(Methods, NetworksLoadTheirModels) {

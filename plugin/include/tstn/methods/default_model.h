@@ -4,11 +4,22 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace tstn {
 
 // The default model file, or an empty path when none is found.
 std::filesystem::path default_model_path();
+
+// Every shipped model file (*.pt) in the first models folder above that exists, sorted by name;
+// empty when there is none. $TSTN_MODEL is not a folder and is not listed.
+std::vector<std::filesystem::path> shipped_model_paths();
+
+// The body a model was trained on, as a spec ("makehuman:FOLDER") and a decimation, compared by
+// what does not depend on where the body's files lie: the kind (procedural, makehuman, smpl), the
+// procedural vertex count, and the decimation.
+bool same_body(const std::string& spec_a, int decimate_a, const std::string& spec_b, int decimate_b);
 
 inline constexpr const char* kDefaultModelName = "tstn-procedural.pt";
 
