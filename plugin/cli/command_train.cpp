@@ -51,6 +51,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("w-int", po::value<double>()->default_value(1.0), "weight of L_int (0: off)")
       ("w-ext", po::value<double>()->default_value(1.0), "weight of L_ext (0: off)")
       ("w-adv", po::value<double>()->default_value(1.0), "weight of L_adv (0: off, and D is not trained)")
+      ("w-vel", po::value<double>()->default_value(0.0),
+       "beyond the paper: weight of L_vel, the squared error of consecutive frames' vertex velocities (0: off)")
       ("ext-budget", po::value<int>()->default_value(2048), "vertices L_ext uses exactly; a random subset above")
       ("validation", po::value<int>()->default_value(64), "validation windows per epoch")
       ("selection-subjects", po::value<std::string>(),
@@ -113,7 +115,8 @@ network::TrainOptions train_options(const po::variables_map& vm, const network::
   train.warmup_steps = vm["warmup"].as<int>();
   train.final_lr_fraction = vm["final-lr"].as<double>();
   train.clip_norm = vm["clip"].as<double>();
-  train.weights = {vm["w-rec"].as<double>(), vm["w-int"].as<double>(), vm["w-ext"].as<double>(), vm["w-adv"].as<double>()};
+  train.weights = {vm["w-rec"].as<double>(), vm["w-int"].as<double>(), vm["w-ext"].as<double>(), vm["w-adv"].as<double>(),
+                   vm["w-vel"].as<double>()};
   train.extrinsic_budget = vm["ext-budget"].as<int>();
   train.validation_examples = vm["validation"].as<int>();
   train.seed = vm["seed"].as<std::uint64_t>();

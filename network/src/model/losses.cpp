@@ -29,6 +29,15 @@ torch::Tensor reconstruction_loss(const torch::Tensor& prediction, const torch::
   return (prediction - target).pow(2).sum({1, 2, 3}).mean();
 }
 
+torch::Tensor velocity_loss(const torch::Tensor& prediction, const torch::Tensor& target) {
+  require_window(prediction, "the prediction");
+  if (!prediction.sizes().equals(target.sizes())) throw InvalidInput("prediction and target differ in shape");
+  const int64_t T = prediction.size(1);
+  if (T < 2) return torch::zeros({}, prediction.options());
+  const auto error = prediction - target;
+  return (error.slice(1, 1, T) - error.slice(1, 0, T - 1)).pow(2).sum({1, 2, 3}).mean();
+}
+
 torch::Tensor intrinsic_loss(const torch::Tensor& prediction, const torch::Tensor& identity, const torch::Tensor& edges,
                              double eps) {
   require_window(prediction, "the prediction");

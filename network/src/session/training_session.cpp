@@ -44,6 +44,7 @@ std::string epoch_log_line(const EpochReport& r, std::int64_t step) {
   j["loss_ext"] = nine_digits(r.mean.extrinsic);
   j["loss_adv"] = nine_digits(r.mean.adversarial);
   j["loss_d"] = nine_digits(r.mean.discriminator);
+  if (r.mean.velocity > 0) j["loss_vel"] = nine_digits(r.mean.velocity);
   j["loss_g"] = nine_digits(r.mean.generator_total);
   j["lr"] = nine_digits(r.mean.learning_rate);
   if (r.mean.gradient_norm > 0) j["grad_norm"] = nine_digits(r.mean.gradient_norm);

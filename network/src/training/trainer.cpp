@@ -95,6 +95,10 @@ Trainer::Trainer(const NetworkOptions& network, const TrainOptions& options, std
     throw InvalidInput("the learning rate must be positive, the warm-up 0 or more, the final fraction in [0, 1] and the clip "
                        "norm a finite number 0 or more");
   }
+  const LossWeights& w = options_.weights;
+  for (double weight : {w.reconstruction, w.intrinsic, w.extrinsic, w.adversarial, w.velocity}) {
+    if (!(weight >= 0) || !std::isfinite(weight)) throw InvalidInput("loss weights must be finite and 0 or more");
+  }
   torch::manual_seed(options_.seed);
   generator_ = Generator(network_);
   discriminator_ = Discriminator(network_);
@@ -175,6 +179,11 @@ StepLosses Trainer::step() {
     out.reconstruction = l.item<double>();
     total = total + w.reconstruction * l;
   }
+  if (w.velocity > 0) {
+    const auto l = velocity_loss(pred, target);
+    out.velocity = l.item<double>();
+    total = total + w.velocity * l;
+  }
   if (w.intrinsic > 0) {
     const auto l = intrinsic_loss(pred, identity, edges_);
     out.intrinsic = l.item<double>();
@@ -199,8 +208,8 @@ StepLosses Trainer::step() {
   g_optimizer_->step();
   if (group_) {
     const auto mean = group_->average({out.reconstruction, out.intrinsic, out.extrinsic, out.adversarial,
-                                       out.discriminator, out.generator_total});
-    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5], out.learning_rate, out.gradient_norm};
+                                       out.discriminator, out.velocity, out.generator_total});
+    out = {mean[0], mean[1], mean[2], mean[3], mean[4], mean[5], mean[6], out.learning_rate, out.gradient_norm};
   }
   ++step_;
   return out;
@@ -236,6 +245,7 @@ void Trainer::run(const std::function<void(int, const StepLosses&)>& on_step,
       report.mean.extrinsic += l.extrinsic / options_.steps_per_epoch;
       report.mean.adversarial += l.adversarial / options_.steps_per_epoch;
       report.mean.discriminator += l.discriminator / options_.steps_per_epoch;
+      report.mean.velocity += l.velocity / options_.steps_per_epoch;
       report.mean.generator_total += l.generator_total / options_.steps_per_epoch;
       report.mean.gradient_norm += l.gradient_norm / options_.steps_per_epoch;
       report.mean.learning_rate = l.learning_rate;  // the epoch's last

@@ -26,6 +26,17 @@ TEST(Losses, ReconstructionIsTheSummedSquaredError) {
   EXPECT_DOUBLE_EQ(reconstruction_loss(torch::cat({p, p}), torch::cat({g, g})).item<double>(), 1.25);
 }
 
+TEST(Losses, VelocityIgnoresAConstantOffsetAndCountsJitter) {
+  const auto g = t(kTriangle, {1, 1, 3, 3}).repeat({1, 3, 1, 1});  // three frames, standing still
+  // An error that is the same in every frame moves nothing: no velocity error.
+  EXPECT_DOUBLE_EQ(velocity_loss(g + 0.5, g).item<double>(), 0.0);
+  // One vertex 0.5 off in x in the middle frame only: two velocity errors of 0.5 each.
+  auto p = g.clone();
+  p.index_put_({0, 1, 2, 0}, 0.5);
+  EXPECT_DOUBLE_EQ(velocity_loss(p, g).item<double>(), 0.25 + 0.25);
+  EXPECT_DOUBLE_EQ(velocity_loss(p.slice(1, 0, 1), g.slice(1, 0, 1)).item<double>(), 0.0);  // one frame
+}
+
 TEST(Losses, IntrinsicByHand) {
   const auto identity = t(kTriangle, {1, 3, 3});
   const auto edges = torch::tensor({0, 1, 0, 2, 1, 2}, torch::kLong).reshape({3, 2});

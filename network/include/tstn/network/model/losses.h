@@ -5,6 +5,9 @@
 //   L_ext  per frame, ||triu(D(p)) - triu(D(g))||_F^2 / n with D the pairwise-distance matrix over
 //          n vertices: exact up to a vertex budget, a fresh random subset of that size above it
 //   L_adv  the classical GAN loss (binary cross-entropy on D's probabilities)
+// and one beyond the paper, off by default:
+//   L_vel  sum over the window's consecutive frame pairs of squared vertex velocity errors,
+//          ||(p_t+1 - p_t) - (g_t+1 - g_t)||^2 (mean over the batch); 0 for a window of one frame
 #pragma once
 
 #include <torch/types.h>
@@ -16,10 +19,14 @@ struct LossWeights {
   double intrinsic = 1.0;
   double extrinsic = 1.0;
   double adversarial = 1.0;
+  double velocity = 0.0;        // beyond the paper
 };
 
 // prediction, target [B, T, N, 3]
 torch::Tensor reconstruction_loss(const torch::Tensor& prediction, const torch::Tensor& target);
+
+// prediction, target [B, T, N, 3]
+torch::Tensor velocity_loss(const torch::Tensor& prediction, const torch::Tensor& target);
 
 // prediction [B, T, N, 3], identity [B, N, 3], edges [E, 2] int64
 torch::Tensor intrinsic_loss(const torch::Tensor& prediction, const torch::Tensor& identity,

@@ -55,7 +55,7 @@ LrSchedule parse_schedule(const std::string& name);  // constant or cosine; thro
 double learning_rate_at(const TrainOptions& options, std::int64_t step);
 
 struct StepLosses {
-  double reconstruction = 0, intrinsic = 0, extrinsic = 0, adversarial = 0, discriminator = 0;
+  double reconstruction = 0, intrinsic = 0, extrinsic = 0, adversarial = 0, discriminator = 0, velocity = 0;
   double generator_total = 0;
   double learning_rate = 0;       // the rate this step used
   double gradient_norm = 0;       // G's gradient norm before clipping (computed only with clip_norm)
