@@ -56,35 +56,48 @@ endforeach()
 add_library(tstn::tstn ALIAS tstn_all)
 set_target_properties(tstn_all PROPERTIES EXPORT_NAME tstn)
 
-# The commands live in a library so that tests drive the CLI in-process. Each command parses its
-# options, calls the library and prints.
-add_library(tstn_cli STATIC
-  cli/cli.cpp
+# The commands live in libraries so that tests drive the CLI in-process. Each command parses its
+# options, calls the library and prints. tstn_cli_core holds the commands that need neither libtorch
+# nor the method registry; tstn_cli adds the others and the overview.
+add_library(tstn_cli_core STATIC
   cli/command_animate.cpp
   cli/command_body.cpp
   cli/command_compare.cpp
   cli/command_convert.cpp
-  cli/command_demo.cpp
-  cli/command_evaluate.cpp
   cli/command_export.cpp
   cli/command_generate.cpp
   cli/command_info.cpp
   cli/command_plot.cpp
   cli/command_render.cpp
-  cli/command_train.cpp
-  cli/command_transfer.cpp
   cli/input.cpp
-  cli/launcher.cpp
   cli/progress.cpp
+  cli/run_command.cpp
 )
-add_library(tstn::cli ALIAS tstn_cli)
-target_include_directories(tstn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(tstn_cli
-  PUBLIC tstn::tstn Boost::program_options
+target_include_directories(tstn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(tstn_cli_core
+  PUBLIC tstn::geometry tstn::evaluation_metrics tstn::evaluation_report Boost::program_options
   PRIVATE nlohmann_json::nlohmann_json tstn_warnings)
 
-add_executable(tstn cli/main.cpp)
-target_link_libraries(tstn PRIVATE tstn_cli tstn_warnings)
+add_library(tstn_cli STATIC
+  cli/cli.cpp
+  cli/command_demo.cpp
+  cli/command_evaluate.cpp
+  cli/command_train.cpp
+  cli/command_transfer.cpp
+  cli/launcher.cpp
+)
+add_library(tstn::cli ALIAS tstn_cli)
+target_link_libraries(tstn_cli
+  PUBLIC tstn_cli_core tstn::tstn Boost::program_options
+  PRIVATE nlohmann_json::nlohmann_json tstn_warnings)
+
+# tstn is a light front that runs the light commands itself and execs tstn-full, beside it, for the
+# others: `tstn --version`, `tstn info` and `tstn compare` do not load libtorch (front.cpp).
+add_executable(tstn cli/front.cpp)
+target_link_libraries(tstn PRIVATE tstn_cli_core tstn_warnings)
+add_executable(tstn-full cli/main.cpp)
+target_link_libraries(tstn-full PRIVATE tstn_cli tstn_warnings)
+add_dependencies(tstn tstn-full)
 
 # Installation: headers, libraries, the tstn and tstn-bench binaries, the shipped model and a CMake
 # package, so that a consumer writes find_package(tstn CONFIG REQUIRED) and links tstn::tstn,
@@ -97,7 +110,7 @@ install(TARGETS tstn_cxx ${tstn_modules} tstn_cgal tstn_geometry tstn_network ts
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS tstn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS tstn tstn-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(module geometry network evaluation plugin)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()

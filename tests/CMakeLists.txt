@@ -84,3 +84,8 @@ add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo 
 add_test(NAME cli.bench_forwards COMMAND tstn bench --help)
 set_tests_properties(cli.bench_forwards PROPERTIES PASS_REGULAR_EXPRESSION "tstn bench" LABELS unit)
 set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS unit)
+# The light front: no libtorch for the light commands, the others through tstn-full with their exit
+# codes, and a clear error when tstn-full is missing.
+add_test(NAME cli.front
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_front.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/front-test)
+set_tests_properties(cli.front PROPERTIES LABELS unit TIMEOUT 300)

@@ -20,4 +20,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 // tstn-bench's main calls it with the bench command.
 int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+// Runs `executable`, found beside the running one, with `args` and waits for it: its exit code, or
+// kFailure with "WHO: error: ... is missing: REMEDY" when it is not there.
+int run_beside(const std::string& executable, const std::vector<std::string>& args, std::ostream& err,
+               const std::string& who, const std::string& remedy);
+
 }  // namespace tstn::cli

@@ -27,7 +27,11 @@ struct Command {
   const char* usage;  // argument synopsis after "tstn <name>"
 };
 
+// Every command, in the overview's order (cli.cpp, the full command line).
 const std::vector<Command>& commands();
+// Those that need neither libtorch nor the method registry: the light `tstn` front runs them itself
+// (run_command.cpp).
+const std::vector<Command>& light_commands();
 
 // The individual commands (one file each).
 Command info_command();
