@@ -39,7 +39,7 @@ class ObjParser {
     out_.file_vertices = static_cast<Eigen::Index>(coords_.size() / 3);
     if (!options_.group.empty()) keep_group_only();
     assemble(new_vertex_indices());
-    return out_;
+    return std::move(out_);  // a member: a plain return would copy the mesh
   }
 
  private:
@@ -149,6 +149,7 @@ class ObjParser {
       if (new_index[v] < 0) continue;
       out_.mesh.V.row(new_index[v]) << coords_[3 * v], coords_[3 * v + 1], coords_[3 * v + 2];
     }
+    std::vector<double>().swap(coords_);  // freed before F is filled
     out_.polygons_split =
         std::count_if(triangles_.begin(), triangles_.end(), [](const Triangle& t) { return t.splits_polygon; });
     out_.mesh.F.resize(static_cast<Eigen::Index>(triangles_.size()), 3);

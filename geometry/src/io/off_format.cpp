@@ -44,8 +44,10 @@ class OffParser {
     read_faces();
     out_.file_vertices = nv_;
     out_.mesh.V = Eigen::Map<const Vertices>(coords_.data(), nv_, 3);
+    std::vector<double>().swap(coords_);  // freed before F is filled, and the result moved out
     out_.mesh.F = Eigen::Map<const Faces>(tris_.data(), static_cast<Eigen::Index>(tris_.size() / 3), 3);
-    return out_;
+    std::vector<int>().swap(tris_);
+    return std::move(out_);
   }
 
  private:
@@ -102,6 +104,7 @@ class OffParser {
 
   void read_faces() {
     std::vector<int> corners;
+    tris_.reserve(static_cast<std::size_t>(nf_) * 3);  // nf_ is bounded by the file's size above
     for (long f = 0; f < nf_; ++f) {
       if (!lines_.next(tokens_)) {
         fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf_) + " faces",
@@ -146,7 +149,10 @@ class OffParser {
 MeshFile parse_off(std::string_view text, const std::string& file) { return OffParser(text, file).parse(); }
 
 std::string format_off(const Mesh& mesh) {
-  std::string out = "OFF\n";
+  std::string out;
+  // The most the text can take, so that it never grows by copying; pages never written stay unused.
+  out.reserve(64 + static_cast<std::size_t>(mesh.V.rows()) * 3 * 26 + static_cast<std::size_t>(mesh.F.rows()) * 36);
+  out = "OFF\n";
   append_int(out, mesh.V.rows());
   out += ' ';
   append_int(out, mesh.F.rows());

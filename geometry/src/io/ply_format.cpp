@@ -119,9 +119,13 @@ class PlyParser {
     for (const Element& element : header_.elements) read_element(element, cursor);
     const Eigen::Index nv = static_cast<Eigen::Index>(coords_.size() / 3);
     out_.file_vertices = nv;
+    // Each staging buffer is freed once its matrix is filled, and the result is moved out: peak
+    // memory stays near the file plus one copy of the mesh (docs/reliability.md).
     out_.mesh.V = Eigen::Map<const Vertices>(coords_.data(), nv, 3);
+    std::vector<double>().swap(coords_);
     out_.mesh.F = Eigen::Map<const Faces>(tris_.data(), static_cast<Eigen::Index>(tris_.size() / 3), 3);
-    return out_;
+    std::vector<int>().swap(tris_);
+    return std::move(out_);
   }
 
  private:
@@ -212,6 +216,11 @@ class PlyParser {
     // In binary, an item without properties takes no bytes: however many the header declares (2^64 - 1
     // once made this loop run for ever), there is nothing to read.
     if (header_.encoding != Encoding::kAscii && element.properties.empty()) return;
+    // Reserve what the header declares, up to what the bytes left can hold (an item takes at least
+    // one byte), so that the buffers do not grow by doubling past the mesh's size.
+    const std::size_t most = std::min(element.count, bytes_.size());
+    if (element.name == "vertex") coords_.reserve(3 * most);
+    if (element.name == "face") tris_.reserve(3 * std::min(most, bytes_.size() / 4));
     for (std::size_t i = 0; i < element.count; ++i) {
       element_ = &element;
       index_ = i;

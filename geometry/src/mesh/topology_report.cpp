@@ -1,20 +1,28 @@
 #include "tstn/geometry/mesh/topology_report.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <string>
 #include <vector>
+
+#include "tstn/geometry/core/error.h"
 
 #include "tstn/geometry/mesh/internal/union_find.h"
 
 namespace tstn::geometry {
 namespace {
 
+// 12 bytes, so that a mesh's 3 x #F half-edges stay within a few times the faces' own size.
 struct HalfEdge {
-  int lo;       // smaller endpoint
-  int hi;       // larger endpoint
-  bool forward; // traversed lo -> hi by its face
-  Eigen::Index face;
+  int lo;                   // smaller endpoint
+  int hi;                   // larger endpoint
+  std::uint32_t face_dir;   // face x 2, plus 1 when the face traverses lo -> hi
+  std::uint32_t face() const { return face_dir >> 1; }
+  bool forward() const { return (face_dir & 1u) != 0; }
   bool operator<(const HalfEdge& o) const {
-    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : face < o.face;
+    return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : face_dir < o.face_dir;
   }
 };
 
@@ -24,6 +32,11 @@ TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
   TopologyReport r;
   r.vertices = num_vertices;
   r.faces = F.rows();
+  // Corner and face indices are 32-bit below (half-edges, disjoint sets): 3 x #F must fit.
+  if (F.rows() > static_cast<Eigen::Index>(std::numeric_limits<std::uint32_t>::max() / 3)) {
+    throw InvalidInput("the mesh has " + std::to_string(F.rows()) + " faces, more than the topology report handles (" +
+                       std::to_string(std::numeric_limits<std::uint32_t>::max() / 3) + ")");
+  }
 
   std::vector<char> referenced(static_cast<std::size_t>(num_vertices), 0);
   std::vector<HalfEdge> half;
@@ -36,7 +49,7 @@ TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
       const int w = F(f, (k + 1) % 3);
       referenced[u] = 1;
       if (u == w) continue;
-      half.push_back({std::min(u, w), std::max(u, w), u < w, f});
+      half.push_back({std::min(u, w), std::max(u, w), static_cast<std::uint32_t>(f) * 2u + (u < w ? 1u : 0u)});
     }
   }
   r.unreferenced_vertices =
@@ -61,26 +74,35 @@ TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
     ++r.edges;
     if (count == 1) ++r.boundary_edges;
     if (count >= 3) ++r.nonmanifold_edges;
-    for (std::size_t k = i + 1; k < j; ++k) face_sets.unite(half[i].face, half[k].face);
+    for (std::size_t k = i + 1; k < j; ++k) face_sets.unite(half[i].face(), half[k].face());
     if (count == 2) {
-      if (half[i].forward == half[i + 1].forward) ++r.misoriented_edges;
+      if (half[i].forward() == half[i + 1].forward()) ++r.misoriented_edges;
       for (int v : {half[i].lo, half[i].hi}) {
-        corners.unite(corner_of(half[i].face, v), corner_of(half[i + 1].face, v));
+        corners.unite(corner_of(half[i].face(), v), corner_of(half[i + 1].face(), v));
       }
     }
     i = j;
   }
+  std::vector<HalfEdge>().swap(half);  // freed before the fans are gathered
 
-  // Count fans per vertex: the distinct corner sets among its corners.
-  std::vector<std::vector<std::size_t>> fans(static_cast<std::size_t>(num_vertices));
+  // Count fans per vertex: the distinct corner sets among its corners, gathered vertex by vertex
+  // into one flat array (offsets by vertex) rather than a vector per vertex.
+  std::vector<std::uint32_t> offset(static_cast<std::size_t>(num_vertices) + 1, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) ++offset[static_cast<std::size_t>(F(f, k)) + 1];
+  }
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::uint32_t> sets(offset.back()), fill(offset.begin(), offset.end() - 1);
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
-      fans[F(f, k)].push_back(corners.find(static_cast<std::size_t>(f * 3 + k)));
+      sets[fill[static_cast<std::size_t>(F(f, k))]++] = static_cast<std::uint32_t>(corners.find(static_cast<std::size_t>(f * 3 + k)));
     }
   }
-  for (auto& sets : fans) {
-    std::sort(sets.begin(), sets.end());
-    if (std::unique(sets.begin(), sets.end()) - sets.begin() > 1) ++r.nonmanifold_vertices;
+  std::vector<std::uint32_t>().swap(fill);
+  for (std::size_t v = 0; v + 1 < offset.size(); ++v) {
+    const auto first = sets.begin() + offset[v], last = sets.begin() + offset[v + 1];
+    std::sort(first, last);
+    if (std::unique(first, last) - first > 1) ++r.nonmanifold_vertices;
   }
 
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
