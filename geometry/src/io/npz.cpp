@@ -28,9 +28,12 @@ std::uint64_t le64(const std::string& b, std::size_t at) {
 
 // Inflates a raw deflate stream that declares `declared` bytes. The output grows with what the data
 // really inflates to, never with the declaration (a 10 KB file once declared 1.5 GiB and got it up
-// front); more than declared, or a stream that ends short, is corrupt.
+// front); more than declared, or a stream that ends short, is corrupt. With `limit` below the
+// declared size, inflating stops after the first `limit` bytes (a prefix: the stream's end is not
+// checked).
 std::string inflate_entry(const char* in, std::size_t size, std::uint64_t declared, const std::string& what,
-                          const std::string& file) {
+                          const std::string& file, std::uint64_t limit = std::numeric_limits<std::uint64_t>::max()) {
+  const bool prefix = limit < declared;
   z_stream z{};
   if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw InvalidInput("zlib could not start", {file});
   struct End {
@@ -40,7 +43,8 @@ std::string inflate_entry(const char* in, std::size_t size, std::uint64_t declar
   z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in));
   z.avail_in = static_cast<uInt>(size);
   std::string out;
-  out.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(declared, 4 * static_cast<std::uint64_t>(size) + (1u << 20))));
+  out.reserve(static_cast<std::size_t>(
+      std::min({declared, limit, 4 * static_cast<std::uint64_t>(size) + (1u << 20)})));
   char chunk[1 << 16];
   int rc = Z_OK;
   while (rc != Z_STREAM_END) {
@@ -49,6 +53,10 @@ std::string inflate_entry(const char* in, std::size_t size, std::uint64_t declar
     rc = inflate(&z, Z_NO_FLUSH);
     if (rc != Z_OK && rc != Z_STREAM_END) break;
     out.append(chunk, sizeof chunk - z.avail_out);
+    if (prefix && out.size() >= limit) {
+      out.resize(static_cast<std::size_t>(limit));
+      return out;
+    }
     if (out.size() > declared) break;
     if (rc == Z_OK && z.avail_in == 0 && z.avail_out != 0) break;  // input used up before the end
   }
@@ -187,12 +195,17 @@ void fortran_to_c_order(NpyArray& a) {
 
 }  // namespace
 
-NpyArray parse_npy(const std::string& b, const std::string& where) {
+NpyArray parse_npy(const std::string& b, const std::string& where) { return parse_npy_rows(b, where, -1); }
+
+NpyArray parse_npy_rows(const std::string& b, const std::string& where, std::int64_t max_rows) {
   const NpyHeader header = npy_header(b, where);
   NpyArray a;
   a.dtype = dict_value(header.text, "descr", where);
   const bool fortran = dict_value(header.text, "fortran_order", where).find("True") != std::string::npos;
   a.shape = parse_shape(dict_value(header.text, "shape", where), where);
+  // In C order the first rows are a prefix of the data; in Fortran order they are not, so the whole
+  // array is read and trimmed below.
+  if (max_rows >= 0 && !a.shape.empty() && !fortran) a.shape[0] = std::min(a.shape[0], max_rows);
   if (a.dtype.size() < 3) throw InvalidInput("malformed dtype '" + a.dtype + "'", {where});
   const char order = a.dtype[0];
   const char kind = a.dtype[1];
@@ -230,6 +243,12 @@ NpyArray parse_npy(const std::string& b, const std::string& where) {
     a.values[static_cast<std::size_t>(i)] = element_value(kind, width, raw);
   }
   if (fortran && a.shape.size() > 1) fortran_to_c_order(a);
+  if (max_rows >= 0 && !a.shape.empty() && a.shape[0] > max_rows) {
+    std::int64_t row = 1;
+    for (std::size_t k = 1; k < a.shape.size(); ++k) row *= a.shape[k];
+    a.shape[0] = max_rows;
+    a.values.resize(static_cast<std::size_t>(max_rows * row));
+  }
   return a;
 }
 
@@ -330,7 +349,9 @@ const std::filesystem::path& NpzFile::path() const { return data_->path; }
 std::vector<std::string> NpzFile::keys() const { return data_->order; }
 bool NpzFile::contains(const std::string& key) const { return data_->entries.count(key) > 0; }
 
-NpyArray NpzFile::array(const std::string& key) const {
+NpyArray NpzFile::array(const std::string& key) const { return leading_rows(key, -1); }
+
+NpyArray NpzFile::leading_rows(const std::string& key, std::int64_t max_rows) const {
   const Data& d = *data_;
   const std::string file = d.path.string();
   const auto it = d.entries.find(key);
@@ -347,17 +368,42 @@ NpyArray NpzFile::array(const std::string& key) const {
   }
   const std::size_t start = local + 30 + le16(b, local + 26) + le16(b, local + 28);
   if (start + e.compressed > b.size()) throw InvalidInput("the entry '" + key + "' is truncated", {file});
+  const std::string where = file + ":" + key;
   std::string raw;
   if (e.method == 0) {
     raw = b.substr(start, static_cast<std::size_t>(e.compressed));
   } else if (e.method == 8) {
-    raw = inflate_entry(b.data() + start, static_cast<std::size_t>(e.compressed), e.uncompressed,
-                        "the entry '" + key + "'", file);
+    const char* in = b.data() + start;
+    const auto size = static_cast<std::size_t>(e.compressed);
+    const std::string what = "the entry '" + key + "'";
+    std::uint64_t limit = std::numeric_limits<std::uint64_t>::max();
+    if (max_rows >= 0) {
+      // The header first (from a small prefix), then only the bytes of the rows asked for.
+      const std::string head = inflate_entry(in, size, e.uncompressed, what, file, 1u << 20);
+      const NpyHeader header = npy_header(head, where);
+      const bool fortran = dict_value(header.text, "fortran_order", where).find("True") != std::string::npos;
+      const std::vector<std::int64_t> shape = parse_shape(dict_value(header.text, "shape", where), where);
+      if (!fortran && !shape.empty()) {
+        // The dtype's width and the extents are checked when the rows are parsed; here a width of 8
+        // and a product that saturates only bound how far to inflate.
+        std::uint64_t row = 8;
+        for (std::size_t k = 1; k < shape.size(); ++k) {
+          const auto extent = static_cast<std::uint64_t>(std::max<std::int64_t>(shape[k], 0));
+          row = extent != 0 && row > std::numeric_limits<std::uint64_t>::max() / extent ? std::numeric_limits<std::uint64_t>::max()
+                                                                                       : row * extent;
+        }
+        const auto rows = static_cast<std::uint64_t>(max_rows);
+        limit = rows != 0 && row > (std::numeric_limits<std::uint64_t>::max() - header.data) / rows
+                    ? std::numeric_limits<std::uint64_t>::max()
+                    : header.data + row * rows;
+      }
+    }
+    raw = inflate_entry(in, size, e.uncompressed, what, file, limit);
   } else {
     throw InvalidInput("the entry '" + key + "' uses zip compression method " + std::to_string(e.method), {file},
                        "only stored and deflated entries are supported");
   }
-  return parse_npy(raw, file + ":" + key);
+  return parse_npy_rows(raw, where, max_rows);
 }
 
 namespace {
@@ -372,8 +418,8 @@ std::string expected_shape(std::initializer_list<Eigen::Index> dims) {
 }
 }  // namespace
 
-Eigen::MatrixXd NpzFile::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const {
-  const NpyArray a = array(key);
+Eigen::MatrixXd NpzFile::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols, std::int64_t max_rows) const {
+  const NpyArray a = leading_rows(key, max_rows);
   const Eigen::Index r = a.shape.empty() ? 1 : a.shape[0];
   const Eigen::Index c = a.shape.size() < 2 ? 1 : a.shape[1];
   if (a.shape.size() > 2 || (rows >= 0 && r != rows) || (cols >= 0 && c != cols)) {

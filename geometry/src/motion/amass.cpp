@@ -1,5 +1,8 @@
 #include "tstn/geometry/motion/amass.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "tstn/geometry/bodies/smpl_body.h"
@@ -75,14 +78,17 @@ Motion smpl_template_motion(int num_joints) {
 Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& options) {
   const NpzFile npz(path);
   const std::string file = path.string();
-  const Eigen::MatrixXd poses = npz.matrix("poses", -1, -1);
+  const Eigen::MatrixXd rate = npz.matrix("mocap_framerate", 1, 1);
+  if (!(rate(0, 0) > 0) || !std::isfinite(rate(0, 0))) throw InvalidInput("'mocap_framerate' must be positive", {file});
+  const std::int64_t max_rows =
+      options.max_seconds > 0 ? static_cast<std::int64_t>(std::min(std::ceil(options.max_seconds * rate(0, 0)) + 2, 1e15)) : -1;
+  const Eigen::MatrixXd poses = npz.matrix("poses", -1, -1, max_rows);
   if (poses.cols() % 3 != 0 || poses.cols() < 66) {
     throw InvalidInput("'poses' has " + std::to_string(poses.cols()) + " columns, expected 3 per joint (72, 156 or 165)",
                        {file});
   }
   const Eigen::Index T = poses.rows();
-  const Eigen::MatrixXd trans = npz.matrix("trans", T, 3);
-  const Eigen::MatrixXd rate = npz.matrix("mocap_framerate", 1, 1);
+  const Eigen::MatrixXd trans = npz.matrix("trans", T, 3, max_rows);
   const int J = static_cast<int>(poses.cols() / 3);
   Motion m;
   try {
@@ -92,7 +98,6 @@ Motion read_amass(const std::filesystem::path& path, const AmassReadOptions& opt
   }
   m.source = file;
   m.fps = rate(0, 0);
-  if (!(m.fps > 0)) throw InvalidInput("'mocap_framerate' must be positive", {file});
   if (options.body) {
     if (options.body->skeleton().size() != J) {
       throw InvalidInput("the motion has " + std::to_string(J) + " joints but the body model " +

@@ -48,6 +48,8 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
       AmassReadOptions amass;
       // A SMPL-family body is the skeleton the motion was captured on.
       if (body.name() == "smpl") amass.body = &body;
+      // The samples the trim keeps span (limit - 1) / fps seconds: read one frame interval more.
+      if (const long limit = sample_limit(options); limit > 0) amass.max_seconds = static_cast<double>(limit + 1) / options.fps;
       m = resample(read_amass(source, amass), options.fps, sample_limit(options));
     } else if (ext != ".bvh") {
       std::string known;

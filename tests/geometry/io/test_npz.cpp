@@ -102,5 +102,36 @@ TEST(Npz, ADeclaredSizeIsNotAllocatedBeforeTheDataBearsItOut) {
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 * 1024) << "KiB";  // not the 1.5 GiB declared
 }
 
+TEST(Npz, LeadingRowsInflateOnlyThoseRows) {
+  TempDir dir;
+  std::vector<double> big(20000 * 30), small = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<double>(i % 977) * 0.25;
+  for (bool deflate : {false, true}) {
+    SCOPED_TRACE(deflate ? "deflated" : "stored");
+    const auto path = dir / (deflate ? "d.npz" : "s.npz");
+    test::write_npz(path, {{"c", {20000, 30}, big}, {"f", {4, 3}, small, "<f4", true}}, deflate);
+    const NpzFile npz(path);
+    const NpyArray five = npz.leading_rows("c", 5);
+    EXPECT_EQ(five.shape, (std::vector<std::int64_t>{5, 30}));
+    EXPECT_EQ(five.values, std::vector<double>(big.begin(), big.begin() + 150));
+    EXPECT_EQ(npz.leading_rows("c", 100000).values, big);  // more rows than the file: all of them
+    EXPECT_EQ(npz.leading_rows("c", 0).shape, (std::vector<std::int64_t>{0, 30}));
+    const NpyArray fortran = npz.leading_rows("f", 2);  // not a prefix of the data: read whole, then trimmed
+    EXPECT_EQ(fortran.values, std::vector<double>(small.begin(), small.begin() + 6));
+    const Eigen::MatrixXd m = npz.matrix("c", 3, 30, 3);
+    EXPECT_EQ(m(2, 29), big[89]);
+    expect_error<InvalidInput>([&] { npz.matrix("c", 20000, 30, 3); }, {"'c' has shape (3, 30), expected (20000, 30)"});
+  }
+  // Damage the deflate stream near its end: reading it all fails, the first rows never reach it.
+  test::write_npz(dir / "damaged.npz", {{"c", {20000, 30}, big}}, true);
+  std::string zip = test::read_text(dir / "damaged.npz");
+  const std::size_t end = central_entry(zip);
+  for (std::size_t k = end - 40; k < end - 8; ++k) zip[k] = static_cast<char>(zip[k] ^ 0x5A);
+  test::write_text(dir / "damaged.npz", zip);
+  const NpzFile damaged(dir / "damaged.npz");
+  expect_error<InvalidInput>([&] { damaged.array("c"); }, {"damaged.npz", "'c'"});
+  EXPECT_EQ(damaged.leading_rows("c", 5).values, std::vector<double>(big.begin(), big.begin() + 150));
+}
+
 }  // namespace
 }  // namespace tstn::geometry

@@ -38,6 +38,16 @@ TEST(Amass, ReadsPosesTransAndRate) {
   // Z-up to Y-up: AMASS's +Z (up) becomes +Y.
   const Eigen::Vector3d t(trans[3], trans[4], trans[5]);
   EXPECT_LT((m.frames[1].translation - Eigen::Vector3d(t.x(), t.z(), -t.y())).norm(), 1e-12);
+  // A trim reads only the frames it needs (one sixtieth of a second: the first frames and a margin
+  // of two), and they are the untrimmed frames.
+  AmassReadOptions first;
+  first.max_seconds = 1.0 / 60.0;
+  const Motion head = read_amass(dir / "a.npz", first);
+  ASSERT_EQ(head.num_frames(), 3);
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_EQ(head.frames[f].translation, m.frames[f].translation) << f;
+    EXPECT_LT(head.frames[f].rotations[5].angularDistance(m.frames[f].rotations[5]), 1e-15) << f;
+  }
   test::write_npz(dir / "b.npz", {{"poses", {T, 3 * J}, poses}, {"mocap_framerate", {}, {60.0}}}, false);
   expect_error<InvalidInput>([&] { read_amass(dir / "b.npz"); }, {"no key 'trans'", "poses, mocap_framerate"});
   test::write_npz(dir / "c.npz", {{"poses", {T, 3 * J}, poses}, {"trans", {T, 2}, std::vector<double>(10, 0.0)},

@@ -25,6 +25,9 @@ struct NpyArray {
 // Parses one .npy file's bytes; `where` names it in errors. Throws tstn::InvalidInput for a bad
 // magic, header, unsupported dtype (strings and objects are refused by name) or a short payload.
 NpyArray parse_npy(const std::string& bytes, const std::string& where);
+// The same, keeping at most the first `max_rows` along the first axis (-1: all): the bytes need
+// hold only those rows of a C-order array.
+NpyArray parse_npy_rows(const std::string& bytes, const std::string& where, std::int64_t max_rows);
 
 class NpzFile {
  public:
@@ -42,9 +45,13 @@ class NpzFile {
   // Throws tstn::InvalidInput naming the file and key when the key is missing (listing those
   // present) or its data is corrupt.
   NpyArray array(const std::string& key) const;
+  // At most the first `max_rows` along the first axis (-1: all). Of a deflated C-order entry only
+  // the header and those rows are inflated, so memory follows the rows asked for, not the file.
+  NpyArray leading_rows(const std::string& key, std::int64_t max_rows) const;
   // The array as a matrix, checking its shape: `rows`/`cols` of -1 accept any size. A 1-D array is
   // a column. Throws tstn::InvalidInput naming the key, its shape and the expected one.
-  Eigen::MatrixXd matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) const;
+  // With max_rows >= 0, only the first max_rows rows are read, and `rows` is checked against those.
+  Eigen::MatrixXd matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols, std::int64_t max_rows = -1) const;
   // A 3-D array (d0, d1, d2) flattened to (d0 * d1) x d2, checking each extent (-1: any).
   Eigen::MatrixXd tensor3(const std::string& key, Eigen::Index d0, Eigen::Index d1, Eigen::Index d2) const;
 

@@ -17,6 +17,9 @@ struct AmassReadOptions {
   // pose is a T-pose with zero rotations), which retargets the rotations onto any body, with the
   // root translation scaled by the two skeletons' leg lengths.
   const BodyModel* body = nullptr;
+  // Read only the frames of the first `max_seconds` (0: all), so that a trim bounds the memory a
+  // long file takes (the frames are inflated from the archive only that far).
+  double max_seconds = 0.0;
 };
 
 // The SMPL-family skeleton (24 joints for SMPL, 52 for SMPL+H, 55 for SMPL-X) at the template
