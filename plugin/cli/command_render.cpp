@@ -1,4 +1,5 @@
-// tstn render: meshes or sequence frames to a PNG, headless.
+// tstn render: meshes or sequence frames to a PNG, headless; a contact sheet of frames.
+#include <sstream>
 #include <fstream>
 
 #include "cli.h"
@@ -18,6 +19,8 @@ void describe(po::options_description& options, po::positional_options_descripti
        "meshes or sequences, drawn side by side")
       ("out,o", po::value<std::string>()->required(), "PNG file to write")
       ("frame", po::value<int>()->default_value(0), "frame of each sequence to draw")
+      ("frames", po::value<std::string>(),
+       "a contact sheet: comma-separated frames, one row each, the inputs side by side in every row")
       ("values", po::value<std::string>(),
        "text file of one number per vertex, drawn as a heat map on every input (blue low, red high)")
       ("max-value", po::value<double>(), "heat-map value drawn red (default: the largest value)")
@@ -54,41 +57,68 @@ int run(const po::variables_map& vm, CommandContext& context) {
   options.height = vm["height"].as<int>();
   options.yaw_degrees = vm["yaw"].as<double>();
   options.pitch_degrees = vm["pitch"].as<double>();
-  const int frame = vm["frame"].as<int>();
-
-  std::vector<eval::RenderItem> items;
-  for (const std::string& source : vm["inputs"].as<std::vector<std::string>>()) {
-    const LoadedInput in = load_input(source, {});
-    eval::RenderItem item;
-    if (in.mesh) {
-      item.mesh = in.mesh->mesh;
-    } else {
-      const auto& seq = in.sequence->sequence;
-      if (frame < 0 || frame >= seq.num_frames()) {
-        throw InvalidInput("the sequence has " + std::to_string(seq.num_frames()) +
-                           " frames; --frame " + std::to_string(frame) + " is out of range", {source});
+  std::vector<int> frames = {vm["frame"].as<int>()};
+  if (vm.count("frames")) {
+    frames.clear();
+    std::istringstream list(vm["frames"].as<std::string>());
+    for (std::string f; std::getline(list, f, ',');) {
+      std::size_t used = 0;
+      int value = -1;
+      try {
+        value = std::stoi(f, &used);
+      } catch (const std::exception&) {
+        used = 0;
       }
-      item.mesh = seq.frame(frame);
+      if (used == 0 || used != f.size() || value < 0) {
+        throw po::invalid_option_value("--frames " + f + " (write frame numbers, e.g. 0,50,100)");
+      }
+      frames.push_back(value);
     }
-    items.push_back(std::move(item));
+    if (frames.empty() || frames.size() > 64) throw po::invalid_option_value("--frames (1 to 64 frames)");
+  }
+
+  std::vector<LoadedInput> inputs;
+  for (const std::string& source : vm["inputs"].as<std::vector<std::string>>()) inputs.push_back(load_input(source, {}));
+  std::vector<std::vector<eval::RenderItem>> rows;
+  for (int frame : frames) {
+    std::vector<eval::RenderItem> items;
+    for (const LoadedInput& in : inputs) {
+      eval::RenderItem item;
+      if (in.mesh) {
+        item.mesh = in.mesh->mesh;
+      } else {
+        const auto& seq = in.sequence->sequence;
+        if (frame < 0 || frame >= seq.num_frames()) {
+          throw InvalidInput("the sequence has " + std::to_string(seq.num_frames()) + " frames; frame " +
+                             std::to_string(frame) + " is out of range", {in.source});
+        }
+        item.mesh = seq.frame(frame);
+      }
+      items.push_back(std::move(item));
+    }
+    rows.push_back(std::move(items));
   }
   if (vm.count("values")) {
     const std::string path = vm["values"].as<std::string>();
     const Eigen::VectorXd values = read_values(path);
     eval::HeatScale scale;
     if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
-    for (auto& item : items) {
-      if (values.size() != item.mesh.V.rows()) {
-        throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
-                           std::to_string(item.mesh.V.rows()) + " vertices", {path});
+    for (auto& items : rows) {
+      for (auto& item : items) {
+        if (values.size() != item.mesh.V.rows()) {
+          throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
+                             std::to_string(item.mesh.V.rows()) + " vertices", {path});
+        }
+        item.colours = eval::heat_colours(values, scale);
       }
-      item.colours = eval::heat_colours(values, scale);
     }
   }
   const std::string out = vm["out"].as<std::string>();
-  eval::write_png(out, eval::render(items, options));
-  context.out << "wrote " << out << " (" << options.width << "x" << options.height << ", "
-              << items.size() << " mesh" << (items.size() == 1 ? "" : "es") << ")\n";
+  const eval::Image image = rows.size() == 1 ? eval::render(rows.front(), options) : eval::render_rows(rows, options);
+  eval::write_png(out, image);
+  context.out << "wrote " << out << " (" << image.width << "x" << image.height << ", ";
+  if (rows.size() > 1) context.out << rows.size() << " rows of ";
+  context.out << inputs.size() << " mesh" << (inputs.size() == 1 ? "" : "es") << ")\n";
   return kSuccess;
 }
 

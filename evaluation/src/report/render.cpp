@@ -146,4 +146,17 @@ Image render(const std::vector<RenderItem>& items, const RenderOptions& options)
   return std::move(rasteriser).image();
 }
 
+Image render_rows(const std::vector<std::vector<RenderItem>>& rows, const RenderOptions& options) {
+  if (rows.empty()) throw InvalidInput("render: a contact sheet needs at least one row");
+  Image sheet;
+  sheet.width = options.width;
+  sheet.height = 0;
+  for (const auto& row : rows) {
+    const Image image = render(row, options);
+    sheet.rgb.insert(sheet.rgb.end(), image.rgb.begin(), image.rgb.end());
+    sheet.height += image.height;
+  }
+  return sheet;
+}
+
 }  // namespace tstn::eval

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tstn/evaluation/report/render.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "test_support.h"
@@ -40,6 +42,23 @@ TEST(Render, SideBySideKeepsBothInFrame) {
   EXPECT_NE(img.pixel(25, 25), Eigen::Vector3i(255, 255, 255));
   EXPECT_NE(img.pixel(75, 25), Eigen::Vector3i(255, 255, 255));
   EXPECT_EQ(img.pixel(50, 25), Eigen::Vector3i(255, 255, 255));  // the gap
+}
+
+TEST(Render, AContactSheetStacksTheRows) {
+  RenderOptions o;
+  o.width = 60;
+  o.height = 40;
+  geometry::Mesh moved = geometry::make_cube();
+  moved.V.col(1) *= 3.0;  // a tall box: its row differs from the cube's
+  const std::vector<RenderItem> first = {{geometry::make_cube(), {}}}, second = {{moved, {}}};
+  const Image sheet = render_rows({first, second}, o);
+  EXPECT_EQ(sheet.width, 60);
+  EXPECT_EQ(sheet.height, 80);
+  const Image a = render(first, o), b = render(second, o);
+  EXPECT_TRUE(std::equal(a.rgb.begin(), a.rgb.end(), sheet.rgb.begin()));
+  EXPECT_TRUE(std::equal(b.rgb.begin(), b.rgb.end(), sheet.rgb.begin() + static_cast<long>(a.rgb.size())));
+  EXPECT_NE(a.rgb, b.rgb);
+  EXPECT_THROW(render_rows({}, o), InvalidInput);
 }
 
 TEST(Render, PngIsWrittenAtomically) {

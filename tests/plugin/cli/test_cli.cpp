@@ -365,6 +365,21 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   EXPECT_TRUE(contains(unknown.out, "known methods are tstn, npt, dt, cpst, pose-copy, identity-copy")) << unknown.out;
 }
 
+TEST(Cli, RenderAContactSheet) {
+  test::TempDir dir;
+  ASSERT_EQ(tstn({"animate", "--body", "procedural:600", "--frames", "3", "-o", (dir / "a").string(), "-q"}).code, kSuccess);
+  const std::string a = (dir / "a").string(), png = (dir / "sheet.png").string();
+  const Result r = tstn({"render", a, a, "--frames", "0,2", "--width", "64", "--height", "32", "--out", png});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "64x64, 2 rows of 2 meshes")) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const Result out_of_range = tstn({"render", a, "--frames", "0,9", "--out", (dir / "x.png").string()});
+  EXPECT_EQ(out_of_range.code, kFailure);
+  EXPECT_TRUE(contains(out_of_range.err, "frame 9 is out of range")) << out_of_range.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  EXPECT_EQ(tstn({"render", a, "--frames", "1,x", "--out", (dir / "y.png").string()}).code, kBadArguments);
+}
+
 TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
   const std::filesystem::path docs = std::filesystem::path(TSTN_SOURCE_DIR) / "docs" / "cli";
   const std::string index = test::read_text(docs / "README.md");

@@ -45,6 +45,10 @@ struct RenderOptions {
 // size outside [16, 8192].
 Image render(const std::vector<RenderItem>& items, const RenderOptions& options = {});
 
+// A contact sheet: each row of items rendered as render() does, the rows stacked top to bottom
+// (width x rows * height pixels). Throws what render() throws, and tstn::InvalidInput for no rows.
+Image render_rows(const std::vector<std::vector<RenderItem>>& rows, const RenderOptions& options = {});
+
 // Writes an 8-bit RGB PNG, atomically. Throws tstn::IoError when it cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image);
 
