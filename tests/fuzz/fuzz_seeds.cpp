@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "npz_writer.h"
+#include "small_dataset.h"
 #include "test_support.h"
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/geometry/io/mesh_io.h"
@@ -54,13 +55,7 @@ int main(int argc, char** argv) {
   test::write_npz(out / "npz" / "deflated.npz", {a, f}, true);
   // A real manifest, from a tiny generated dataset.
   const fs::path scratch = out / ".scratch";
-  geometry::DatasetPlanOptions plan;
-  plan.body = "procedural:600";
-  plan.train_identities = 2;
-  plan.validation_identities = 1;
-  plan.motions = {"walk"};
-  plan.frames_per_motion = 2;
-  plan.dynamics = false;
+  const geometry::DatasetPlanOptions plan = test::small_plan(2, 1, {"walk"}, 2);
   geometry::generate_dataset(geometry::plan_dataset(plan), scratch, {}, /*replace=*/true);
   fs::copy_file(scratch / "manifest.json", out / "manifest" / "manifest.json", fs::copy_options::overwrite_existing);
   fs::remove_all(scratch);

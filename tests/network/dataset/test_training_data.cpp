@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "test_support.h"
+#include "small_dataset.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/network/dataset/dataset_examples.h"
@@ -20,12 +21,8 @@ namespace {
 TEST(TrainingOnData, BeatsCopyingTheIdentityOnValidation) {
   configure_cpu_runtime(0);
   test::TempDir dir;
-  geometry::DatasetPlanOptions plan;
-  plan.body = "procedural:600";
-  plan.train_identities = 4;
-  plan.validation_identities = 2;
-  plan.motions = {"walk", "squat"};
-  plan.frames_per_motion = 12;
+  geometry::DatasetPlanOptions plan = test::small_plan(4, 2, {"walk", "squat"}, 12);
+  plan.dynamics = true;
   geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
   auto data = std::make_shared<DatasetExamples>(dir / "ds");
   ASSERT_GT(data->size(geometry::Split::kValidation), 0u);
@@ -57,13 +54,7 @@ TEST(TrainingOnData, BeatsCopyingTheIdentityOnValidation) {
 
 TEST(TrainingOnData, ADamagedFrameIsRefusedBeforeTraining) {
   test::TempDir dir;
-  geometry::DatasetPlanOptions plan;
-  plan.body = "procedural:600";
-  plan.train_identities = 2;
-  plan.validation_identities = 1;
-  plan.motions = {"walk"};
-  plan.frames_per_motion = 4;
-  plan.dynamics = false;
+  const geometry::DatasetPlanOptions plan = test::small_plan(2, 1, {"walk"}, 4);
   geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
   const auto seq = dir / "ds" / "seq" / "train00_walk.f32";
   std::string bytes = test::read_text(seq);
@@ -75,13 +66,7 @@ TEST(TrainingOnData, ADamagedFrameIsRefusedBeforeTraining) {
 
 TEST(TrainingOnData, TheSelectionSplitIsCarvedFromTrainingSubjects) {
   test::TempDir dir;
-  geometry::DatasetPlanOptions plan;
-  plan.body = "procedural:500";
-  plan.train_identities = 2;
-  plan.validation_identities = 1;
-  plan.motions = {"walk", "squat", "wave"};
-  plan.frames_per_motion = 6;
-  plan.dynamics = false;
+  const geometry::DatasetPlanOptions plan = test::small_plan(2, 1, {"walk", "squat", "wave"}, 6, "procedural:500");
   geometry::DatasetSpec spec = geometry::plan_dataset(plan);
   // Named as CMU captures: subject 7 has two of the three training motions, subject 3 one.
   const std::vector<std::string> names = {"07_01", "07_02", "03_01"};

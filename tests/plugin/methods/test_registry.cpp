@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "small_dataset.h"
 #include "test_support.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/dataset/dataset.h"
@@ -51,13 +52,7 @@ TEST(MethodSpecs, LabelsNamesAndModels) {
 
 TEST(EvaluateMethods, DeformationTransferBeatsTheTruthsOwnRowsItCanAndGetsTheSourceRest) {
   test::TempDir dir;
-  geometry::DatasetPlanOptions plan;
-  plan.body = "procedural:600";
-  plan.train_identities = 2;
-  plan.validation_identities = 2;
-  plan.motions = {"squat"};
-  plan.frames_per_motion = 4;
-  plan.dynamics = false;
+  const geometry::DatasetPlanOptions plan = test::small_plan(2, 2, {"squat"}, 4);
   geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
   eval::EvaluationOptions o;
   o.pairs = 2;
