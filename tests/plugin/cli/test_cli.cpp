@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <chrono>
+#include <iostream>
 #include <regex>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "tstn/geometry/motion/procedural_clips.h"
 #include "tstn/network/training/trainer.h"
 #include "test_support.h"
+#include "tstn/methods/default_model.h"
 
 namespace tstn::cli {
 namespace {
@@ -288,6 +290,29 @@ TEST(ShippedModel, MatchesTheProceduralTemplateBuiltToday) {
   EXPECT_EQ(body->num_vertices(), model.info.network.num_vertices);
   EXPECT_EQ(body->faces(), model.faces);
   EXPECT_LE(std::filesystem::file_size(path), 20u * 1024 * 1024);
+}
+
+// Every other shipped model fits its body as built today, at most 20 MB. A MakeHuman model names
+// the folder it was trained from on the machine that trained it; the shared data stands in for it.
+TEST(ShippedModel, EveryShippedModelMatchesItsBody) {
+  const auto shared = test::shared_data();
+  int checked = 0;
+  for (const auto& path : shipped_model_paths()) {
+    SCOPED_TRACE(path.string());
+    EXPECT_LE(std::filesystem::file_size(path), 20u * 1024 * 1024);
+    const network::LoadedModel model = network::load_model(path);
+    std::string spec = model.info.body;
+    if (spec.rfind("makehuman:", 0) == 0) {
+      if (!shared) continue;  // said below
+      spec = "makehuman:" + (*shared / "makehuman").string();
+    }
+    const auto body = geometry::load_body_model(spec, model.info.decimate);
+    EXPECT_EQ(body->num_vertices(), model.info.network.num_vertices);
+    EXPECT_EQ(body->faces(), model.faces);
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
+  if (!shared) std::cout << "[ note ] shared data absent: MakeHuman models were checked for size only\n";
 }
 
 TEST(Cli, DemoRunsOnBuiltInDefaults) {
