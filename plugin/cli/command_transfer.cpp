@@ -66,7 +66,8 @@ std::string pick_model(const po::variables_map& vm) {
   for (const auto& path : shipped_model_paths()) {
     const network::CheckpointInfo info = network::load_model(path).info;
     if (same_body(info.body, info.decimate, body, decimate)) return path.string();
-    shipped += "\n  " + path.filename().string() + ": --body " + describe_body(info.body, info.decimate);
+    shipped += "\n  " + path.filename().string() + ": --body " + info.body +
+               (info.decimate > 0 ? " --decimate " + std::to_string(info.decimate) : "");
   }
   throw InvalidInput("no shipped model was trained on the body " + describe_body(body, decimate) +
                          (shipped.empty() ? "; no shipped model was found" : "; the shipped models are:" + shipped),
