@@ -30,25 +30,12 @@ void add_vertex(Eigen::MatrixX3d& y, Eigen::Index vertex, const Eigen::RowVector
   if (c >= 0) y.row(c) += value;
 }
 
-Eigen::RowVector3d vertex_of(const Eigen::MatrixX3d& x, Eigen::Index vertex) {
-  const Eigen::Index c = System::column(vertex);
-  return c >= 0 ? Eigen::RowVector3d(x.row(c)) : Eigen::RowVector3d::Zero();
-}
-
 // Adds weight * L^T v for the link's difference operator L.
 void scatter(Eigen::MatrixX3d& y, const Link& l, const Eigen::RowVector3d& v) {
   add_vertex(y, l.a, l.weight * v);
   for (int k = 0; k < 3; ++k) {
     if (l.w(k) != 0.0) add_vertex(y, l.b[static_cast<std::size_t>(k)], -l.weight * l.w(k) * v);
   }
-}
-
-Eigen::RowVector3d difference(const Eigen::MatrixX3d& x, const Link& l) {
-  Eigen::RowVector3d d = vertex_of(x, l.a);
-  for (int k = 0; k < 3; ++k) {
-    if (l.w(k) != 0.0) d -= l.w(k) * vertex_of(x, l.b[static_cast<std::size_t>(k)]);
-  }
-  return d;
 }
 
 struct Constraints {

@@ -191,7 +191,9 @@ TEST(LinearBlendSkinning, BendingAnElbowMovesOnlyTheForearmSide) {
   EXPECT_LT((d - pose.rotations[static_cast<std::size_t>(elbow)] * d0).norm(), 1e-12);
   EXPECT_LT(d.z(), -0.2);
   for (Eigen::Index v = 0; v < rest.rows(); ++v) {
-    if (rest(v, 0) < 0.3) EXPECT_LT((posed.row(v) - rest.row(v)).norm(), 1e-9) << v;  // trunk, right side
+    if (rest(v, 0) < 0.3) {  // trunk, right side
+      EXPECT_LT((posed.row(v) - rest.row(v)).norm(), 1e-9) << v;
+    }
   }
   EXPECT_THROW(linear_blend_skinning(rest, body().skeleton(), P, body().skin_weights(), Pose::identity(5)),
                InvalidInput);

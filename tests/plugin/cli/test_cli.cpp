@@ -381,8 +381,12 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
     EXPECT_TRUE(row["values"]["shipped"]["Val"].is_null());
     // The truth against itself: exact on every shape and motion row, all contacts kept.
     const std::string metric = row["metric"];
-    if (metric == "HDF" || metric == "RMSD" || metric == "velocity L2") EXPECT_EQ(row["values"]["truth"]["Val"].get<double>(), 0.0);
-    if (metric == "contact F1") EXPECT_EQ(row["values"]["truth"]["Train"].get<double>(), 1.0);
+    if (metric == "HDF" || metric == "RMSD" || metric == "velocity L2") {
+      EXPECT_EQ(row["values"]["truth"]["Val"].get<double>(), 0.0);
+    }
+    if (metric == "contact F1") {
+      EXPECT_EQ(row["values"]["truth"]["Train"].get<double>(), 1.0);
+    }
   }
   EXPECT_FALSE(std::filesystem::is_empty(dir / "eval" / "heat_maps"));
   const Result unknown = tstn({"evaluate", "--data", data, "--pairs", "1", "-q", "nope"});

@@ -23,7 +23,9 @@ TEST(Registry, MetadataAgreesWithTheMethodsThemselves) {
     EXPECT_EQ(m->needs_source_rest(), info.needs_source_rest) << info.name;
     EXPECT_EQ(m->needs_rest_identity(), info.needs_rest_identity) << info.name;
     EXPECT_FALSE(info.summary.empty());
-    if (info.has_default_model) EXPECT_TRUE(info.is_network) << info.name;
+    if (info.has_default_model) {
+      EXPECT_TRUE(info.is_network) << info.name;
+    }
   }
   EXPECT_TRUE(method_info("tstn").is_network);
   EXPECT_TRUE(method_info("npt").is_network);
