@@ -126,7 +126,7 @@ TEST(Methods, ContactPreservingTransferRuns) {
 TEST(Methods, ShippedModelsAreMatchedByBodyKindResolutionAndDecimation) {
   EXPECT_TRUE(same_body("procedural", 0, "procedural:2000", 0));  // the default resolution
   EXPECT_FALSE(same_body("procedural", 0, "procedural:3000", 0));
-  EXPECT_TRUE(same_body("makehuman:/work/shared/data/makehuman", 2000, "makehuman:../data/makehuman", 2000));
+  EXPECT_TRUE(same_body("makehuman:/one/machine/makehuman", 2000, "makehuman:../another/makehuman", 2000));
   EXPECT_FALSE(same_body("makehuman:/a", 2000, "makehuman:/a", 0));
   EXPECT_FALSE(same_body("makehuman:/a", 0, "smpl:/a", 0));
   const auto models = shipped_model_paths();
