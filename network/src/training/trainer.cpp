@@ -154,15 +154,15 @@ StepLosses Trainer::step() {
   generator_->train();
   discriminator_->train();
   const bool adversarial = options_.weights.adversarial > 0;
+  // One forward of G serves both updates: D's step sees it detached, G's losses see it with its
+  // graph. G's parameters do not change between the two, so this is the paper's D step (which runs
+  // G a second time without gradients) at one forward less: a quarter of a width-1024 step.
+  g_optimizer_->zero_grad();
+  const auto pred = generator_->forward(pose, identity);
   if (adversarial) {
-    torch::Tensor fake;
-    {
-      torch::NoGradGuard no_grad;
-      fake = generator_->forward(pose, identity).reshape({B * T, N, 3});
-    }
     d_optimizer_->zero_grad();
     const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
-                                         discriminator_->forward(fake));
+                                         discriminator_->forward(pred.detach().reshape({B * T, N, 3})));
     out.discriminator = loss.item<double>();
     require_finite("D's loss", out.discriminator);
     loss.backward();
@@ -170,8 +170,6 @@ StepLosses Trainer::step() {
     if (options_.clip_norm > 0) torch::nn::utils::clip_grad_norm_(discriminator_->parameters(), options_.clip_norm);
     d_optimizer_->step();
   }
-  g_optimizer_->zero_grad();
-  const auto pred = generator_->forward(pose, identity);
   torch::Tensor total = torch::zeros({}, pred.options());
   const LossWeights& w = options_.weights;
   if (w.reconstruction > 0) {

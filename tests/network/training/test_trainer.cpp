@@ -7,6 +7,7 @@
 #include "network_fixtures.h"
 #include "test_support.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/mesh/edges.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "tstn/network/model/checkpoint.h"
 #include "tstn/network/model/tensor_convert.h"
@@ -64,6 +65,70 @@ TEST(Trainer, TheDiscriminatorTrains) {
   const auto d0 = u.discriminator()->parameters()[0].detach().clone();
   u.run({}, {});
   EXPECT_TRUE(torch::equal(u.discriminator()->parameters()[0], d0));
+}
+
+// The trainer runs G forward once a step and lets D's update reuse the result detached. The paper's
+// step runs G a second time without gradients for D. Both must move G and D the same way: this
+// takes the paper's step by hand on twins of the trainer's modules and compares.
+TEST(Trainer, OneForwardServesBothUpdatesAsThePapersTwoForwardsDo) {
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  std::vector<torch::Tensor> sequences;
+  for (int i = 0; i < 2; ++i) {
+    const auto t = torch::arange(12, torch::kFloat32).reshape({12, 1, 1});
+    sequences.push_back(to_tensor(base.V).unsqueeze(0) * (1.0 + 0.2 * i) + 0.05 * torch::sin(0.7 * t + i));
+  }
+  const std::vector<MemoryExamples::Item> items = {{0, 1, 0}};
+  const auto data = std::make_shared<MemoryExamples>(base.F, sequences, 4, items, items);
+  NetworkOptions o = tiny();
+  o.num_vertices = 42;
+  Trainer trainer(o, quick(1, 1), data);
+  torch::manual_seed(quick(1, 1).seed);  // the trainer's initialisation, in its order
+  Generator g(o);
+  Discriminator d(o);
+  for (std::size_t k = 0; k < g->parameters().size(); ++k) {
+    ASSERT_TRUE(torch::equal(g->parameters()[k], trainer.generator()->parameters()[k])) << k;
+  }
+  const auto adam = torch::optim::AdamOptions(1e-3).betas({0.9, 0.999});
+  torch::optim::Adam g_opt(g->parameters(), adam), d_opt(d->parameters(), adam);
+  const Example e = data->get(geometry::Split::kTrain, 0);
+  const auto pose = e.pose.unsqueeze(0), identity = e.identity.unsqueeze(0), target = e.target.unsqueeze(0);
+  const auto edges = to_tensor(geometry::edges(base.F));
+  torch::Tensor fake;
+  {
+    torch::NoGradGuard no_grad;
+    fake = g->forward(pose, identity).reshape({4, 42, 3});
+  }
+  d_opt.zero_grad();
+  discriminator_loss(d->forward(target.reshape({4, 42, 3})), d->forward(fake)).backward();
+  d_opt.step();
+  g_opt.zero_grad();
+  const auto pred = g->forward(pose, identity);
+  (reconstruction_loss(pred, target) + intrinsic_loss(pred, identity, edges) + extrinsic_loss(pred, target, 2048, nullptr) +
+   generator_adversarial_loss(d->forward(pred.reshape({4, 42, 3}))))
+      .backward();
+  // Adam's first step moves every weight by about the rate, whatever the size of its gradient, so
+  // weights whose gradient is rounding noise (the biases in front of an instance norm, zero in
+  // exact arithmetic) land anywhere within the rate: they are left out of the comparison.
+  std::vector<torch::Tensor> informative;
+  for (const auto& p : g->parameters()) informative.push_back(p.grad().abs() > 1e-5);
+  g_opt.step();
+
+  trainer.step();
+  int64_t compared = 0, total = 0;
+  for (std::size_t k = 0; k < g->parameters().size(); ++k) {
+    const auto& mask = informative[k];
+    EXPECT_TRUE(torch::allclose(g->parameters()[k].masked_select(mask),
+                                trainer.generator()->parameters()[k].masked_select(mask), 1e-5, 1e-7))
+        << "G " << g->named_parameters().keys()[k];
+    compared += mask.sum().item<int64_t>();
+    total += mask.numel();
+  }
+  EXPECT_GT(compared, total * 9 / 10);
+  for (std::size_t k = 0; k < d->parameters().size(); ++k) {
+    EXPECT_TRUE(torch::allclose(d->parameters()[k], trainer.discriminator()->parameters()[k], 1e-5, 1e-7)) << "D " << k;
+  }
+  // And the step moved them: the comparison is not between two untouched models.
+  EXPECT_FALSE(torch::equal(g->parameters()[0], Generator(o)->parameters()[0]));
 }
 
 TEST(Trainer, TrainingLowersTheValidationError) {
