@@ -1,11 +1,14 @@
 #include "bench_suites.h"
 
+#include "bench_report.h"
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <random>
 #include <regex>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -29,18 +32,6 @@ namespace fs = std::filesystem;
 
 double ms_since(Clock::time_point t) { return 1e3 * seconds_since(t); }
 
-
-template <typename F>
-double median_ms(int repeats, F&& f) {
-  std::vector<double> t;
-  for (int k = 0; k < repeats; ++k) {
-    const auto s = Clock::now();
-    f();
-    t.push_back(ms_since(s));
-  }
-  return median(t);
-}
-
 // The symmetric vertex Hausdorff distance by FLANN's exact single kd-tree: both trees built, one
 // nearest-neighbour query per point each way.
 double flann_hausdorff(const geometry::Vertices& A, const geometry::Vertices& B) {
@@ -60,21 +51,30 @@ double flann_hausdorff(const geometry::Vertices& A, const geometry::Vertices& B)
   return std::max(directed(A, B), directed(B, A));
 }
 
-void hausdorff_figures(std::ostream& out, const std::string& what, const geometry::Vertices& A,
-                       const geometry::Vertices& B) {
+void hausdorff_figures(Report& report, const std::string& key, const std::string& what, const geometry::Vertices& A,
+                       const geometry::Vertices& B, int warmup) {
   double exact = 0.0, brute = 0.0, flann = 0.0;
-  const double t_brute = median_ms(3, [&] { brute = eval::vertex_hausdorff_brute_force(A, B).value; });
-  const double t_flann = median_ms(11, [&] { flann = flann_hausdorff(A, B); });
-  const double t_tstn = median_ms(51, [&] { exact = eval::vertex_hausdorff(A, B).value; });
-  out << "vertex HDF, " << what << " (" << A.rows() << " x " << B.rows() << "): tstn " << t_tstn << " ms, FLANN kd-tree "
-      << t_flann << " ms, brute force " << t_brute << " ms (" << t_brute / t_tstn << "x); values "
-      << (exact == brute && std::abs(flann - brute) < 1e-12 ? "agree" : "DIFFER") << " (" << exact << " m)\n";
+  const Timing t_brute = time_ms(warmup, 3, [&] { brute = eval::vertex_hausdorff_brute_force(A, B).value; });
+  const Timing t_flann = time_ms(warmup, 11, [&] { flann = flann_hausdorff(A, B); });
+  const Timing t_tstn = time_ms(warmup, 51, [&] { exact = eval::vertex_hausdorff(A, B).value; });
+  const bool agree = exact == brute && std::abs(flann - brute) < 1e-12;
+  report.text() << "vertex HDF, " << what << " (" << A.rows() << " x " << B.rows() << "): tstn " << describe(t_tstn, 2)
+                << ", FLANN kd-tree " << describe(t_flann, 2) << ", brute force " << describe(t_brute, 2) << " ("
+                << t_brute.median_ms / t_tstn.median_ms << "x); values " << (agree ? "agree" : "DIFFER") << " (" << exact
+                << " m)\n";
+  report.figure(key + "/tstn", to_json(t_tstn));
+  report.figure(key + "/flann", to_json(t_flann));
+  report.figure(key + "/brute_force", to_json(t_brute));
+  report.figure(key + "/values_agree", agree);
+  report.figure(key + "/value_m", exact);
 }
 
 }  // namespace
 
 int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
-  std::ostream& out = context.out;
+  Report report(context.out, "evaluation", vm["json"].as<bool>());
+  std::ostream& out = report.text();
+  const int warmup = std::max(0, vm["warmup"].as<int>());
   out << std::fixed << std::setprecision(2);
   // Vertex HDF on 6890-vertex sets: the evaluation's case (a prediction against its truth: two
   // builds in the same pose, a few centimetres apart) and two independent random clouds.
@@ -87,7 +87,7 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
     const auto poses = geometry::body_poses(motion, *body, b);
     const geometry::Vertices A = body->posed_vertices(a, poses[3]), B = body->posed_vertices(b, poses[3]);
     out << "procedural body decimated to " << body->num_vertices() << " vertices\n";
-    hausdorff_figures(out, "two builds in one pose", A, B);
+    hausdorff_figures(report, "vertex_hausdorff/two_builds", "two builds in one pose", A, B, warmup);
     std::mt19937 rng(1);
     std::normal_distribution<double> d(0.0, 0.3);
     geometry::Vertices R(A.rows(), 3), S(A.rows(), 3);
@@ -95,15 +95,18 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
       R.row(i) << d(rng), d(rng), d(rng);
       S.row(i) << d(rng), d(rng), d(rng);
     }
-    hausdorff_figures(out, "two random clouds", R, S);
+    hausdorff_figures(report, "vertex_hausdorff/random_clouds", "two random clouds", R, S, warmup);
     out << "reference (docs/design.md, Benchmark anchors): scipy directed_hausdorff both ways 67 ms, cKDTree 8.8 ms\n";
     for (double bound : {1e-3, 1e-4}) {
       eval::SurfaceHausdorffResult r;
-      const double t = median_ms(3, [&] {
+      const Timing t = time_ms(warmup, 3, [&] {
         r = eval::surface_hausdorff({A, body->faces()}, {B, body->faces()}, {bound});
       });
-      out << "surface HDF (CGAL bounded error " << std::setprecision(4) << bound << " m): " << std::setprecision(2) << t
-          << " ms, " << r.value << " m\n";
+      out << "surface HDF (CGAL bounded error " << std::setprecision(4) << bound << " m): " << std::setprecision(2)
+          << describe(t, 2) << ", " << r.value << " m\n";
+      const std::string key = bound < 5e-4 ? "surface_hausdorff/bound_1e-4" : "surface_hausdorff/bound_1e-3";
+      report.figure(key + "/time", to_json(t));
+      report.figure(key + "/value_m", r.value);
     }
   }
   // Deformation transfer and its contact-preserving extension on the MakeHuman body (13,380
@@ -133,9 +136,13 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
       per_frame.push_back(ms_since(s));
       if (v.rows() != p.rows()) throw Error("deformation transfer lost vertices");
     }
+    const Timing dt_frame = summarize_ms(per_frame, 0);
     out << "deformation transfer, " << name << " body (" << body->num_vertices() << " vertices, " << dt.num_unknowns()
-        << " unknowns): factorisation " << factor_ms << " ms, " << median(per_frame) << " ms/frame (median of "
-        << frames << "; target <= 50)\n";
+        << " unknowns): factorisation " << factor_ms << " ms, " << describe(dt_frame, 2) << "/frame (target <= 50)\n";
+    report.figure("deformation_transfer/body", name);
+    report.figure("deformation_transfer/vertices", body->num_vertices());
+    report.figure("deformation_transfer/factorisation_ms", factor_ms);
+    report.figure("deformation_transfer/frame", to_json(dt_frame));
     const geometry::ContactPreservingTransfer cpst(rest, body->rest_vertices(target),
                                                    geometry::BodyParts(body->part_labels(), body->skeleton().parents,
                                                                        body->faces()));
@@ -149,10 +156,16 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
       before += r.penetrations_before;
       after += r.penetrations_after;
     }
-    out << "contact-preserving transfer, same body: " << median(cp) << " ms/frame (median of " << frames << "); "
+    const Timing cp_frame = summarize_ms(cp, 0);
+    report.figure("contact_preserving_transfer/frame", to_json(cp_frame));
+    report.figure("contact_preserving_transfer/contacts", contacts);
+    report.figure("contact_preserving_transfer/penetrating_before", before);
+    report.figure("contact_preserving_transfer/penetrating_after", after);
+    out << "contact-preserving transfer, same body: " << describe(cp_frame, 2) << "/frame; "
         << contacts << " source contacts imposed, penetrating vertices " << before << " -> " << after
         << " over the frames (the paper's CPST: 20 minutes a frame)\n";
   }
+  report.finish();
   return kSuccess;
 }
 
@@ -192,8 +205,8 @@ std::string tstn_executable() {
 }
 
 int distributed_suite(const po::variables_map& vm, CommandContext& context) {
-  (void)vm;
-  std::ostream& out = context.out;
+  Report report(context.out, "distributed", vm["json"].as<bool>());
+  std::ostream& out = report.text();
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("tstn-bench-distributed-" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -216,6 +229,111 @@ int distributed_suite(const po::variables_map& vm, CommandContext& context) {
       << "  1 rank x 2 threads: " << figure(one, "0", "steps") << " steps/s\n"
       << "  2 ranks x 1 thread (Gloo on loopback): " << figure(two, "0", "steps") << " steps/s, allreduce "
       << figure(two, "0", "allreduce") << " ms/step (rank 0), " << figure(two, "1", "allreduce") << " ms/step (rank 1)\n";
+  report.figure("one_rank_two_threads/steps_per_s", figure(one, "0", "steps"));
+  report.figure("two_ranks_one_thread/steps_per_s", figure(two, "0", "steps"));
+  report.figure("two_ranks_one_thread/allreduce_ms_rank0", figure(two, "0", "allreduce"));
+  report.figure("two_ranks_one_thread/allreduce_ms_rank1", figure(two, "1", "allreduce"));
+  report.finish();
+  return kSuccess;
+}
+
+}  // namespace tstn::cli
+
+namespace tstn::cli {
+namespace {
+
+// One child run of tstn, measured; throws with its output when it fails.
+ChildCost run_tstn(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {tstn_executable()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildCost cost = run_measured(argv);
+  if (cost.status != 0) {
+    std::string line;
+    for (const auto& a : argv) line += a + " ";
+    throw Error("the benchmark's run failed: " + line + "\n" + cost.output);
+  }
+  return cost;
+}
+
+}  // namespace
+
+int transfer_suite(const po::variables_map& vm, CommandContext& context) {
+  namespace fs = std::filesystem;
+  Report report(context.out, "transfer", vm["json"].as<bool>());
+  std::ostream& out = report.text();
+  out << std::fixed << std::setprecision(2);
+  const int frames = vm["frames"].as<int>();
+  if (frames < 8) throw InvalidInput("--frames must be at least 8");
+  const std::string threads = std::to_string(vm["threads"].as<int>());
+  std::vector<int> sizes;
+  {
+    std::stringstream s(vm["sizes"].as<std::string>());
+    std::string item;
+    while (std::getline(s, item, ',')) {
+      const int n = std::atoi(item.c_str());
+      if (n < 100) throw InvalidInput("--sizes takes template sizes of 100 vertices or more, got '" + item + "'");
+      sizes.push_back(n);
+    }
+  }
+  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-transfer-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{dir};
+  const std::string seconds = std::to_string(frames / 30.0 + 1.0);  // the procedural walk, at 30 fps
+  const double resident = own_memory_mib("RssAnon");
+  out << "peak RSS of each run counts at least this bench's " << resident << " MiB (the pages its fork copies)\n";
+  report.figure("bench_resident_mib", resident);
+  for (const int n : sizes) {
+    // The paper's network at the paper's size (N 6890 and up), the cpu protocol's below it. Their
+    // weights are one training step old: the cost of inference does not depend on them.
+    const bool paper = n >= 6890;
+    const std::string body = "procedural:" + std::to_string(n), tag = "N" + std::to_string(n);
+    const std::string data = (dir / (tag + "-data")).string();
+    run_tstn({"generate", "-q", "--body", body, "--identities", "4+2", "--frames", "120", "--out", data});
+    std::vector<std::string> net = {"train", "-q", "--data", data, "--epochs", "1", "--steps", "1", "--validation", "0",
+                                    "--threads", threads};
+    if (!paper) {
+      for (const char* a : {"--width", "128", "--global-hidden", "256", "--lstm-hidden", "128", "--lstm-layers", "2"}) net.push_back(a);
+    }
+    const std::string tstn_model = (dir / (tag + "-tstn.pt")).string(), npt_model = (dir / (tag + "-npt.pt")).string();
+    auto with = [](std::vector<std::string> v, std::initializer_list<std::string> more) {
+      v.insert(v.end(), more);
+      return v;
+    };
+    run_tstn(with(net, {"--out", tstn_model}));
+    run_tstn(with(net, {"--window", "1", "--temporal", "none", "--out", npt_model}));
+    out << body << " (" << (paper ? "the paper's network, width 1024" : "the cpu protocol's network, width 128") << "), "
+        << frames << " frames of the procedural walk, " << (threads == "0" ? "all cores" : threads + " threads") << ":\n";
+    report.figure(tag + "/network", paper ? "paper (width 1024)" : "cpu (width 128)");
+    for (const std::string method : {"tstn", "npt", "dt", "cpst"}) {
+      std::vector<std::string> args = {"transfer", "-q", "--method", method, "--body", body, "--identity-beta", "0.8,-0.5",
+                                       "--motion", "walk", "--seconds", seconds, "--frames", std::to_string(frames),
+                                       "--threads", threads, "--out", (dir / (tag + "-" + method)).string()};
+      if (method == "tstn") args = with(args, {"--model", tstn_model});
+      if (method == "npt") args = with(args, {"--model", npt_model});
+      const ChildCost c = run_tstn(args);
+      out << "  transfer --method " << std::left << std::setw(5) << method << std::right << c.seconds << " s, "
+          << 1e3 * c.seconds / frames << " ms/frame, peak RSS " << c.peak_rss_mib << " MiB\n";
+      report.figure(tag + "/transfer_" + method + "/seconds", c.seconds);
+      report.figure(tag + "/transfer_" + method + "/peak_rss_mib", c.peak_rss_mib);
+      std::error_code ec;
+      fs::remove_all(dir / (tag + "-" + method), ec);
+    }
+    // One Table 1 column: the network on the validation triples of the 120-frame set (evaluate
+    // adds pose-copy and identity-copy, which cost nothing beside it).
+    const ChildCost e = run_tstn({"evaluate", "--data", data, "--methods", "tstn:" + tstn_model, "--splits", "val", "--pairs",
+                                  "6", "--threads", threads});
+    out << "  evaluate, one Table 1 column (tstn on 6 validation triples of 120 frames): " << e.seconds << " s, peak RSS "
+        << e.peak_rss_mib << " MiB\n";
+    report.figure(tag + "/evaluate_column/seconds", e.seconds);
+    report.figure(tag + "/evaluate_column/peak_rss_mib", e.peak_rss_mib);
+  }
+  report.finish();
   return kSuccess;
 }
 

@@ -26,5 +26,8 @@ Command bench_command();
 int evaluation_suite(const po::variables_map& vm, CommandContext& context);
 // tstn bench distributed: training steps per second with 1 and 2 local ranks, allreduce time.
 int distributed_suite(const po::variables_map& vm, CommandContext& context);
+// tstn bench transfer: wall time and peak memory of `tstn transfer` (tstn, npt, dt, cpst) and of
+// one `tstn evaluate` column, each run as a child, at the cpu protocol's and the paper's sizes.
+int transfer_suite(const po::variables_map& vm, CommandContext& context);
 
 }  // namespace tstn::cli

@@ -6,7 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
+#include <sstream>
 
+#include <sys/resource.h>
+
+#include "bench_report.h"
 #include "bench_suites.h"
 #include "cli.h"
 #include "command.h"
@@ -16,7 +21,11 @@
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/network/model/flops.h"
+#include "tstn/geometry/mesh/edges.h"
+#include "tstn/network/model/losses.h"
+#include "tstn/network/model/modules.h"
 #include "tstn/network/model/runtime.h"
+#include "tstn/network/model/tensor_convert.h"
 #include "tstn/network/training/trainer.h"
 
 #include <torch/torch.h>
@@ -34,42 +43,55 @@ using Clock = BenchClock;
 
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
-      ("suite", po::value<std::string>()->default_value("bodies"), "what to measure: bodies, network, evaluation or distributed")
+      ("suite", po::value<std::string>()->default_value("bodies"),
+       "what to measure: bodies, network, evaluation, distributed or transfer")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
-      ("repeats", po::value<int>()->default_value(200), "frames timed for the per-frame medians")
-      ("threads", po::value<int>()->default_value(0), "network: intra-op threads (0: all cores)");
+      ("repeats", po::value<int>()->default_value(200), "timed runs for the medians (network: at most 10, 3 at width 1024)")
+      ("warmup", po::value<int>()->default_value(1), "untimed runs before each configuration's timed ones")
+      ("json", po::bool_switch(), "print the figures as one JSON object instead of text")
+      ("threads", po::value<int>()->default_value(0), "network, transfer: intra-op threads (0: all cores)")
+      ("vertices", po::value<std::string>()->default_value("2000,6890"), "network: template sizes N, comma-separated")
+      ("widths", po::value<std::string>()->default_value("128,1024"), "network: decoder widths, comma-separated")
+      ("twin", po::bool_switch(), "network: run the PyTorch twin (bench/pytorch_twin.py) beside each configuration")
+      ("python", po::value<std::string>(), "network --twin: the Python with torch (default: python3, else /usr/bin/python3)")
+      ("micro", po::bool_switch(), "network: also time Conv1d against channels-last Linear, and AdaIN's fused form")
+      ("breakdown", po::bool_switch(), "network: time a training step's phases at the last size and width")
+      ("frames", po::value<int>()->default_value(1000), "transfer: frames of the transferred sequence")
+      ("sizes", po::value<std::string>()->default_value("2000,6890"), "transfer: template sizes (cpu, paper)");
   positional.add("suite", 1);
 }
 
-// Posing: the median time of body.posed_vertices over `repeats` frames of a motion.
-double posing_ms(const geometry::BodyModel& body, const std::vector<geometry::Pose>& poses, int repeats) {
-  std::vector<double> times;
+// Posing: body.posed_vertices over `repeats` frames of a motion.
+Timing posing(const geometry::BodyModel& body, const std::vector<geometry::Pose>& poses, int warmup, int repeats) {
   const Eigen::VectorXd beta;
-  for (int k = 0; k < repeats; ++k) {
-    const auto t = Clock::now();
-    const geometry::Vertices V = body.posed_vertices(beta, poses[static_cast<std::size_t>(k) % poses.size()]);
-    times.push_back(1e3 * seconds_since(t));
-    if (V.rows() == 0) throw Error("posing returned no vertices");
-  }
-  return median(times);
+  std::size_t k = 0;
+  return time_ms(warmup, repeats, [&] {
+    if (body.posed_vertices(beta, poses[k++ % poses.size()]).rows() == 0) throw Error("posing returned no vertices");
+  });
 }
 
 int bodies(const po::variables_map& vm, CommandContext& context) {
-  std::ostream& out = context.out;
+  Report report(context.out, "bodies", vm["json"].as<bool>());
+  std::ostream& out = report.text();
   const int repeats = std::max(1, vm["repeats"].as<int>());
+  const int warmup = std::max(0, vm["warmup"].as<int>());
   out << std::fixed << std::setprecision(3);
   {
     const auto body = geometry::load_body_model("procedural");
     const auto motion = geometry::load_motion("walk", *body);
     const auto poses = geometry::body_poses(motion, *body, Eigen::VectorXd());
-    out << "procedural body (" << body->num_vertices() << " vertices): posing " << posing_ms(*body, poses, repeats)
-        << " ms/frame (median of " << repeats << ")\n";
+    const Timing t = posing(*body, poses, warmup, repeats);
+    out << "procedural body (" << body->num_vertices() << " vertices): posing " << describe(t, 3) << "/frame\n";
+    report.figure("procedural/vertices", body->num_vertices());
+    report.figure("procedural/posing", to_json(t));
   }
   const fs::path data = vm["data"].as<std::string>();
   std::error_code ec;
   if (!fs::is_directory(data / "makehuman", ec)) {
     out << "makehuman: skipped, no " << (data / "makehuman").string() << " (pass --data)\n";
+    report.figure("makehuman_skipped", "no " + (data / "makehuman").string());
+    report.finish();
     return kSuccess;
   }
   const std::string mh = "makehuman:" + (data / "makehuman").string();
@@ -79,39 +101,30 @@ int bodies(const po::variables_map& vm, CommandContext& context) {
   options.max_frames = 1000;
   const auto motion = geometry::load_motion(bvh.string(), *body, options);
   const auto poses = geometry::body_poses(motion, *body, Eigen::VectorXd());
-  out << "makehuman body (" << body->num_vertices() << " vertices): posing " << posing_ms(*body, poses, repeats)
-      << " ms/frame (median of " << repeats << "; target <= 2 ms)\n";
+  const Timing t = posing(*body, poses, warmup, repeats);
+  out << "makehuman body (" << body->num_vertices() << " vertices): posing " << describe(t, 3) << "/frame (target <= 2 ms)\n";
+  report.figure("makehuman/vertices", body->num_vertices());
+  report.figure("makehuman/posing", to_json(t));
 
   // A 1000-frame sequence with dynamics, end to end: retargeting, posing, soft tissue.
-  std::vector<double> totals;
-  for (int run = 0; run < 3; ++run) {
-    const auto t = Clock::now();
+  const Timing sequence = time_ms(0, 3, [&] {
     const auto p = geometry::body_poses(motion, *body, Eigen::VectorXd());
     geometry::MeshSequence seq = geometry::animate(*body, Eigen::VectorXd(), p, 30.0);
     seq = geometry::simulate_soft_tissue(geometry::soft_tissue_model(*body, Eigen::VectorXd()), seq);
-    totals.push_back(seconds_since(t));
     if (seq.num_frames() != static_cast<Eigen::Index>(poses.size())) throw Error("frame count changed");
-  }
-  out << "makehuman " << poses.size() << "-frame sequence with dynamics: " << median(totals)
-      << " s (median of 3; target <= 10 s)\n";
+  });
+  out << "makehuman " << poses.size() << "-frame sequence with dynamics: " << describe(sequence) << " (target <= 10 s)\n";
+  report.figure("makehuman/sequence_frames", poses.size());
+  report.figure("makehuman/sequence_with_dynamics", to_json(sequence));
 
-  // The cpu protocol's dataset, generated by `tstn generate` as a user runs it. The shell runs it
-  // as a fresh child of its own (`; exit`), so the peak RSS it reports is that command's alone.
+  // The cpu protocol's dataset, generated by `tstn generate` as a user runs it, as a child whose
+  // peak memory is its own.
   const fs::path scratch = fs::temp_directory_path() / ("tstn-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  const std::string exe = tstn_executable();
-  const std::string command = "\"" + exe + "\" generate -q --body '" + mh + "' --decimate 2000 --motions '" +
-                              (data / "mocap" / "cmu").string() + "' --frames 120 --skip 1 --out '" +
-                              (scratch / "cpu").string() + "' 2>&1; exit $?";
-  std::fflush(nullptr);
-  const auto t = Clock::now();
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw Error("cannot run tstn generate for the benchmark");
-  std::string output;
-  char line[512];
-  while (std::fgets(line, sizeof(line), pipe)) output += line;
-  const int status = ::pclose(pipe);
-  const double elapsed = seconds_since(t);
+  const double resident = own_memory_mib("RssAnon");
+  const ChildCost run = run_measured({tstn_executable(), "generate", "-q", "--body", mh, "--decimate", "2000", "--motions",
+                                      (data / "mocap" / "cmu").string(), "--frames", "120", "--skip", "1", "--out",
+                                      (scratch / "cpu").string()});
   std::uintmax_t bytes = 0;
   if (fs::exists(scratch / "cpu", ec)) {
     for (const auto& e : fs::recursive_directory_iterator(scratch / "cpu")) {
@@ -119,70 +132,81 @@ int bodies(const po::variables_map& vm, CommandContext& context) {
     }
   }
   fs::remove_all(scratch, ec);
-  if (status != 0) throw Error("generating the benchmark dataset failed: " + output);
-  out << "generate, cpu protocol set: " << elapsed << " s, " << bytes / (1024.0 * 1024.0) << " MiB on disk; "
-      << output;
+  if (run.status != 0) throw Error("generating the benchmark dataset failed: " + run.output);
+  report.figure("generate_cpu/bench_resident_mib_at_start", resident);
+  const double mib = static_cast<double>(bytes) / (1024.0 * 1024.0);
+  out << "generate, cpu protocol set: " << run.seconds << " s, peak RSS " << run.peak_rss_mib << " MiB (at least this bench's "
+      << resident << " MiB at the start), " << mib << " MiB on disk\n";
+  report.figure("generate_cpu/seconds", run.seconds);
+  report.figure("generate_cpu/peak_rss_mib", run.peak_rss_mib);
+  report.figure("generate_cpu/disk_mib", mib);
+  report.finish();
   return kSuccess;
 }
 
-double peak_rss_mib() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return -1;
-}
-
 // Random frames of N vertices with a strip of triangles as connectivity: timing needs the shapes,
-// not a body.
-std::shared_ptr<network::MemoryExamples> random_examples(int N, int T) {
+// not a body. The PyTorch twin builds the same strip's edges.
+geometry::Faces strip_faces(int N) {
   geometry::Faces F(N - 2, 3);
   for (int f = 0; f < N - 2; ++f) F.row(f) << f, f + 1, f + 2;
+  return F;
+}
+
+std::shared_ptr<network::MemoryExamples> random_examples(int N, int T) {
   std::vector<torch::Tensor> seqs = {torch::randn({T, N, 3}) * 0.3, torch::randn({T, N, 3}) * 0.3};
   std::vector<network::MemoryExamples::Item> items = {{0, 1, 0}, {1, 0, 0}};
-  return std::make_shared<network::MemoryExamples>(F, seqs, T, items, items);
+  return std::make_shared<network::MemoryExamples>(strip_faces(N), seqs, T, items, items);
 }
 
 // The machine's sgemm rate, measured here as the reference for the achieved rate.
-void sgemm_figure(std::ostream& out, int threads) {
+double sgemm_figure(Report& report, int warmup, int threads) {
   const auto a = torch::randn({2048, 2048}), b = torch::randn({2048, 2048});
-  std::vector<double> t;
-  for (int k = 0; k < 5; ++k) {
-    const auto s = Clock::now();
-    const auto c = torch::mm(a, b);
-    t.push_back(seconds_since(s));
-    if (c.numel() == 0) throw Error("empty product");
-  }
-  out << "sgemm 2048^3: " << 2.0 * 2048 * 2048 * 2048 / median(t) / 1e9 << " GFLOP/s (median of 5, " << threads
-      << " threads)\n";
+  const Timing t = time_ms(warmup, 5, [&] {
+    if (torch::mm(a, b).numel() == 0) throw Error("empty product");
+  });
+  const double gflops = 2.0 * 2048 * 2048 * 2048 / (t.median_ms * 1e-3) / 1e9;
+  report.text() << "sgemm 2048^3: " << gflops << " GFLOP/s, " << describe(t) << ", " << threads << " threads\n";
+  report.figure("sgemm/gflops", gflops);
+  report.figure("sgemm/time", to_json(t));
+  return gflops;
 }
 
-// Pointwise layers: a 1x1 Conv1d on [B, C, N] (what tstn uses) against a Linear on [B N, C],
-// forward and backward, at the decoder's widest layer.
-void pointwise_figure(std::ostream& out) {
+// Pointwise layers: a 1x1 Conv1d on [B, C, N] (what tstn uses) against a Linear on [B N, C] (the
+// channels-last layout), forward and backward, at the decoder's widest layer.
+void pointwise_figure(Report& report, int warmup) {
   const int64_t C = 1030, N = 6890, B = 4;
   torch::nn::Conv1d conv(torch::nn::Conv1dOptions(C, C, 1));
   torch::nn::Linear linear(C, C);
   const auto xc = torch::randn({B, C, N}, torch::requires_grad());
   const auto xl = torch::randn({B * N, C}, torch::requires_grad());
-  auto time_it = [](const std::function<torch::Tensor()>& f) {
-    std::vector<double> t;
-    for (int k = 0; k < 4; ++k) {
-      const auto s = Clock::now();
-      f().sum().backward();
-      if (k > 0) t.push_back(seconds_since(s));
-    }
-    return median(t);
-  };
-  const double tc = time_it([&] { return conv->forward(xc); });
-  const double tl = time_it([&] { return linear->forward(xl); });
-  out << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d "
-      << 1e3 * tc << " ms, Linear " << 1e3 * tl << " ms (tstn uses Conv1d)\n";
+  const Timing tc = time_ms(warmup, 3, [&] { conv->forward(xc).sum().backward(); });
+  const Timing tl = time_ms(warmup, 3, [&] { linear->forward(xl).sum().backward(); });
+  report.text() << "pointwise " << C << "x" << C << " over " << B << " x " << N << " vertices, forward+backward: Conv1d [B, C, N] "
+                << describe(tc) << ", Linear on channels-last [B N, C] " << describe(tl) << " (tstn uses Conv1d)\n";
+  report.figure("pointwise/conv1d", to_json(tc));
+  report.figure("pointwise/linear_channels_last", to_json(tl));
 }
 
-// Inference and training of the network at N vertices and a decoder width.
-void network_figure(std::ostream& out, int N, int width, int repeats) {
+// The SPAdaIN blocks' AdaIN + ReLU, forward and backward at the widest block ([4, 1030, 6890]):
+// as tstn writes it (instance norm, multiply, add, ReLU: four full-size tensors) against a fused
+// form (addcmul, then an in-place ReLU: two).
+void adain_figure(Report& report, int warmup) {
+  const int64_t C = 1030, N = 6890, B = 4;
+  const auto x = torch::randn({B, C, N}, torch::requires_grad());
+  const auto scale = torch::randn({B, C, N}, torch::requires_grad()), bias = torch::randn({B, C, N}, torch::requires_grad());
+  const Timing plain = time_ms(warmup, 3, [&] {
+    torch::relu(network::instance_norm(x) * scale + bias).sum().backward();
+  });
+  const Timing fused = time_ms(warmup, 3, [&] {
+    torch::addcmul(bias, network::instance_norm(x), scale).relu_().sum().backward();
+  });
+  report.text() << "AdaIN + ReLU over " << B << " x " << C << " x " << N << ", forward+backward: norm * scale + bias, relu "
+                << describe(plain) << "; addcmul, in-place relu " << describe(fused) << "\n";
+  report.figure("adain_relu/plain", to_json(plain));
+  report.figure("adain_relu/addcmul_inplace", to_json(fused));
+}
+
+network::NetworkOptions bench_options(int N, int width) {
   network::NetworkOptions o;
   o.num_vertices = N;
   o.window = 4;
@@ -192,48 +216,238 @@ void network_figure(std::ostream& out, int N, int width, int repeats) {
     o.lstm_hidden = 128;
     o.lstm_layers = 2;
   }
+  return o;
+}
+
+// The Python interpreter with Debian's python3-torch: --python, else python3 on the PATH, else
+// /usr/bin/python3 (a pyenv or venv python3 on the PATH may lack it). Empty when none has torch.
+std::string twin_python(const po::variables_map& vm) {
+  std::vector<std::string> candidates;
+  if (vm.count("python")) {
+    candidates.push_back(vm["python"].as<std::string>());
+  } else {
+    candidates = {"python3", "/usr/bin/python3"};
+  }
+  for (const auto& python : candidates) {
+    const std::string probe = "'" + python + "' -c 'import torch' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return python;
+  }
+  return {};
+}
+
+// bench/pytorch_twin.py, copied beside tstn-bench by the build and installed in share/tstn.
+std::string twin_script() {
+  const fs::path exe = fs::path(tstn_executable()).parent_path();
+  for (const fs::path& p : {exe / "pytorch_twin.py", exe.parent_path() / "share" / "tstn" / "pytorch_twin.py"}) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.string();
+  }
+  throw Error("the PyTorch twin's script is not installed", {(exe / "pytorch_twin.py").string()},
+              "rebuild or reinstall tstn (the build copies bench/pytorch_twin.py beside tstn-bench)");
+}
+
+struct Twin {
+  std::string python, script;
+};
+
+nlohmann::json run_twin(const Twin& twin, const network::NetworkOptions& o, int threads, int warmup, int repeats) {
+  const std::vector<std::string> argv = {
+      "/usr/bin/env", twin.python, twin.script, "--vertices", std::to_string(o.num_vertices), "--width",
+      std::to_string(o.width), "--window", std::to_string(o.window), "--global-hidden", std::to_string(o.global_hidden),
+      "--lstm-hidden", std::to_string(o.lstm_hidden), "--lstm-layers", std::to_string(o.lstm_layers), "--threads",
+      std::to_string(threads), "--warmup", std::to_string(warmup), "--repeats", std::to_string(repeats)};
+  const ChildCost run = run_measured(argv);
+  if (run.status != 0) throw Error("the PyTorch twin failed:\n" + run.output, {twin.script});
+  // Its figures are the last line it printed.
+  std::string last = run.output;
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  last = last.substr(last.rfind('\n') == std::string::npos ? 0 : last.rfind('\n') + 1);
+  nlohmann::json j = nlohmann::json::parse(last, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.contains("inference") || !j.contains("step")) {
+    throw Error("the PyTorch twin's output is not its JSON figures:\n" + run.output, {twin.script});
+  }
+  return j;  // its peak_rss_mib is its own VmHWM (wait4's figure counts the pages a fork copied from this bench)
+}
+
+Timing twin_timing(const nlohmann::json& j) {
+  Timing t;
+  t.median_ms = j.at("median_ms").get<double>();
+  t.min_ms = j.at("min_ms").get<double>();
+  t.max_ms = j.at("max_ms").get<double>();
+  t.count = j.at("count").get<int>();
+  return t;
+}
+
+// Inference and training of the network at N vertices and a decoder width, and the twin beside.
+void network_figure(Report& report, int N, int width, int warmup, int repeats, int threads, const Twin* twin) {
+  const network::NetworkOptions o = bench_options(N, width);
   const auto data = random_examples(N, o.window);
   network::TrainOptions train;
   train.validation_examples = 0;
   network::Trainer trainer(o, train, data);
   const double flops = network::generator_forward_flops(o);
-  const int reps = width >= 1024 ? std::min(repeats, 3) : repeats;
-  std::vector<double> infer, step;
+  const int reps = width >= 1024 ? std::min(repeats, 3) : std::min(repeats, 10);
   const auto pose = torch::randn({1, o.window, N, 3}) * 0.3, identity = torch::randn({1, N, 3}) * 0.3;
-  for (int k = 0; k < reps + 1; ++k) {
+  trainer.generator()->eval();
+  const Timing infer = time_ms(warmup, reps, [&] {
     torch::NoGradGuard no_grad;
-    trainer.generator()->eval();
-    const auto s = Clock::now();
-    const auto y = trainer.generator()->forward(pose, identity);
-    if (k > 0) infer.push_back(seconds_since(s));  // the first run warms up
-    if (y.numel() == 0) throw Error("empty output");
+    if (trainer.generator()->forward(pose, identity).numel() == 0) throw Error("empty output");
+  });
+  const Timing step = time_ms(warmup, reps, [&] { trainer.step(); });
+  // A step is one G forward (which D's update reuses), G's backward (about 2 forwards), and D's
+  // forwards and backward, plus the losses.
+  const double step_flops = 3.0 * flops + 3.0 * network::discriminator_forward_flops(o, 2 * o.window);
+  const double infer_rate = flops / (infer.median_ms * 1e-3) / 1e9, step_rate = step_flops / (step.median_ms * 1e-3) / 1e9;
+  const std::int64_t parameters = network::count_parameters(*trainer.generator());
+  const std::string key = "network/N" + std::to_string(N) + "_width" + std::to_string(width);
+  std::ostream& out = report.text();
+  out << "N " << N << ", T 4, width " << width << " (" << parameters << " generator parameters, " << flops / 1e9
+      << " GFLOP a window):\n"
+      << "  inference, a window: " << describe(infer) << ", " << infer_rate << " GFLOP/s\n"
+      << "  training, a step:    " << describe(step) << ", " << step_rate << " GFLOP/s\n"
+      << "  peak RSS so far " << own_memory_mib("VmHWM") << " MiB\n";
+  report.figure(key + "/generator_parameters", parameters);
+  report.figure(key + "/forward_gflop", flops / 1e9);
+  report.figure(key + "/inference", to_json(infer));
+  report.figure(key + "/inference_gflops", infer_rate);
+  report.figure(key + "/step", to_json(step));
+  report.figure(key + "/step_gflops", step_rate);
+  report.figure(key + "/peak_rss_mib_so_far", own_memory_mib("VmHWM"));
+  if (!twin) return;
+  const nlohmann::json j = run_twin(*twin, o, threads, warmup, reps);
+  const Timing ti = twin_timing(j.at("inference")), ts = twin_timing(j.at("step"));
+  const auto twin_parameters = j.value("generator_parameters", std::int64_t{-1});
+  out << "  PyTorch twin (torch " << j.value("torch", "?") << ", " << j.value("threads", 0) << " threads, peak RSS "
+      << j.value("peak_rss_mib", 0.0) << " MiB):\n"
+      << "  inference, a window: " << describe(ti) << "\n"
+      << "  training, a step:    " << describe(ts) << "\n"
+      << "  tstn against the twin, this run: inference " << std::setprecision(2) << ti.median_ms / infer.median_ms
+      << "x, training " << ts.median_ms / step.median_ms << "x faster" << std::setprecision(1)
+      << (twin_parameters == parameters ? "" : "; PARAMETER COUNTS DIFFER (" + std::to_string(twin_parameters) + "): not the same architecture")
+      << "\n";
+  report.figure(key + "/twin", j);
+  report.figure(key + "/twin_inference_ratio", ti.median_ms / infer.median_ms);
+  report.figure(key + "/twin_step_ratio", ts.median_ms / step.median_ms);
+  report.figure(key + "/twin_same_parameters", twin_parameters == parameters);
+}
+
+// Where a training step spends its time, by phase, at one configuration: the trainer's step taken
+// apart (G's forward, which D's update reuses; D's step; G's losses; G's backward; G's Adam), with
+// the kernel time (page faults of fresh allocations, mostly) and the minor page faults of each.
+void step_breakdown(Report& report, int N, int width, int warmup, int repeats) {
+  const network::NetworkOptions o = bench_options(N, width);
+  torch::manual_seed(1);
+  network::Generator g(o);
+  network::Discriminator d(o);
+  torch::optim::Adam g_opt(g->parameters(), torch::optim::AdamOptions(1e-3));
+  torch::optim::Adam d_opt(d->parameters(), torch::optim::AdamOptions(1e-3));
+  const auto edges = network::to_tensor(geometry::edges(strip_faces(N)), torch::Device(torch::kCPU));
+  const int64_t T = o.window;
+  const auto pose = torch::randn({1, T, N, 3}) * 0.3, identity = torch::randn({1, N, 3}) * 0.3;
+  const auto target = torch::randn({1, T, N, 3}) * 0.3;
+  const char* names[] = {"g_forward", "d_step", "g_losses", "g_backward", "g_adam"};
+  constexpr int kPhases = 5;
+  std::vector<std::vector<double>> ms(kPhases), sys_ms(kPhases), faults(kPhases);
+  auto usage = [] {
+    struct rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    return u;
+  };
+  for (int k = 0; k < warmup + std::max(1, std::min(repeats, 3)); ++k) {
+    torch::Tensor pred, total;
+    const std::function<void()> phases[kPhases] = {
+        [&] {
+          g_opt.zero_grad();
+          pred = g->forward(pose, identity);
+        },
+        [&] {
+          d_opt.zero_grad();
+          network::discriminator_loss(d->forward(target.reshape({T, N, 3})), d->forward(pred.detach().reshape({T, N, 3})))
+              .backward();
+          d_opt.step();
+        },
+        [&] {
+          total = network::reconstruction_loss(pred, target) + network::intrinsic_loss(pred, identity, edges) +
+                  network::extrinsic_loss(pred, target, 2048, nullptr) +
+                  network::generator_adversarial_loss(d->forward(pred.reshape({T, N, 3})));
+        },
+        [&] { total.backward(); },
+        [&] { g_opt.step(); }};
+    for (int p = 0; p < kPhases; ++p) {
+      const auto u0 = usage();
+      const auto s = Clock::now();
+      phases[p]();
+      const double t = 1e3 * seconds_since(s);
+      const auto u1 = usage();
+      if (k < warmup) continue;
+      ms[p].push_back(t);
+      sys_ms[p].push_back(1e3 * (static_cast<double>(u1.ru_stime.tv_sec - u0.ru_stime.tv_sec) +
+                                 1e-6 * static_cast<double>(u1.ru_stime.tv_usec - u0.ru_stime.tv_usec)));
+      faults[p].push_back(static_cast<double>(u1.ru_minflt - u0.ru_minflt));
+    }
   }
-  for (int k = 0; k < reps + 1; ++k) {
-    const auto s = Clock::now();
-    trainer.step();
-    if (k > 0) step.push_back(seconds_since(s));
+  std::ostream& out = report.text();
+  out << "step breakdown, N " << N << ", width " << width << ":\n";
+  double whole = 0;
+  for (int p = 0; p < kPhases; ++p) whole += median(ms[p]);
+  for (int p = 0; p < kPhases; ++p) {
+    const Timing t = summarize_ms(ms[p], warmup);
+    out << "  " << std::left << std::setw(11) << names[p] << std::right << describe(t) << ", " << 100.0 * t.median_ms / whole
+        << "% of the step; kernel time " << median(sys_ms[p]) << " ms, " << median(faults[p]) << " minor page faults\n";
+    const std::string key = std::string("breakdown/") + names[p];
+    report.figure(key + "/time", to_json(t));
+    report.figure(key + "/kernel_ms", median(sys_ms[p]));
+    report.figure(key + "/minor_faults", median(faults[p]));
   }
-  const double fwd = median(infer), trn = median(step);
-  // A step is a D step (G forward, D forward and backward) and a G step (forward and
-  // backward, about 3 forwards), plus the losses.
-  const double step_flops = 4.0 * flops + 3.0 * network::discriminator_forward_flops(o, 2 * o.window);
-  out << "N " << N << ", T 4, width " << width << ": inference " << 1e3 * fwd << " ms/window ("
-      << flops / fwd / 1e9 << " GFLOP/s of " << flops / 1e9 << " GFLOP), training " << 1e3 * trn
-      << " ms/step (" << step_flops / trn / 1e9 << " GFLOP/s), peak RSS so far " << peak_rss_mib()
-      << " MiB (medians of " << reps << ")\n";
+}
+
+std::vector<int> int_list(const std::string& text, const char* option) {
+  std::vector<int> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const int v = std::stoi(item, &used);
+      if (used != item.size() || v < 4) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw InvalidInput(std::string("--") + option + " takes a comma-separated list of integers of 4 or more, got '" + text + "'");
+    }
+  }
+  if (out.empty()) throw InvalidInput(std::string("--") + option + " is empty");
+  return out;
 }
 
 int network_suite(const po::variables_map& vm, CommandContext& context) {
-  std::ostream& out = context.out;
   const int threads = network::configure_cpu_runtime(vm["threads"].as<int>());
   const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 50));
+  const int warmup = std::max(0, vm["warmup"].as<int>());
+  const std::vector<int> sizes = int_list(vm["vertices"].as<std::string>(), "vertices");
+  const std::vector<int> widths = int_list(vm["widths"].as<std::string>(), "widths");
+  Report report(context.out, "network", vm["json"].as<bool>(), threads);
+  std::ostream& out = report.text();
   out << std::fixed << std::setprecision(1);
-  sgemm_figure(out, threads);
-  pointwise_figure(out);
-  for (int N : {2000, 6890}) {
-    for (int width : {128, 1024}) network_figure(out, N, width, repeats);
+  std::optional<Twin> twin;
+  if (vm["twin"].as<bool>()) {
+    const std::string python = twin_python(vm);
+    if (python.empty()) {
+      out << "PyTorch twin: skipped, no python3 with torch (install Debian's: apt-get install python3-torch)\n";
+      report.figure("twin_skipped", "no python3 with torch; apt-get install python3-torch");
+    } else {
+      twin = Twin{python, twin_script()};
+    }
   }
-  out << "reference PyTorch at N 6890, width 1024 on this machine (docs/design.md, Benchmark anchors): 13900 ms/window, 48000 ms/step\n";
+  sgemm_figure(report, warmup, threads);
+  if (vm["micro"].as<bool>()) {
+    pointwise_figure(report, warmup);
+    adain_figure(report, warmup);
+  }
+  for (int N : sizes) {
+    for (int width : widths) network_figure(report, N, width, warmup, repeats, threads, twin ? &*twin : nullptr);
+  }
+  if (vm["breakdown"].as<bool>()) step_breakdown(report, sizes.back(), widths.back(), warmup, repeats);
+  report.finish();
   return kSuccess;
 }
 
@@ -243,13 +457,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (suite == "network") return network_suite(vm, context);
   if (suite == "evaluation") return evaluation_suite(vm, context);
   if (suite == "distributed") return distributed_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed)");
+  if (suite == "transfer") return transfer_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed] [--data DIR]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer] [--data DIR] [--json]"};
 }
 
 }  // namespace tstn::cli

@@ -83,6 +83,10 @@ add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo 
 # `tstn bench` runs tstn-bench: its help comes back through the front.
 add_test(NAME cli.bench_forwards COMMAND tstn bench --help)
 set_tests_properties(cli.bench_forwards PROPERTIES PASS_REGULAR_EXPRESSION "tstn bench" LABELS unit)
+# The bench suites' JSON, the PyTorch twin's architecture check and the transfer suite, at toy sizes.
+add_test(NAME bench.suites
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_bench.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/bench-test)
+set_tests_properties(bench.suites PROPERTIES LABELS "unit;bench" TIMEOUT 600)
 set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS unit)
 # The light front: no libtorch for the light commands, the others through tstn-full with their exit
 # codes, and a clear error when tstn-full is missing.

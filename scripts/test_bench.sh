@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The benchmark suites' machine-readable output, at toy sizes (figures, not pass/fail timings):
+#   scripts/test_bench.sh PATH/TO/tstn WORK_DIR
+# - `bench network --json` reports median, min and max of the timed runs and the warm-up count;
+# - with python3-torch, the PyTorch twin runs beside it and has the C++ network's parameter count
+#   (the same architecture); without it, the bench says how to install it and goes on;
+# - `bench transfer --json` times every method's transfer and one evaluate column as children;
+# - bad options get an error that names them.
+set -euo pipefail
+tstn="$1"
+work="$2"
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "test_bench.sh: $*" >&2; exit 1; }
+has() { grep -Eq "$1" "$2" || fail "no '$1' in $2: $(head -c 3000 "$2")"; }
+
+"$tstn" bench network --vertices 500 --widths 64 --repeats 2 --warmup 1 --threads 1 --twin --json > "$work/network.json"
+has '"median_ms"' "$work/network.json"
+has '"min_ms"' "$work/network.json"
+has '"warmup": 1' "$work/network.json"
+has '"N500_width64"' "$work/network.json"
+if python3 -c 'import torch' 2>/dev/null || /usr/bin/python3 -c 'import torch' 2>/dev/null; then
+  has '"twin_same_parameters": true' "$work/network.json"
+  has '"twin_step_ratio"' "$work/network.json"
+else
+  has '"twin_skipped": ".*apt-get install python3-torch' "$work/network.json"
+fi
+# A Python without torch: the twin column is skipped with the way to get it, the figures stay.
+"$tstn" bench network --vertices 500 --widths 64 --repeats 1 --warmup 0 --threads 1 --twin --python /bin/false > "$work/skip.txt"
+has 'PyTorch twin: skipped.*apt-get install python3-torch' "$work/skip.txt"
+has 'inference, a window' "$work/skip.txt"
+
+"$tstn" bench transfer --sizes 600 --frames 12 --threads 1 --json > "$work/transfer.json"
+for key in transfer_tstn transfer_npt transfer_dt transfer_cpst evaluate_column peak_rss_mib; do has "\"$key\"" "$work/transfer.json"; done
+
+set +e
+"$tstn" bench network --vertices 2 2> "$work/bad.txt"; bad=$?
+set -e
+[ "$bad" -ne 0 ] || fail "--vertices 2 was accepted"
+has 'vertices' "$work/bad.txt"
+echo "test_bench.sh: ok"
