@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tstn/geometry/core/error.h"
@@ -9,6 +10,15 @@
 #include "tstn/network/model/tensor_convert.h"
 
 namespace tstn::network {
+
+int windows_per_batch(const NetworkOptions& network, std::int64_t identity_vertices, const InferenceOptions& options) {
+  if (options.windows_per_batch > 0) return options.windows_per_batch;
+  if (select_device(options.device).is_cpu()) return 1;
+  const std::int64_t per_window =
+      std::max<std::int64_t>(1, std::int64_t{network.window} * identity_vertices *
+                                    std::max(network.decoder_channels(), network.width));
+  return static_cast<int>(std::clamp<std::int64_t>(kBatchActivationBudget / per_window, 1, 16));
+}
 
 geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Vertices& identity,
                                          const geometry::MeshSequence& motion, const InferenceOptions& options,
@@ -55,7 +65,7 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   const int64_t Nid = identity.rows();
   torch::Tensor sum = torch::zeros({padded, Nid, 3});
   torch::Tensor total = torch::zeros({padded, 1, 1});
-  const int per_batch = std::max(1, options.windows_per_batch);
+  const int per_batch = windows_per_batch(o, Nid, options);
   for (std::size_t b = 0; b < starts.size(); b += static_cast<std::size_t>(per_batch)) {
     std::vector<torch::Tensor> batch;
     const std::size_t end = std::min(starts.size(), b + static_cast<std::size_t>(per_batch));

@@ -86,9 +86,9 @@ SpadainBlockImpl::SpadainBlockImpl(int c)
       fc_skip_(register_module("fc_skip", Pointwise(c, c))) {}
 
 torch::Tensor SpadainBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& identity) {
-  // The ReLUs run in place on AdaIN's fresh outputs, which addcmul's backward does not need: AdaIN
-  // and ReLU together went from 634 to 79 ms forward and backward at the widest block
-  // (tstn bench network --micro).
+  // The ReLUs run in place on AdaIN's fresh outputs, which addcmul's backward does not need: one
+  // full-size tensor less per AdaIN. It saves memory, not time (tstn bench network --micro times
+  // both forms alike; docs/performance.md).
   auto h = fc1_->forward(norm1_->forward(x, identity).relu_());
   h = fc2_->forward(norm2_->forward(h, identity).relu_());
   const auto skip = fc_skip_->forward(norm_skip_->forward(x, identity).relu_());

@@ -59,6 +59,27 @@ TEST(Inference, FrameIndependentModelsGiveTheSameAnswerForAnyStride) {
   for (int t = 0; t < 9; ++t) EXPECT_LT((x.frames[t] - y.frames[t]).cwiseAbs().maxCoeff(), 1e-5) << t;
 }
 
+// Windows batched together give what they give one at a time (every norm is per window), and the
+// automatic batch is one window on the CPU.
+TEST(Inference, BatchingWindowsChangesNothingButTheCost) {
+  torch::manual_seed(6);
+  NetworkOptions o = tiny();
+  o.num_vertices = 42;
+  Generator g(o);
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  geometry::MeshSequence motion;
+  motion.F = base.F;
+  for (int t = 0; t < 13; ++t) motion.push_back(base.V * (1.0 + 0.1 * std::sin(0.5 * t)));
+  InferenceOptions one, five;
+  one.windows_per_batch = 1;
+  five.windows_per_batch = 5;
+  EXPECT_EQ(windows_per_batch(o, 42, InferenceOptions{}), 1);
+  EXPECT_EQ(windows_per_batch(o, 42, five), 5);
+  const auto x = transfer_sequence(g, base.V, motion, one), y = transfer_sequence(g, base.V, motion, five);
+  ASSERT_EQ(x.num_frames(), 13);
+  for (int t = 0; t < 13; ++t) EXPECT_LT((x.frames[t] - y.frames[t]).cwiseAbs().maxCoeff(), 1e-5) << t;
+}
+
 // Largest jump in velocity from one frame to the next at the given frames.
 double velocity_jump(const geometry::MeshSequence& s, const std::vector<int>& at) {
   double worst = 0;

@@ -4,6 +4,7 @@
 // the source's restored after; the identity may be in any pose.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "tstn/geometry/mesh/mesh.h"
@@ -14,9 +15,18 @@ namespace tstn::network {
 
 struct InferenceOptions {
   int stride = 0;            // frames between window starts; 0: half the window (at least 1)
-  int windows_per_batch = 8; // windows evaluated together
+  // Windows evaluated together; 0: one on the CPU, and on a GPU as many as keep the decoder's
+  // widest activation within kBatchActivationBudget floats (at most 16). On this project's 2-core
+  // machine a batch of 8 ran slower a window than one at a time at N 2000 (width 128 and 1024) and
+  // at N 6890, width 1024 (tstn bench network; docs/performance.md), and took 8.4 GB there.
+  int windows_per_batch = 0;
   std::string device = "cpu";
 };
+
+// The automatic batch on a GPU: 32 Mi floats (128 MiB) for the widest activation.
+constexpr std::int64_t kBatchActivationBudget = std::int64_t{1} << 25;
+// The windows a batch takes under `options` for a generator of these options on Nid vertices.
+int windows_per_batch(const NetworkOptions& network, std::int64_t identity_vertices, const InferenceOptions& options);
 
 // identity  #V_id by 3, motion T frames of #V. Throws tstn::InvalidInput when the motion's vertex
 // count differs from the model's template (both counts in the message), when the identity's
