@@ -97,10 +97,23 @@ void Report::finish() {
 
 ChildCost run_measured(const std::vector<std::string>& argv) {
   if (argv.empty()) throw Error("nothing to run");
+  // The child's own peak: GNU time, a small process, forks it and reports its ru_maxrss to a file.
+  // Without GNU time, wait4's figure, which counts the pages this process's fork copied.
+  const bool gnu_time = ::access("/usr/bin/time", X_OK) == 0;
+  char peak_file[] = "/tmp/tstn-bench-peak-XXXXXX";
+  int peak_fd = -1;
+  std::vector<std::string> full;
+  if (gnu_time) {
+    peak_fd = ::mkstemp(peak_file);
+    if (peak_fd < 0) throw Error("cannot create a temporary file in /tmp");
+    ::close(peak_fd);
+    full = {"/usr/bin/time", "-f", "%M", "-o", peak_file};
+  }
+  full.insert(full.end(), argv.begin(), argv.end());
   int pipe_fd[2];
   if (::pipe(pipe_fd) != 0) throw Error("cannot open a pipe for " + argv[0]);
   std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : full) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   std::fflush(nullptr);
   const auto start = std::chrono::steady_clock::now();
@@ -128,6 +141,19 @@ ChildCost run_measured(const std::vector<std::string>& argv) {
   cost.seconds = geometry::seconds_since(start);
   cost.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
   cost.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (gnu_time) {
+    std::ifstream in(peak_file);
+    std::string line, last;
+    while (std::getline(in, line)) {
+      if (!line.empty()) last = line;  // "Command exited with non-zero status N" comes first
+    }
+    try {
+      cost.peak_rss_mib = std::stod(last) / 1024.0;
+      cost.own_peak = true;
+    } catch (const std::exception&) {
+    }
+    ::unlink(peak_file);
+  }
   return cost;
 }
 

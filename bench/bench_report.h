@@ -45,13 +45,14 @@ class Report {
   nlohmann::json root_;
 };
 
-// What a child process cost: wall time and its peak resident memory (wait4's ru_maxrss). The
-// kernel counts into ru_maxrss the pages the fork copied from this process before the exec, so the
-// figure is max(the child's own peak, this process's resident size at the fork): call it while this
-// process is small.
+// What a child process cost: wall time and its peak resident memory. With GNU time (/usr/bin/time)
+// the peak is the child's own; without it, wait4's ru_maxrss, into which the kernel also counts the
+// pages the fork copied from this process before the exec: max(the child's peak, this process's
+// anonymous resident size at the fork).
 struct ChildCost {
   double seconds = 0;
   double peak_rss_mib = 0;
+  bool own_peak = false;  // measured by GNU time
   int status = 0;       // the exit status (-1: killed by a signal)
   std::string output;   // stdout and stderr together
 };

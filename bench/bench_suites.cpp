@@ -96,7 +96,8 @@ int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
       S.row(i) << d(rng), d(rng), d(rng);
     }
     hausdorff_figures(report, "vertex_hausdorff/random_clouds", "two random clouds", R, S, warmup);
-    out << "reference (docs/design.md, Benchmark anchors): scipy directed_hausdorff both ways 67 ms, cKDTree 8.8 ms\n";
+    out << "anchors measured on another day, not in this run (docs/design.md): scipy directed_hausdorff both ways 67 ms, "
+           "cKDTree 8.8 ms\n";
     for (double bound : {1e-3, 1e-4}) {
       eval::SurfaceHausdorffResult r;
       const Timing t = time_ms(warmup, 3, [&] {
@@ -242,6 +243,9 @@ int distributed_suite(const po::variables_map& vm, CommandContext& context) {
 namespace tstn::cli {
 namespace {
 
+// Said of a peak that is only an upper bound (no GNU time to measure the child alone).
+std::string bound_note(const ChildCost& c) { return c.own_peak ? "" : " (an upper bound: apt-get install time)"; }
+
 // One child run of tstn, measured; throws with its output when it fails.
 ChildCost run_tstn(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {tstn_executable()};
@@ -256,6 +260,57 @@ ChildCost run_tstn(const std::vector<std::string>& args) {
 }
 
 }  // namespace
+
+int startup_suite(const po::variables_map& vm, CommandContext& context) {
+  namespace fs = std::filesystem;
+  Report report(context.out, "startup", vm["json"].as<bool>());
+  std::ostream& out = report.text();
+  out << std::fixed << std::setprecision(1);
+  const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 51));
+  const int warmup = std::max(0, vm["warmup"].as<int>());
+  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-startup-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{dir};
+  const std::string mesh = (dir / "body.obj").string();
+  run_tstn({"body", "-q", "--body", "procedural:2000", "-o", mesh});
+  run_tstn({"animate", "-q", "--body", "procedural:2000", "--frames", "2", "-o", (dir / "walk").string()});
+  const std::string a = (dir / "walk" / "frame_0000.ply").string(), b = (dir / "walk" / "frame_0001.ply").string();
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"version", {"--version"}}, {"info", {"info", mesh}}, {"compare", {"compare", a, b}}};
+  out << "the light front (tstn), a 2000-vertex procedural body, " << repeats << " runs each after " << warmup
+      << " warm-up (target: 50 ms and 40 MB each):\n";
+  for (const auto& [name, args] : commands) {
+    std::vector<double> ms;
+    double peak = 0;
+    bool own = true;
+    for (int k = 0; k < warmup + repeats; ++k) {
+      std::vector<std::string> argv = {tstn_executable()};
+      argv.insert(argv.end(), args.begin(), args.end());
+      const ChildCost c = run_measured(argv);
+      // compare exits 1 when the two differ beyond its tolerance: a measured run all the same.
+      if (c.status != 0 && !(name == "compare" && c.status == 1)) throw Error("tstn " + name + " failed:\n" + c.output);
+      if (k < warmup) continue;
+      ms.push_back(1e3 * c.seconds);
+      peak = std::max(peak, c.peak_rss_mib);
+      own = own && c.own_peak;
+    }
+    const Timing t = summarize_ms(ms, warmup);
+    std::string line = "tstn";
+    for (const auto& x : args) line += " " + (x.size() > 20 ? fs::path(x).filename().string() : x);
+    out << "  " << std::left << std::setw(42) << line << std::right << describe(t) << ", peak RSS " << peak << " MiB"
+        << (own ? "" : " (an upper bound: apt-get install time)") << "\n";
+    report.figure(name + "/time", to_json(t));
+    report.figure(name + "/peak_rss_mib", peak);
+  }
+  report.finish();
+  return kSuccess;
+}
 
 int transfer_suite(const po::variables_map& vm, CommandContext& context) {
   namespace fs = std::filesystem;
@@ -285,9 +340,6 @@ int transfer_suite(const po::variables_map& vm, CommandContext& context) {
     }
   } cleanup{dir};
   const std::string seconds = std::to_string(frames / 30.0 + 1.0);  // the procedural walk, at 30 fps
-  const double resident = own_memory_mib("RssAnon");
-  out << "peak RSS of each run counts at least this bench's " << resident << " MiB (the pages its fork copies)\n";
-  report.figure("bench_resident_mib", resident);
   for (const int n : sizes) {
     // The paper's network at the paper's size (N 6890 and up), the cpu protocol's below it. Their
     // weights are one training step old: the cost of inference does not depend on them.
@@ -318,7 +370,7 @@ int transfer_suite(const po::variables_map& vm, CommandContext& context) {
       if (method == "npt") args = with(args, {"--model", npt_model});
       const ChildCost c = run_tstn(args);
       out << "  transfer --method " << std::left << std::setw(5) << method << std::right << c.seconds << " s, "
-          << 1e3 * c.seconds / frames << " ms/frame, peak RSS " << c.peak_rss_mib << " MiB\n";
+          << 1e3 * c.seconds / frames << " ms/frame, peak RSS " << c.peak_rss_mib << " MiB" << bound_note(c) << "\n";
       report.figure(tag + "/transfer_" + method + "/seconds", c.seconds);
       report.figure(tag + "/transfer_" + method + "/peak_rss_mib", c.peak_rss_mib);
       std::error_code ec;
@@ -326,10 +378,14 @@ int transfer_suite(const po::variables_map& vm, CommandContext& context) {
     }
     // One Table 1 column: the network on the validation triples of the 120-frame set (evaluate
     // adds pose-copy and identity-copy, which cost nothing beside it).
+    // At the paper's size a triple takes minutes: two of them there.
+    const std::string pairs = paper ? "2" : "6";
     const ChildCost e = run_tstn({"evaluate", "--data", data, "--methods", "tstn:" + tstn_model, "--splits", "val", "--pairs",
-                                  "6", "--threads", threads});
-    out << "  evaluate, one Table 1 column (tstn on 6 validation triples of 120 frames): " << e.seconds << " s, peak RSS "
-        << e.peak_rss_mib << " MiB\n";
+                                  pairs, "--threads", threads});
+    out << "  evaluate, one Table 1 column (tstn on " << pairs << " validation triples of 120 frames): " << e.seconds
+        << " s, peak RSS "
+        << e.peak_rss_mib << " MiB" << bound_note(e) << "\n";
+    report.figure(tag + "/evaluate_column/triples", std::stoi(pairs));
     report.figure(tag + "/evaluate_column/seconds", e.seconds);
     report.figure(tag + "/evaluate_column/peak_rss_mib", e.peak_rss_mib);
   }

@@ -44,7 +44,7 @@ using Clock = BenchClock;
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
       ("suite", po::value<std::string>()->default_value("bodies"),
-       "what to measure: bodies, network, evaluation, distributed or transfer")
+       "what to measure: bodies, network, evaluation, distributed, transfer or startup")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
       ("repeats", po::value<int>()->default_value(200), "timed runs for the medians (network: at most 10, 3 at width 1024)")
@@ -121,7 +121,6 @@ int bodies(const po::variables_map& vm, CommandContext& context) {
   // peak memory is its own.
   const fs::path scratch = fs::temp_directory_path() / ("tstn-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  const double resident = own_memory_mib("RssAnon");
   const ChildCost run = run_measured({tstn_executable(), "generate", "-q", "--body", mh, "--decimate", "2000", "--motions",
                                       (data / "mocap" / "cmu").string(), "--frames", "120", "--skip", "1", "--out",
                                       (scratch / "cpu").string()});
@@ -133,10 +132,9 @@ int bodies(const po::variables_map& vm, CommandContext& context) {
   }
   fs::remove_all(scratch, ec);
   if (run.status != 0) throw Error("generating the benchmark dataset failed: " + run.output);
-  report.figure("generate_cpu/bench_resident_mib_at_start", resident);
   const double mib = static_cast<double>(bytes) / (1024.0 * 1024.0);
-  out << "generate, cpu protocol set: " << run.seconds << " s, peak RSS " << run.peak_rss_mib << " MiB (at least this bench's "
-      << resident << " MiB at the start), " << mib << " MiB on disk\n";
+  out << "generate, cpu protocol set: " << run.seconds << " s, peak RSS " << run.peak_rss_mib << " MiB"
+      << (run.own_peak ? "" : " (an upper bound: apt-get install time)") << ", " << mib << " MiB on disk\n";
   report.figure("generate_cpu/seconds", run.seconds);
   report.figure("generate_cpu/peak_rss_mib", run.peak_rss_mib);
   report.figure("generate_cpu/disk_mib", mib);
@@ -293,6 +291,14 @@ void network_figure(Report& report, int N, int width, int warmup, int repeats, i
     torch::NoGradGuard no_grad;
     if (trainer.generator()->forward(pose, identity).numel() == 0) throw Error("empty output");
   });
+  // Long sequences are inferred several windows a batch (network::InferenceOptions).
+  const int64_t batched = 8;
+  const auto poses = pose.expand({batched, o.window, N, 3}).contiguous(), identities = identity.expand({batched, N, 3}).contiguous();
+  const Timing infer_batched = time_ms(warmup, std::max(1, reps / 2), [&] {
+    torch::NoGradGuard no_grad;
+    if (trainer.generator()->forward(poses, identities).numel() == 0) throw Error("empty output");
+  });
+  const double batched_ms = infer_batched.median_ms / batched;
   const Timing step = time_ms(warmup, reps, [&] { trainer.step(); });
   // A step is one G forward (which D's update reuses), G's backward (about 2 forwards), and D's
   // forwards and backward, plus the losses.
@@ -304,12 +310,16 @@ void network_figure(Report& report, int N, int width, int warmup, int repeats, i
   out << "N " << N << ", T 4, width " << width << " (" << parameters << " generator parameters, " << flops / 1e9
       << " GFLOP a window):\n"
       << "  inference, a window: " << describe(infer) << ", " << infer_rate << " GFLOP/s\n"
+      << "  inference, " << batched << " windows a batch: " << batched_ms << " ms a window (" << describe(infer_batched)
+      << " a batch)\n"
       << "  training, a step:    " << describe(step) << ", " << step_rate << " GFLOP/s\n"
       << "  peak RSS so far " << own_memory_mib("VmHWM") << " MiB\n";
   report.figure(key + "/generator_parameters", parameters);
   report.figure(key + "/forward_gflop", flops / 1e9);
   report.figure(key + "/inference", to_json(infer));
   report.figure(key + "/inference_gflops", infer_rate);
+  report.figure(key + "/inference_batch8", to_json(infer_batched));
+  report.figure(key + "/inference_batch8_ms_per_window", batched_ms);
   report.figure(key + "/step", to_json(step));
   report.figure(key + "/step_gflops", step_rate);
   report.figure(key + "/peak_rss_mib_so_far", own_memory_mib("VmHWM"));
@@ -458,13 +468,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (suite == "evaluation") return evaluation_suite(vm, context);
   if (suite == "distributed") return distributed_suite(vm, context);
   if (suite == "transfer") return transfer_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer)");
+  if (suite == "startup") return startup_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer, startup)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer] [--data DIR] [--json]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer|startup] [--data DIR] [--json]"};
 }
 
 }  // namespace tstn::cli

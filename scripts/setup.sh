@@ -15,13 +15,14 @@ build="${TSTN_BUILD_DIR:-$root/build}"
 
 # Every dependency comes from Debian 12. libopenblas0-pthread matters: without it libtorch runs on
 # the reference netlib BLAS, about ten times slower (docs/design.md). libgloo-dev holds the headers of the
-# Gloo transport behind libtorch's c10d process groups (data-parallel training).
+# Gloo transport behind libtorch's c10d process groups (data-parallel training). GNU time measures
+# the peak memory of the commands the benchmarks run (tstn bench transfer, startup).
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libtorch-dev libopenblas0-pthread libgloo-dev
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
   nlohmann-json3-dev zlib1g-dev libpng-dev
-  libgtest-dev libgmock-dev
+  libgtest-dev libgmock-dev time
   clang libclang-rt-14-dev
 )
 

@@ -4,7 +4,8 @@
 # - `bench network --json` reports median, min and max of the timed runs and the warm-up count;
 # - with python3-torch, the PyTorch twin runs beside it and has the C++ network's parameter count
 #   (the same architecture); without it, the bench says how to install it and goes on;
-# - `bench transfer --json` times every method's transfer and one evaluate column as children;
+# - `bench transfer --json` times every method's transfer and one evaluate column as children, and
+#   `bench startup --json` the light commands;
 # - bad options get an error that names them.
 set -euo pipefail
 tstn="$1"
@@ -32,6 +33,9 @@ has 'inference, a window' "$work/skip.txt"
 
 "$tstn" bench transfer --sizes 600 --frames 12 --threads 1 --json > "$work/transfer.json"
 for key in transfer_tstn transfer_npt transfer_dt transfer_cpst evaluate_column peak_rss_mib; do has "\"$key\"" "$work/transfer.json"; done
+
+"$tstn" bench startup --repeats 3 --json > "$work/startup.json"
+for key in version info compare peak_rss_mib median_ms; do has "\"$key\"" "$work/startup.json"; done
 
 set +e
 "$tstn" bench network --vertices 2 2> "$work/bad.txt"; bad=$?
