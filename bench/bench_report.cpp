@@ -157,6 +157,16 @@ ChildCost run_measured(const std::vector<std::string>& argv) {
   return cost;
 }
 
+ScratchDir::ScratchDir(const std::string& name)
+    : path_(std::filesystem::temp_directory_path() / ("tstn-bench-" + name + "-" + std::to_string(::getpid()))) {
+  std::filesystem::create_directories(path_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
 double own_memory_mib(const std::string& field) {
   std::ifstream status("/proc/self/status");
   std::string line;

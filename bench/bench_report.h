@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <ostream>
 #include <sstream>
@@ -58,6 +59,21 @@ struct ChildCost {
 };
 // Runs `argv` (argv[0] a path) as a child, waits for it, and measures it.
 ChildCost run_measured(const std::vector<std::string>& argv);
+// A fresh folder under the system's temporary directory, tstn-bench-NAME-PID, removed with
+// everything in it when this goes out of scope.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 // This process's memory from /proc/self/status, in MiB: "VmRSS" (now), "RssAnon" (its anonymous
 // part, what a fork copies) or "VmHWM" (its peak).
 double own_memory_mib(const std::string& field);

@@ -209,15 +209,8 @@ int distributed_suite(const po::variables_map& vm, CommandContext& context) {
   Report report(context.out, "distributed", vm["json"].as<bool>());
   std::ostream& out = report.text();
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-distributed-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{dir};
+  const ScratchDir scratch("distributed");
+  const fs::path& dir = scratch.path();
   const std::string data = (dir / "data").string();
   run_self("generate --body procedural:2000 --identities 4+2 --frames 20 --out '" + data + "' -q");
   // The CPU protocol's network; a global batch of 2 windows a step either way.
@@ -268,15 +261,8 @@ int startup_suite(const po::variables_map& vm, CommandContext& context) {
   out << std::fixed << std::setprecision(1);
   const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 51));
   const int warmup = std::max(0, vm["warmup"].as<int>());
-  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-startup-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{dir};
+  const ScratchDir scratch("startup");
+  const fs::path& dir = scratch.path();
   const std::string mesh = (dir / "body.obj").string();
   run_tstn({"body", "-q", "--body", "procedural:2000", "-o", mesh});
   run_tstn({"animate", "-q", "--body", "procedural:2000", "--frames", "2", "-o", (dir / "walk").string()});
@@ -303,7 +289,7 @@ int startup_suite(const po::variables_map& vm, CommandContext& context) {
     const Timing t = summarize_ms(ms, warmup);
     std::string line = "tstn";
     for (const auto& x : args) line += " " + (x.size() > 20 ? fs::path(x).filename().string() : x);
-    out << "  " << std::left << std::setw(42) << line << std::right << describe(t) << ", peak RSS " << peak << " MiB"
+    out << "  " << std::left << std::setw(46) << line << std::right << " " << describe(t) << ", peak RSS " << peak << " MiB"
         << (own ? "" : " (an upper bound: apt-get install time)") << "\n";
     report.figure(name + "/time", to_json(t));
     report.figure(name + "/peak_rss_mib", peak);
@@ -330,15 +316,8 @@ int transfer_suite(const po::variables_map& vm, CommandContext& context) {
       sizes.push_back(n);
     }
   }
-  const fs::path dir = fs::temp_directory_path() / ("tstn-bench-transfer-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{dir};
+  const ScratchDir scratch("transfer");
+  const fs::path& dir = scratch.path();
   const std::string seconds = std::to_string(frames / 30.0 + 1.0);  // the procedural walk, at 30 fps
   for (const int n : sizes) {
     // The paper's network at the paper's size (N 6890 and up), the cpu protocol's below it. Their
