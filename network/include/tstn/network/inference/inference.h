@@ -18,7 +18,7 @@ struct InferenceOptions {
   // Windows evaluated together; 0: one on the CPU, and on a GPU as many as keep the decoder's
   // widest activation within kBatchActivationBudget floats (at most 16). On this project's 2-core
   // machine a batch of 8 ran slower a window than one at a time at N 2000 (width 128 and 1024) and
-  // at N 6890, width 1024 (tstn bench network; docs/performance.md), and took 8.4 GB there.
+  // at N 6890, width 1024 (tstn bench network; docs/performance.md), and held 8.0 GiB there.
   int windows_per_batch = 0;
   std::string device = "cpu";
 };
