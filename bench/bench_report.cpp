@@ -167,6 +167,30 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+std::vector<int> int_list(const std::string& text, const char* option, int minimum) {
+  const auto refuse = [&] {
+    return InvalidInput(std::string("--") + option + " takes a comma-separated list of integers of " +
+                        std::to_string(minimum) + " or more, got '" + text + "'");
+  };
+  std::vector<int> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    int v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stoi(item, &used);
+      if (used != item.size()) throw refuse();
+    } catch (const std::logic_error&) {
+      throw refuse();
+    }
+    if (v < minimum) throw refuse();
+    out.push_back(v);
+  }
+  if (out.empty()) throw refuse();
+  return out;
+}
+
 double own_memory_mib(const std::string& field) {
   std::ifstream status("/proc/self/status");
   std::string line;

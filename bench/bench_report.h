@@ -74,6 +74,10 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+// A comma-separated option value of integers, each at least `minimum`; throws tstn::InvalidInput
+// naming --option otherwise.
+std::vector<int> int_list(const std::string& text, const char* option, int minimum);
+
 // This process's memory from /proc/self/status, in MiB: "VmRSS" (now), "RssAnon" (its anonymous
 // part, what a fork copies) or "VmHWM" (its peak).
 double own_memory_mib(const std::string& field);

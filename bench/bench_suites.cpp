@@ -306,16 +306,7 @@ int transfer_suite(const po::variables_map& vm, CommandContext& context) {
   const int frames = vm["frames"].as<int>();
   if (frames < 8) throw InvalidInput("--frames must be at least 8");
   const std::string threads = std::to_string(vm["threads"].as<int>());
-  std::vector<int> sizes;
-  {
-    std::stringstream s(vm["sizes"].as<std::string>());
-    std::string item;
-    while (std::getline(s, item, ',')) {
-      const int n = std::atoi(item.c_str());
-      if (n < 100) throw InvalidInput("--sizes takes template sizes of 100 vertices or more, got '" + item + "'");
-      sizes.push_back(n);
-    }
-  }
+  const std::vector<int> sizes = int_list(vm["sizes"].as<std::string>(), "sizes", 500);
   const ScratchDir scratch("transfer");
   const fs::path& dir = scratch.path();
   const std::string seconds = std::to_string(frames / 30.0 + 1.0);  // the procedural walk, at 30 fps

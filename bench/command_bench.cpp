@@ -409,30 +409,12 @@ void step_breakdown(Report& report, int N, int width, int warmup, int repeats) {
   }
 }
 
-std::vector<int> int_list(const std::string& text, const char* option) {
-  std::vector<int> out;
-  std::stringstream s(text);
-  std::string item;
-  while (std::getline(s, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const int v = std::stoi(item, &used);
-      if (used != item.size() || v < 4) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InvalidInput(std::string("--") + option + " takes a comma-separated list of integers of 4 or more, got '" + text + "'");
-    }
-  }
-  if (out.empty()) throw InvalidInput(std::string("--") + option + " is empty");
-  return out;
-}
-
 int network_suite(const po::variables_map& vm, CommandContext& context) {
   const int threads = network::configure_cpu_runtime(vm["threads"].as<int>());
   const int repeats = std::max(1, std::min(vm["repeats"].as<int>(), 50));
   const int warmup = std::max(0, vm["warmup"].as<int>());
-  const std::vector<int> sizes = int_list(vm["vertices"].as<std::string>(), "vertices");
-  const std::vector<int> widths = int_list(vm["widths"].as<std::string>(), "widths");
+  const std::vector<int> sizes = int_list(vm["vertices"].as<std::string>(), "vertices", 4);
+  const std::vector<int> widths = int_list(vm["widths"].as<std::string>(), "widths", 4);
   Report report(context.out, "network", vm["json"].as<bool>(), threads);
   std::ostream& out = report.text();
   out << std::fixed << std::setprecision(1);
