@@ -18,9 +18,9 @@ if(TSTN_NETWORK_ONLY)
   return()
 endif()
 
-# File formats: OBJ, PLY, OFF, sequences, NPY/NPZ.
+# File formats: OBJ, PLY, OFF, PCD point clouds, sequences, NPY/NPZ.
 tstn_module(tstn_geometry_io ALIAS tstn::geometry_io SUBJECT io SOURCES
-  mesh_io.cpp npz.cpp obj_format.cpp off_format.cpp ply_format.cpp read_gzip.cpp sequence_io.cpp)
+  mesh_io.cpp npz.cpp obj_format.cpp off_format.cpp pcd_format.cpp ply_format.cpp read_gzip.cpp sequence_io.cpp)
 target_link_libraries(tstn_geometry_io PUBLIC tstn::geometry_mesh PRIVATE ZLIB::ZLIB)
 
 # Skeletons, skinning, body models, decimation, soft tissue, contacts. CGAL stays in few

@@ -1,11 +1,12 @@
 # libFuzzer targets for every reader of untrusted files (TSTN_SANITIZE builds only), and the seed
 # corpora of valid files they start from. scripts/fuzz.sh TARGET SECONDS runs one.
-set(tstn_fuzz_targets obj ply off biovision npy npz manifest checkpoint_info)
+set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info)
 
 # The checkpoint metadata codec needs no libtorch: its two sources are built into its target.
 set(fuzz_obj_libs tstn::geometry_io)
 set(fuzz_ply_libs tstn::geometry_io)
 set(fuzz_off_libs tstn::geometry_io)
+set(fuzz_pcd_libs tstn::geometry_io)
 set(fuzz_biovision_libs tstn::geometry_motion)
 set(fuzz_npy_libs tstn::geometry_io)
 set(fuzz_npz_libs tstn::geometry_io)

@@ -1,6 +1,7 @@
 // Writes the fuzz targets' seed corpora, valid files of each format, into OUT/<target>/:
 //   fuzz_seeds OUT
 // libFuzzer mutates them into the bad files the readers must refuse by name.
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* t : {"obj", "ply", "off", "biovision", "npy", "npz", "manifest", "checkpoint_info"}) {
+  for (const char* t : {"obj", "ply", "off", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info"}) {
     fs::create_directories(out / t);
   }
   const geometry::Mesh cube = geometry::make_cube(), sphere = geometry::make_icosphere(1);
@@ -39,6 +40,21 @@ int main(int argc, char** argv) {
   geometry::write_mesh(out / "ply" / "sphere_heat.ply", sphere, coloured);
   geometry::write_mesh(out / "off" / "cube.off", cube);
   test::write_text(out / "off" / "coff.off", "COFF\n# comment\n4 2 0\n0 0 0 255 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2 9 9 9\n");
+  const std::string pcd_header =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"
+      "COUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
+  test::write_text(out / "pcd" / "ascii.pcd", pcd_header + "DATA ascii\n0 0 1 0 0 1\nnan nan nan 0 1 0\n");
+  const float values[12] = {0, 0, 1, 0, 0, 1, 0.5f, 2, 3, 1, 0, 0};
+  test::write_text(out / "pcd" / "binary.pcd", pcd_header + "DATA binary\n" + std::string(reinterpret_cast<const char*>(values), 48));
+  // binary_compressed: one LZF literal run of the 48 bytes of columns, in two parts of 32 and 16.
+  std::string columns;
+  for (int k = 0; k < 6; ++k) {
+    for (int i = 0; i < 2; ++i) columns.append(reinterpret_cast<const char*>(&values[6 * i + k]), 4);
+  }
+  const std::string lzf = std::string(1, '\x1f') + columns.substr(0, 32) + std::string(1, '\x0f') + columns.substr(32);
+  const std::uint32_t sizes[2] = {static_cast<std::uint32_t>(lzf.size()), 48u};
+  test::write_text(out / "pcd" / "compressed.pcd",
+                   pcd_header + "DATA binary_compressed\n" + std::string(reinterpret_cast<const char*>(sizes), 8) + lzf);
   const std::string hierarchy =
       "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
       "  JOINT LeftUpLeg\n  {\n    OFFSET 1 -1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"

@@ -56,7 +56,11 @@ MeshFile parse_mesh(std::string_view bytes, MeshFormat format, const std::string
     case MeshFormat::kPly: result = internal::parse_ply(bytes, file); break;
     case MeshFormat::kOff: result = internal::parse_off(bytes, file); break;
   }
-  result.degenerate_faces = validate_mesh(result.mesh, {file}).degenerate_faces;
+  if (options.allow_point_cloud && result.mesh.F.rows() == 0) {
+    validate_points(result.mesh.V, {file});
+  } else {
+    result.degenerate_faces = validate_mesh(result.mesh, {file}).degenerate_faces;
+  }
   return result;
 }
 

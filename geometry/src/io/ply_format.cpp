@@ -1,6 +1,6 @@
-// Stanford PLY, ASCII and binary (both byte orders). Reads the `vertex` element's x, y, z and the
-// `face` element's `vertex_indices` (or `vertex_index`) list; other elements and properties are
-// skipped. Writes double coordinates so that a round trip is exact.
+// Stanford PLY, ASCII and binary (both byte orders). Reads the `vertex` element's x, y, z (and nx,
+// ny, nz when all three are there) and the `face` element's `vertex_indices` (or `vertex_index`)
+// list; other elements and properties are skipped. Writes double coordinates so that a round trip is exact.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -102,9 +102,12 @@ struct Header {
   std::vector<Element> elements;
 };
 
-// Which properties of an element tstn reads: the vertex's x, y, z and the face's index list.
+// Which properties of an element tstn reads: the vertex's x, y, z, its normal's nx, ny, nz and the
+// face's index list.
 struct Columns {
   int x = -1, y = -1, z = -1, list = -1;
+  int nx = -1, ny = -1, nz = -1;
+  bool normals() const { return nx >= 0 && ny >= 0 && nz >= 0; }
 };
 
 // A reader of one file: the header, then each element's items, in order.
@@ -125,6 +128,7 @@ class PlyParser {
     std::vector<double>().swap(coords_);
     out_.mesh.F = Eigen::Map<const Faces>(tris_.data(), static_cast<Eigen::Index>(tris_.size() / 3), 3);
     std::vector<int>().swap(tris_);
+    if (!normals_.empty()) out_.normals = Eigen::Map<const Vertices>(normals_.data(), nv, 3);
     return std::move(out_);
   }
 
@@ -199,6 +203,9 @@ class PlyParser {
         if (p.name == "x") c.x = static_cast<int>(k);
         if (p.name == "y") c.y = static_cast<int>(k);
         if (p.name == "z") c.z = static_cast<int>(k);
+        if (p.name == "nx") c.nx = static_cast<int>(k);
+        if (p.name == "ny") c.ny = static_cast<int>(k);
+        if (p.name == "nz") c.nz = static_cast<int>(k);
       }
       if (element.name == "face" && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
         c.list = static_cast<int>(k);
@@ -298,6 +305,14 @@ class PlyParser {
       }
       coords_.push_back(v);
     }
+    if (!c.normals()) return;
+    for (int k : {c.nx, c.ny, c.nz}) {
+      const double v = values_[static_cast<std::size_t>(k)];
+      if (!std::isfinite(v)) {
+        fail_at(lineno_, "vertex " + std::to_string(i) + " has a NaN or infinite normal", "repair or re-export the file");
+      }
+      normals_.push_back(v);
+    }
   }
 
   void add_face() {
@@ -330,6 +345,7 @@ class PlyParser {
   std::vector<int> corners_;
   MeshFile out_;
   std::vector<double> coords_;
+  std::vector<double> normals_;
   std::vector<int> tris_;
 };
 

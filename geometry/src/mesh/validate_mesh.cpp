@@ -8,21 +8,26 @@
 
 namespace tstn::geometry {
 
-MeshValidation validate_mesh(const Mesh& mesh, const ErrorLocation& where, bool warn_degenerate) {
-  if (mesh.V.rows() == 0) {
+void validate_points(const Vertices& V, const ErrorLocation& where) {
+  if (V.rows() == 0) {
     throw InvalidInput("the mesh has no vertices", where,
                        "check that the file is a mesh and not empty");
   }
-  if (mesh.F.rows() == 0) {
-    throw InvalidInput("the mesh has no faces (" + std::to_string(mesh.V.rows()) + " vertices)",
-                       where, "tstn needs a triangle mesh, not a point cloud");
-  }
-  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
-    if (!mesh.V.row(v).allFinite()) {
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    if (!V.row(v).allFinite()) {
       throw InvalidInput("vertex " + std::to_string(v) + " has a NaN or infinite coordinate",
                          where, "repair or re-export the mesh");
     }
   }
+}
+
+MeshValidation validate_mesh(const Mesh& mesh, const ErrorLocation& where, bool warn_degenerate) {
+  if (mesh.V.rows() == 0) validate_points(mesh.V, where);
+  if (mesh.F.rows() == 0) {
+    throw InvalidInput("the mesh has no faces (" + std::to_string(mesh.V.rows()) + " vertices)",
+                       where, "tstn needs a triangle mesh, not a point cloud");
+  }
+  validate_points(mesh.V, where);
   const Eigen::Index n = mesh.V.rows();
   MeshValidation result;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {

@@ -26,6 +26,9 @@ struct MeshReadOptions {
   std::string group;
   // With a group selected, drop the vertices its faces do not use, keeping the order of the rest.
   bool drop_unreferenced = true;
+  // Accept a file with vertices and no faces (a point cloud in PLY, OBJ or OFF). The vertices are
+  // still checked. Off: such a file is refused, naming it.
+  bool allow_point_cloud = false;
 };
 
 // What a reader saw besides the mesh.
@@ -37,6 +40,7 @@ struct MeshFile {
   Eigen::Index polygons_split = 0;     // faces with more than three corners that were triangulated
   Eigen::Index degenerate_faces = 0;   // see validate_mesh
   Eigen::Index file_vertices = 0;      // vertices in the file, before any group selection
+  Vertices normals;                    // PLY with nx, ny, nz: #V by 3 as written; empty otherwise
 };
 
 MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions& options = {});

@@ -15,6 +15,9 @@ struct MeshValidation {
 // Throws tstn::InvalidInput (naming `where` and the offending vertex or face) when the mesh is
 // empty, has a face index outside [0, #V) or a NaN/Inf coordinate. Logs a warning for degenerate
 // faces (unless `warn_degenerate` is false) and returns their count.
+// The vertex checks alone, for a point cloud: not empty, finite coordinates.
+void validate_points(const Vertices& V, const ErrorLocation& where = {});
+
 MeshValidation validate_mesh(const Mesh& mesh, const ErrorLocation& where = {},
                              bool warn_degenerate = true);
 
