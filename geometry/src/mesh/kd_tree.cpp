@@ -129,4 +129,48 @@ void KdTree::within(int id, const double* q, double r2, std::vector<Eigen::Index
   within(node.right, q, r2, out);
 }
 
+namespace {
+bool nearer(const KdTree::Neighbour& a, const KdTree::Neighbour& b) { return a.squared_distance < b.squared_distance; }
+}  // namespace
+
+void KdTree::k_nearest(const Eigen::Vector3d& q, int k, std::vector<Neighbour>& out) const {
+  out.clear();
+  if (nodes_.empty() || k <= 0) return;
+  const double p[3] = {q.x(), q.y(), q.z()};
+  // A max-heap of the best k so far: its front is the one to beat.
+  k_nearest(0, p, static_cast<std::size_t>(k), out);
+  std::sort_heap(out.begin(), out.end(), nearer);
+}
+
+void KdTree::k_nearest(int id, const double* q, std::size_t k, std::vector<Neighbour>& heap) const {
+  const Node& node = nodes_[static_cast<std::size_t>(id)];
+  if (node.left < 0) {
+    for (int i = node.begin; i < node.end; ++i) {
+      const double* p = &points_[3 * static_cast<std::size_t>(i)];
+      const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+      const Neighbour candidate{order_[static_cast<std::size_t>(i)], dx * dx + dy * dy + dz * dz};
+      if (heap.size() < k) {
+        heap.push_back(candidate);
+        std::push_heap(heap.begin(), heap.end(), nearer);
+      } else if (candidate.squared_distance < heap.front().squared_distance) {
+        std::pop_heap(heap.begin(), heap.end(), nearer);
+        heap.back() = candidate;
+        std::push_heap(heap.begin(), heap.end(), nearer);
+      }
+    }
+    return;
+  }
+  const Node& a = nodes_[static_cast<std::size_t>(node.left)];
+  const Node& b = nodes_[static_cast<std::size_t>(node.right)];
+  double da = box_squared_distance(a.lo, a.hi, q), db = box_squared_distance(b.lo, b.hi, q);
+  int first = node.left, second = node.right;
+  if (db < da) {
+    std::swap(first, second);
+    std::swap(da, db);
+  }
+  const auto worst = [&] { return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front().squared_distance; };
+  if (da < worst()) k_nearest(first, q, k, heap);
+  if (db < worst()) k_nearest(second, q, k, heap);
+}
+
 }  // namespace tstn::geometry

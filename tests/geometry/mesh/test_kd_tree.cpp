@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "tstn/geometry/core/error.h"
@@ -47,6 +48,31 @@ TEST(KdTree, NearestAndWithinMatchBruteForce) {
       EXPECT_EQ(found, expected);
     }
   }
+}
+
+TEST(KdTree, KNearestMatchesASortOfAllDistances) {
+  for (int n : {1, 5, 300, 2000}) {
+    SCOPED_TRACE(n);
+    const Vertices P = random_points(n, static_cast<unsigned>(n) + 7), Q = random_points(50, 5, 1.2);
+    const KdTree tree(P, 4);
+    std::vector<KdTree::Neighbour> found;
+    for (int k : {1, 3, 12}) {
+      for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+        std::vector<double> all;
+        for (Eigen::Index j = 0; j < n; ++j) all.push_back((P.row(j) - Q.row(i)).squaredNorm());
+        std::sort(all.begin(), all.end());
+        tree.k_nearest(Q.row(i).transpose(), k, found);
+        ASSERT_EQ(found.size(), std::min<std::size_t>(static_cast<std::size_t>(k), all.size()));
+        for (std::size_t r = 0; r < found.size(); ++r) {
+          EXPECT_DOUBLE_EQ(found[r].squared_distance, all[r]);
+          EXPECT_DOUBLE_EQ(found[r].squared_distance, (P.row(found[r].index) - Q.row(i)).squaredNorm());
+        }
+      }
+    }
+  }
+  std::vector<KdTree::Neighbour> none{{3, 1.0}};
+  KdTree(Vertices(0, 3)).k_nearest(Eigen::Vector3d::Zero(), 4, none);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(KdTree, EmptyAndNonFinite) {

@@ -33,6 +33,10 @@ class KdTree {
   // Appends the indices of every point within `radius` (inclusive) of q, in no particular order.
   void within(const Eigen::Vector3d& q, double radius, std::vector<Eigen::Index>& out) const;
 
+  // The k nearest points to q, nearest first (ties in any order); fewer when the tree holds fewer.
+  // Exact. `out` is overwritten.
+  void k_nearest(const Eigen::Vector3d& q, int k, std::vector<Neighbour>& out) const;
+
  private:
   struct Node {
     double lo[3], hi[3];  // bounding box of the node's points
@@ -42,6 +46,7 @@ class KdTree {
   int build(int begin, int end, int leaf_size);
   void nearest(int node, const double* q, double stop, Neighbour& best) const;
   void within(int node, const double* q, double r2, std::vector<Eigen::Index>& out) const;
+  void k_nearest(int node, const double* q, std::size_t k, std::vector<Neighbour>& heap) const;
 
   std::vector<double> points_;        // packed xyz in tree order
   std::vector<Eigen::Index> order_;   // tree order -> input index
