@@ -48,3 +48,11 @@ target_link_libraries(tstn_geometry_dataset PUBLIC tstn::geometry_motion
 tstn_module(tstn_geometry_baselines ALIAS tstn::geometry_baselines SUBJECT baselines SOURCES
   contact_preserving_transfer.cpp deformation_transfer.cpp)
 target_link_libraries(tstn_geometry_baselines PUBLIC tstn::geometry_bodies)
+
+# Fitting a body template to a scan of any topology: alignment, body-model fit, non-rigid ICP, report.
+# CGAL's AABB tree is reached through bodies' internal cgal_mesh_ops.h, so no CGAL header here. It
+# uses motion's skeleton anchors to find the arms of any body's skeleton.
+tstn_module(tstn_geometry_fitting ALIAS tstn::geometry_fitting SUBJECT fitting SOURCES
+  body_model_fit.cpp correspondences.cpp fit_report.cpp fit_template.cpp initial_alignment.cpp nonrigid_icp.cpp
+  scan.cpp surface_search.cpp synthetic_scan.cpp)
+target_link_libraries(tstn_geometry_fitting PUBLIC tstn::geometry_motion)

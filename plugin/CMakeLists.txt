@@ -40,7 +40,7 @@ endif()
 # Umbrella targets for consumers: a module's targets together, and tstn::tstn for all of them.
 add_library(tstn_geometry INTERFACE)
 target_link_libraries(tstn_geometry INTERFACE tstn_geometry_core tstn_geometry_mesh tstn_geometry_io
-  tstn_geometry_bodies tstn_geometry_motion tstn_geometry_dataset tstn_geometry_baselines)
+  tstn_geometry_bodies tstn_geometry_motion tstn_geometry_dataset tstn_geometry_baselines tstn_geometry_fitting)
 add_library(tstn_network INTERFACE)
 target_link_libraries(tstn_network INTERFACE tstn_network_model tstn_network_inference tstn_network_training
   tstn_network_session tstn_network_dataset tstn_network_distributed)

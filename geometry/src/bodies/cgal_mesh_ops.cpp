@@ -19,7 +19,7 @@
 #include <array>
 
 #include "tstn/geometry/core/error.h"
-#include "cgal_mesh_ops.h"
+#include "tstn/geometry/bodies/internal/cgal_mesh_ops.h"
 
 namespace tstn::geometry::internal {
 namespace {
@@ -159,6 +159,9 @@ GroupedClosestPoints::GroupedClosestPoints(const Mesh& surface, const std::vecto
     }
     t.trees.push_back(std::make_unique<TriangleTree>(triangles.cbegin(), triangles.cend()));
     t.trees.back()->accelerate_distance_queries();
+    // The tree and its search structure are built on first use: one query now, so that concurrent
+    // queries (fitting's parallel_for) only read.
+    t.trees.back()->closest_point(Point(0.0, 0.0, 0.0));
   }
 }
 

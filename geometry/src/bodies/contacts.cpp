@@ -6,7 +6,7 @@
 
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/mesh/closest_point_on_triangle.h"
-#include "cgal_mesh_ops.h"
+#include "tstn/geometry/bodies/internal/cgal_mesh_ops.h"
 #include "tstn/geometry/mesh/kd_tree.h"
 #include "tstn/geometry/mesh/normals.h"
 

@@ -8,7 +8,7 @@
 
 #include "tstn/geometry/core/error.h"
 #include "marching_tetrahedra.h"
-#include "cgal_mesh_ops.h"
+#include "tstn/geometry/bodies/internal/cgal_mesh_ops.h"
 #include "tstn/geometry/mesh/normals.h"
 #include "tstn/geometry/mesh/vertex_adjacency.h"
 

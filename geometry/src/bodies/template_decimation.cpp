@@ -4,7 +4,7 @@
 #include <string>
 
 #include "tstn/geometry/core/error.h"
-#include "cgal_mesh_ops.h"
+#include "tstn/geometry/bodies/internal/cgal_mesh_ops.h"
 
 namespace tstn::geometry {
 

@@ -1,0 +1,72 @@
+#include "tstn/geometry/fitting/internal/correspondences.h"
+
+#include <cmath>
+
+#include "tstn/geometry/core/parallel_for.h"
+#include "tstn/geometry/mesh/normals.h"
+
+namespace tstn::geometry::internal {
+namespace {
+
+bool compatible(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const PairRules& rules) {
+  if (a.isZero() || b.isZero()) return true;
+  const double c = a.dot(b);
+  return (rules.oriented ? c : std::abs(c)) >= std::cos(rules.max_normal_angle * M_PI / 180.0);
+}
+
+}  // namespace
+
+std::vector<Eigen::Index> spread_indices(Eigen::Index size, Eigen::Index n) {
+  const Eigen::Index m = std::min(size, std::max<Eigen::Index>(n, 0));
+  std::vector<Eigen::Index> out(static_cast<std::size_t>(m));
+  for (Eigen::Index i = 0; i < m; ++i) out[static_cast<std::size_t>(i)] = i * size / m;
+  return out;
+}
+
+std::vector<TemplateToScan> pair_template_to_scan(const Vertices& V, const Vertices& N, const std::vector<Eigen::Index>& which,
+                                                  const SurfaceSearch& scan, const PairRules& rules) {
+  std::vector<TemplateToScan> all(which.size());
+  std::vector<char> keep(which.size(), 0);
+  parallel_for(static_cast<std::ptrdiff_t>(which.size()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t k = begin; k < end; ++k) {
+      const Eigen::Index i = which[static_cast<std::size_t>(k)];
+      const SurfaceHit hit = scan.closest(V.row(i).transpose());
+      const double d = std::sqrt(hit.squared_distance);
+      if (hit.on_border || d > rules.max_distance || !compatible(N.row(i).transpose(), hit.normal, rules)) continue;
+      all[static_cast<std::size_t>(k)] = {i, hit.point, hit.normal, d};
+      keep[static_cast<std::size_t>(k)] = 1;
+    }
+  }, 512);
+  std::vector<TemplateToScan> out;
+  out.reserve(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (keep[k]) out.push_back(all[k]);
+  }
+  return out;
+}
+
+std::vector<ScanToTemplate> pair_scan_to_template(const Scan& scan, const std::vector<Eigen::Index>& which, const Mesh& current,
+                                                  const PairRules& rules) {
+  const Scan surface = make_scan(current, "the template");
+  const SurfaceSearch search(surface);
+  std::vector<ScanToTemplate> all(which.size());
+  std::vector<char> keep(which.size(), 0);
+  parallel_for(static_cast<std::ptrdiff_t>(which.size()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t k = begin; k < end; ++k) {
+      const Eigen::Index j = which[static_cast<std::size_t>(k)];
+      const SurfaceHit hit = search.closest(scan.points.row(j).transpose());
+      const double d = std::sqrt(hit.squared_distance);
+      if (d > rules.max_distance || !compatible(scan.normals.row(j).transpose(), hit.normal, rules)) continue;
+      all[static_cast<std::size_t>(k)] = {j, current.F.row(hit.face).transpose(), hit.barycentric, hit.normal, d};
+      keep[static_cast<std::size_t>(k)] = 1;
+    }
+  }, 512);
+  std::vector<ScanToTemplate> out;
+  out.reserve(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (keep[k]) out.push_back(all[k]);
+  }
+  return out;
+}
+
+}  // namespace tstn::geometry::internal

@@ -1,0 +1,142 @@
+#include "tstn/geometry/fitting/nonrigid_icp.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/fitting/internal/correspondences.h"
+#include "tstn/geometry/mesh/bounding_box.h"
+#include "tstn/geometry/mesh/edges.h"
+#include "tstn/geometry/mesh/normals.h"
+
+namespace tstn::geometry {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// The normal matrix's fixed pattern: a full 4 x 4 block for every vertex and every edge, so that the
+// sparsity analysis is done once for all solves (explicit zeros are kept by setFromTriplets).
+void add_pattern(std::vector<Eigen::Triplet<double>>& t, const Edges& E, Eigen::Index n) {
+  auto block = [&](Eigen::Index a, Eigen::Index b) {
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) t.emplace_back(4 * a + r, 4 * b + c, 0.0);
+    }
+  };
+  for (Eigen::Index i = 0; i < n; ++i) block(i, i);
+  for (Eigen::Index e = 0; e < E.rows(); ++e) {
+    block(E(e, 0), E(e, 1));
+    block(E(e, 1), E(e, 0));
+  }
+}
+
+}  // namespace
+
+NonrigidIcpResult nonrigid_icp(const Mesh& source, const Scan& scan, const SurfaceSearch& search, const NonrigidIcpOptions& o) {
+  const Eigen::Index n = source.V.rows();
+  const Edges E = edges(source.F);
+  // Normalised coordinates: centred on the template, its bounding-box diagonal 1.
+  const BoundingBox box = bounding_box(source.V);
+  const Eigen::RowVector3d centre = 0.5 * (box.min + box.max);
+  const double size = std::max((box.max - box.min).norm(), 1e-9);
+  const Vertices Xs = (source.V.rowwise() - centre) / size;
+
+  std::vector<Eigen::Triplet<double>> pattern;
+  add_pattern(pattern, E, n);
+  SparseMatrix A(4 * n, 4 * n);
+  A.setFromTriplets(pattern.begin(), pattern.end());
+  Eigen::SimplicialLDLT<SparseMatrix> solver;
+  solver.analyzePattern(A);
+
+  // X: 4n by 3, the identity transform at first.
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(4 * n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) X.block<3, 3>(4 * i, 0).setIdentity();
+  auto deformed = [&](const Eigen::MatrixXd& T) {
+    Vertices V(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      V.row(i) = Xs.row(i) * T.block<3, 3>(4 * i, 0) + T.row(4 * i + 3);
+    }
+    return V;
+  };
+
+  NonrigidIcpResult result;
+  Vertices current = source.V;
+  internal::PairRules rules;
+  rules.max_distance = o.max_distance;
+  rules.max_normal_angle = o.max_normal_angle;
+  rules.oriented = scan.oriented;
+  const auto all = internal::spread_indices(n, n);
+  const auto pts = internal::spread_indices(scan.points.rows(), o.scan_samples);
+  const double eps = 1e-8;  // a faint pull towards the identity: unpaired components stay put
+  const Eigen::Vector4d G2(1.0, 1.0, 1.0, o.gamma * o.gamma);
+  for (double alpha : o.stiffness) {
+    for (int it = 0; it < o.iterations_per_stiffness; ++it) {
+      const Vertices N = vertex_normals(current, source.F);
+      const auto t2s = internal::pair_template_to_scan(current, N, all, search, rules);
+      const auto s2t = internal::pair_scan_to_template(scan, pts, Mesh{current, source.F}, rules);
+      // The values of the pattern: stiffness, then data, then the faint identity pull.
+      std::vector<Eigen::Triplet<double>> t = pattern;
+      Eigen::MatrixXd b = Eigen::MatrixXd::Zero(4 * n, 3);
+      const double a2 = alpha * alpha;
+      for (Eigen::Index e = 0; e < E.rows(); ++e) {
+        const Eigen::Index i = E(e, 0), j = E(e, 1);
+        for (int r = 0; r < 4; ++r) {
+          t.emplace_back(4 * i + r, 4 * i + r, a2 * G2(r));
+          t.emplace_back(4 * j + r, 4 * j + r, a2 * G2(r));
+          t.emplace_back(4 * i + r, 4 * j + r, -a2 * G2(r));
+          t.emplace_back(4 * j + r, 4 * i + r, -a2 * G2(r));
+        }
+      }
+      auto add_row = [&](const Eigen::Index* v, const double* w, int corners, const Eigen::RowVector3d& u, double weight) {
+        for (int k = 0; k < corners; ++k) {
+          if (w[k] == 0.0) continue;
+          const Eigen::Vector4d dk(Xs(v[k], 0), Xs(v[k], 1), Xs(v[k], 2), 1.0);
+          b.block<4, 3>(4 * v[k], 0) += weight * w[k] * dk * u;
+          for (int l = 0; l < corners; ++l) {
+            if (w[l] == 0.0) continue;
+            const Eigen::Vector4d dl(Xs(v[l], 0), Xs(v[l], 1), Xs(v[l], 2), 1.0);
+            const Eigen::Matrix4d m = weight * w[k] * w[l] * dk * dl.transpose();
+            for (int r = 0; r < 4; ++r) {
+              for (int c = 0; c < 4; ++c) t.emplace_back(4 * v[k] + r, 4 * v[l] + c, m(r, c));
+            }
+          }
+        }
+      };
+      for (const auto& c : t2s) {
+        const Eigen::Index v[1] = {c.vertex};
+        const double w[1] = {1.0};
+        add_row(v, w, 1, (c.target.transpose() - centre) / size, 1.0);
+      }
+      const double scan_weight = s2t.empty() ? 0.0 : o.scan_weight * static_cast<double>(std::max<std::size_t>(t2s.size(), 1)) /
+                                                        static_cast<double>(s2t.size());
+      for (const auto& c : s2t) {
+        const Eigen::Index v[3] = {c.corners(0), c.corners(1), c.corners(2)};
+        const double w[3] = {c.barycentric(0), c.barycentric(1), c.barycentric(2)};
+        add_row(v, w, 3, (scan.points.row(c.point) - centre) / size, scan_weight);
+      }
+      for (Eigen::Index i = 0; i < n; ++i) {
+        for (int r = 0; r < 4; ++r) t.emplace_back(4 * i + r, 4 * i + r, eps);
+        b.block<3, 3>(4 * i, 0) += eps * Eigen::Matrix3d::Identity();
+      }
+      A.setFromTriplets(t.begin(), t.end());
+      solver.factorize(A);
+      if (solver.info() != Eigen::Success) {
+        throw Error("non-rigid ICP: the normal equations could not be factorised at stiffness " + std::to_string(alpha));
+      }
+      const Eigen::MatrixXd next = solver.solve(b);
+      const Vertices moved = (deformed(next) * size).rowwise() + centre;
+      const double step = (moved - current).rowwise().norm().maxCoeff();
+      X = next;
+      current = moved;
+      ++result.iterations;
+      result.last_pairs = static_cast<double>(t2s.size()) / static_cast<double>(std::max<Eigen::Index>(n, 1));
+      log::debug("nicp alpha ", alpha, " iteration ", it, ": ", t2s.size(), " + ", s2t.size(), " pairs, largest move ", step, " m");
+      if (step < 1e-4) break;
+    }
+  }
+  result.vertices = current;
+  return result;
+}
+
+}  // namespace tstn::geometry
