@@ -65,6 +65,7 @@ add_library(tstn_cli_core STATIC
   cli/command_compare.cpp
   cli/command_convert.cpp
   cli/command_export.cpp
+  cli/command_fit.cpp
   cli/command_generate.cpp
   cli/command_info.cpp
   cli/command_plot.cpp
@@ -75,7 +76,7 @@ add_library(tstn_cli_core STATIC
 )
 target_include_directories(tstn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(tstn_cli_core
-  PUBLIC tstn::geometry tstn::evaluation_metrics tstn::evaluation_report Boost::program_options
+  PUBLIC tstn::geometry tstn::geometry_fitting tstn::evaluation_metrics tstn::evaluation_report Boost::program_options
   PRIVATE nlohmann_json::nlohmann_json tstn_warnings)
 
 add_library(tstn_cli STATIC

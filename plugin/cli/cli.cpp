@@ -39,7 +39,7 @@ int run_bench_executable(const std::vector<std::string>& args, std::ostream& err
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       info_command(), convert_command(), body_command(), animate_command(), generate_command(),
-      export_command(), train_command(), transfer_command(), evaluate_command(), compare_command(), render_command(), plot_command(),
+      export_command(), fit_command(), train_command(), transfer_command(), evaluate_command(), compare_command(), render_command(), plot_command(),
       demo_command()};
   return all;
 }

@@ -42,6 +42,7 @@ Command body_command();
 Command animate_command();
 Command generate_command();
 Command export_command();
+Command fit_command();
 Command train_command();
 Command transfer_command();
 Command evaluate_command();

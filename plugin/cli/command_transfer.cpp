@@ -9,7 +9,10 @@
 #include "input.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
+#include "tstn/geometry/fitting/fit_template.h"
 #include "tstn/geometry/io/mesh_io.h"
+#include "tstn/geometry/io/point_cloud_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/methods/default_model.h"
@@ -28,6 +31,7 @@ void describe(po::options_description& options, po::positional_options_descripti
        "--decimate, else the procedural one)")
       ("identity", po::value<std::string>(), "the identity's mesh (networks: any pose; dt, cpst: the source's rest pose)")
       ("identity-beta", po::value<std::string>(), "or: the identity's shape parameters on the body, at rest")
+      ("fit", "fit the body's template to --identity first: a scan of any topology, mesh or point cloud (tstn fit)")
       ("motion", po::value<std::string>()->required(),
        "a mesh sequence (folder, pattern, list), or a procedural clip, .bvh or AMASS .npz posed on the body")
       ("joint-map", po::value<std::string>(), "mocap: 'BODY_JOINT SOURCE_JOINT' lines over the guessed joint map")
@@ -42,6 +46,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto");
+  add_fit_options(options);
 }
 
 std::string describe_body(const std::string& spec, int decimate) {
@@ -72,6 +77,35 @@ std::string pick_model(const po::variables_map& vm) {
   throw InvalidInput("no shipped model was trained on the body " + describe_body(body, decimate) +
                          (shipped.empty() ? "; no shipped model was found" : "; the shipped models are:" + shipped),
                      {}, "pass that body and --decimate, --model FILE, or train one for this body (see the README)");
+}
+
+// The identity's mesh. A point cloud is refused with the way out, --fit; so is a mesh in another
+// topology by the methods that need the motion's (TransferMethod::transfer).
+geometry::Mesh read_identity(const std::string& path) {
+  const auto cloud = [&path] {
+    return InvalidInput("the identity is a point cloud, not a mesh", {path},
+                        "pass --fit to fit the body's template to it first (tstn fit shows how well it fits)");
+  };
+  if (!geometry::is_mesh_path(path) && geometry::is_point_cloud_path(path)) throw cloud();
+  geometry::MeshReadOptions read;
+  read.allow_point_cloud = true;
+  geometry::Mesh identity = geometry::read_mesh(path, read);
+  if (identity.F.rows() == 0) throw cloud();
+  return identity;
+}
+
+// The scan fitted with the body's template, at rest. A poor fit stops the transfer: its identity
+// would be wrong.
+geometry::Mesh fitted_identity(const std::string& path, const geometry::BodyModel& body, const po::variables_map& vm) {
+  const geometry::Scan scan = geometry::read_scan(path, scan_read_options_from(vm));
+  const geometry::FitTemplateResult fit = geometry::fit_template(body, scan, fit_options_from(vm));
+  if (fit.report.poor) {
+    throw InvalidInput("the body's template does not fit the scan: " + fit.report.problem, {path},
+                       "run tstn fit on it with --heat-map to see where, or check its units (--scan-scale) and up (--up)");
+  }
+  log::info("fitted the template to ", path, ": scan to template mean ", 1e3 * fit.report.scan_to_template.mean, " mm, 95% ",
+            1e3 * fit.report.scan_to_template.p95, " mm, in ", fit.seconds.total, " s");
+  return fit.rest;
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
@@ -115,8 +149,11 @@ int run(const po::variables_map& vm, CommandContext& context) {
       motion_options);
 
   geometry::Mesh identity;
-  if (vm.count("identity")) {
-    identity = geometry::read_mesh(vm["identity"].as<std::string>());
+  if (vm.count("fit") && !vm.count("identity")) throw po::error("--fit fits the template to --identity SCAN: give one");
+  if (vm.count("identity") && vm.count("fit")) {
+    identity = fitted_identity(vm["identity"].as<std::string>(), need_body("--fit"), vm);
+  } else if (vm.count("identity")) {
+    identity = read_identity(vm["identity"].as<std::string>());
   } else if (vm.count("identity-beta")) {
     identity = need_body("--identity-beta").rest_mesh(beta_from(vm["identity-beta"].as<std::string>()));
   } else {
@@ -148,7 +185,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 
 Command transfer_command() {
   return {"transfer", "give an identity the motion of a sequence (network, dt or cpst)", describe, run,
-          "--identity MESH|--identity-beta B --motion SEQ|CLIP|BVH --out DIR [--method NAME]"};
+          "--identity MESH|--identity SCAN --fit|--identity-beta B --motion SEQ|CLIP|BVH --out DIR [--method NAME]"};
 }
 
 }  // namespace tstn::cli

@@ -35,6 +35,45 @@ geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& 
   return geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
 }
 
+void add_fit_options(boost::program_options::options_description& options) {
+  namespace po = boost::program_options;
+  options.add_options()
+      ("scan-scale", po::value<double>()->default_value(1.0), "multiplies the scan's coordinates (0.001: a scan in millimetres)")
+      ("up", po::value<std::string>()->default_value("auto"), "the scan's up direction: auto, x, y, z, -x, -y, -z or X,Y,Z")
+      ("no-refine", "stop after the body-model fit (no non-rigid ICP)");
+}
+
+Eigen::Vector3d up_from(const std::string& text) {
+  if (text == "auto") return Eigen::Vector3d::Zero();
+  static const std::regex axis("(-?)([xyz])");
+  std::smatch m;
+  if (std::regex_match(text, m, axis)) {
+    Eigen::Vector3d up = Eigen::Vector3d::Unit(m[2].str()[0] - 'x');
+    return m[1].length() ? Eigen::Vector3d(-up) : up;
+  }
+  Eigen::Vector3d up;
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  std::string rest;
+  if (in >> up.x() >> c1 >> up.y() >> c2 >> up.z() && c1 == ',' && c2 == ',' && !(in >> rest) && up.allFinite() && up.norm() > 0) {
+    return up.normalized();
+  }
+  throw boost::program_options::error("--up " + text + ": takes auto, x, y, z, -x, -y, -z or three numbers X,Y,Z not all 0");
+}
+
+geometry::ScanReadOptions scan_read_options_from(const boost::program_options::variables_map& vm) {
+  geometry::ScanReadOptions o;
+  o.scale = vm["scan-scale"].as<double>();
+  return o;
+}
+
+geometry::FitTemplateOptions fit_options_from(const boost::program_options::variables_map& vm) {
+  geometry::FitTemplateOptions o;
+  o.alignment.up = up_from(vm["up"].as<std::string>());
+  o.refine = !vm.count("no-refine");
+  return o;
+}
+
 Eigen::VectorXd beta_from(const std::string& text) {
   return text.empty() ? Eigen::VectorXd() : geometry::parse_beta(text);
 }
@@ -73,7 +112,8 @@ std::vector<int> subjects_from(const po::variables_map& vm, const char* name) {
 }
 
 void validate_options(const po::variables_map& vm) {
-  for (const char* name : {"fps", "seconds", "speed"}) {
+  if (const std::string* up = value_of<std::string>(vm, "up")) up_from(*up);
+  for (const char* name : {"fps", "seconds", "speed", "scan-scale"}) {
     if (const double* v = value_of<double>(vm, name); v && !(std::isfinite(*v) && *v > 0)) {
       std::ostringstream text;
       text << *v;

@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 
 #include "tstn/geometry/bodies/body_model.h"
+#include "tstn/geometry/fitting/fit_template.h"
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 
@@ -27,6 +28,13 @@ LoadedInput load_input(const std::string& source, const geometry::SequenceReadOp
 // --body, --decimate and --beta, as the commands that build a body share them.
 void add_body_options(boost::program_options::options_description& options);
 geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& vm);
+// --scan-scale, --up and --no-refine, as `fit` and `transfer --fit` share them.
+void add_fit_options(boost::program_options::options_description& options);
+geometry::ScanReadOptions scan_read_options_from(const boost::program_options::variables_map& vm);
+geometry::FitTemplateOptions fit_options_from(const boost::program_options::variables_map& vm);
+// "auto" (zero), "x", "-z", ... or "X,Y,Z" to the scan's up direction. Throws po::error.
+Eigen::Vector3d up_from(const std::string& text);
+
 // "B0,B1,..." to beta; an empty text is the mean shape.
 Eigen::VectorXd beta_from(const std::string& text);
 

@@ -35,7 +35,7 @@ po::options_description full_description(const Command& command,
 
 const std::vector<Command>& light_commands() {
   static const std::vector<Command> light = {info_command(),   convert_command(), body_command(),
-                                             animate_command(), generate_command(), export_command(),
+                                             animate_command(), generate_command(), export_command(), fit_command(),
                                              compare_command(), render_command(),  plot_command()};
   return light;
 }

@@ -89,7 +89,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
   std::size_t start_pose = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const InitialAlignment a = initial_alignment(body.posed_vertices(Eigen::VectorXd(), poses[k]), scan, o.alignment);
-    log::info("fit: starting pose ", k, ": ", a.candidates, " placements tried; best ", a.best.score, " m, other facing ",
+    log::debug("fit: starting pose ", k, ": ", a.candidates, " placements tried; best ", a.best.score, " m, other facing ",
               a.other_facing.score, " m");
     if (k == 0 || a.best.score < alignment.best.score) {
       alignment = a;
@@ -109,7 +109,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     start.placement = facings[k]->transform;
     start.pose = poses[start_pose];
     fits[k] = fit_body_model(body, scan, search, start, first);
-    log::info("fit: facing ", k, " after ", fits[k].iterations, " steps: ", fits[k].score, " m");
+    log::debug("fit: facing ", k, " after ", fits[k].iterations, " steps: ", fits[k].score, " m");
   }
   BodyFit fit = fits[0].score <= fits[1].score ? fits[0] : fits[1];
   r.body_iterations = fit.iterations;

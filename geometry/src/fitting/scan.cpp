@@ -1,7 +1,6 @@
 #include "tstn/geometry/fitting/scan.h"
 
 #include <Eigen/Eigenvalues>
-#include <cctype>
 #include <cmath>
 
 #include "tstn/geometry/core/error.h"
@@ -84,14 +83,13 @@ Scan read_scan(const std::filesystem::path& path, const ScanReadOptions& options
   if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
     throw InvalidInput("the scan's scale must be a positive number", {file}, "for example 0.001 for a scan in millimetres");
   }
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   Scan scan;
-  if (ext == ".pcd") {
+  if (is_point_cloud_path(path)) {
     const PointCloudFile cloud = read_pcd(path);
     scan = make_scan(cloud.points * options.scale, cloud.normals, file, options.normal_neighbours);
   } else {
     if (!is_mesh_path(path)) {
+      const std::string ext = path.extension().string();
       throw InvalidInput("unsupported scan format '" + (ext.empty() ? std::string("(none)") : ext) + "'", {file},
                          "use a .obj, .ply or .off mesh, or a .ply or .pcd point cloud");
     }

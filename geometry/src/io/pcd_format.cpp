@@ -4,6 +4,7 @@
 #include "tstn/geometry/io/point_cloud_io.h"
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -313,6 +314,12 @@ class PcdParser {
 };
 
 }  // namespace
+
+bool is_point_cloud_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".pcd";
+}
 
 PointCloudFile parse_pcd(std::string_view bytes, const std::string& name) { return PcdParser(bytes, name).parse(); }
 

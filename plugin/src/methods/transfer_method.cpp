@@ -7,6 +7,12 @@
 #include "tstn/geometry/core/timing.h"
 
 namespace tstn {
+namespace {
+// The hint for an identity in another topology: a scan can be fitted first.
+constexpr const char* kSameTopology =
+    " needs the identity in the motion's topology (the same template); fit the template to it first "
+    "(tstn transfer --fit, or tstn::geometry::fit_template)";
+}  // namespace
 
 using geometry::seconds_since;
 
@@ -51,11 +57,10 @@ TransferResult TransferMethod::transfer(const geometry::Mesh& identity, const ge
     if (identity.num_vertices() != n) {
       throw InvalidInput("the identity has " + std::to_string(identity.num_vertices()) + " vertices and the motion " +
                              std::to_string(n),
-                         {}, name_ + " needs the identity in the motion's topology (the same template)");
+                         {}, name_ + kSameTopology);
     }
     if (identity.F.rows() > 0 && motion.F.rows() > 0 && identity.F != motion.F) {
-      throw InvalidInput("the identity's faces differ from the motion's", {},
-                         name_ + " needs the identity in the motion's topology (the same template)");
+      throw InvalidInput("the identity's faces differ from the motion's", {}, name_ + kSameTopology);
     }
   }
   TransferResult result;

@@ -13,6 +13,7 @@
 #include "command.h"
 #include "progress.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/fitting/synthetic_scan.h"
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/mesh/primitives.h"
@@ -499,6 +500,116 @@ TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   EXPECT_EQ(no_rest.code, kBadArguments);
   EXPECT_TRUE(contains(no_rest.err, "--source-rest")) << no_rest.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+}
+
+// A posed body at 1500 vertices, remeshed: a scan whose true template positions are known.
+struct KnownScan {
+  geometry::Mesh truth;
+  geometry::Scan scan;
+};
+KnownScan known_scan(const geometry::SyntheticScanOptions& o = {}) {
+  const auto body = geometry::load_body_model("procedural:1500");
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(body->num_shape_parameters());
+  beta(5) = -0.6;
+  const geometry::Motion walk = geometry::procedural_clip("walk", body->skeleton(), body->joints(beta));
+  geometry::Pose pose = walk.frames[20];
+  pose.translation.setZero();
+  KnownScan k;
+  k.truth = body->posed_mesh(beta, pose);
+  k.scan = geometry::synthetic_scan(k.truth, o);
+  return k;
+}
+
+TEST(Cli, FitWritesTheTemplateOnTheScanAndReportsIt) {
+  TempDir dir;
+  const KnownScan k = known_scan();
+  geometry::write_mesh(dir / "scan.ply", geometry::Mesh{k.scan.points, k.scan.faces});
+  const std::string fitted = (dir / "fitted.obj").string(), heat = (dir / "heat.ply").string();
+  const Result r = tstn({"fit", "--body", "procedural:1500", "--scan", (dir / "scan.ply").string(), "--out", fitted, "--rest",
+                         (dir / "rest.ply").string(), "--heat-map", heat, "--report", (dir / "report.json").string()});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "scan to template: mean")) << r.out;
+  EXPECT_TRUE(contains(r.out, "coverage")) << r.out;
+  const geometry::Mesh mesh = geometry::read_mesh(fitted);
+  ASSERT_EQ(mesh.V.rows(), k.truth.V.rows());
+  EXPECT_LT(std::sqrt((mesh.V - k.truth.V).rowwise().squaredNorm().mean()), 0.003);
+  EXPECT_EQ(geometry::read_mesh(dir / "rest.ply").V.rows(), k.truth.V.rows());
+  EXPECT_TRUE(contains(test::read_text(heat), "property float quality"));
+  const auto report = nlohmann::json::parse(test::read_text(dir / "report.json"));
+  EXPECT_FALSE(report.at("poor").get<bool>());
+  EXPECT_LT(report.at("scan_to_template").at("p95").get<double>(), 0.003);
+  EXPECT_NEAR(report.at("beta").at("girth").get<double>(), -0.6, 0.1);
+  EXPECT_EQ(report.at("outputs").size(), 3u);
+
+  // A box: written, flagged, exit 1; --accept-poor makes it 0. --json prints the same report.
+  geometry::Mesh box = geometry::make_cube(1.0);
+  box.V.col(1) *= 1.7;
+  geometry::SyntheticScanOptions coarse;
+  coarse.edge_length = 0.05;
+  const geometry::Scan box_scan = geometry::synthetic_scan(box, coarse);
+  geometry::write_mesh(dir / "box.off", geometry::Mesh{box_scan.points, box_scan.faces});
+  const std::vector<std::string> fit_box = {"fit", "--body", "procedural:600", "--scan", (dir / "box.off").string(), "--out",
+                                            (dir / "box_fit.ply").string()};
+  const Result poor = tstn(fit_box);  // a small body: a poor fit runs every step
+  EXPECT_EQ(poor.code, kFailure);
+  EXPECT_TRUE(contains(poor.out, "POOR FIT")) << poor.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "box_fit.ply"));
+  std::vector<std::string> accepted = fit_box;
+  accepted.insert(accepted.end(), {"--accept-poor", "--json"});
+  const Result json = tstn(accepted);
+  EXPECT_EQ(json.code, kSuccess);
+  EXPECT_TRUE(nlohmann::json::parse(json.out).at("poor").get<bool>());
+}
+
+TEST(Cli, FitRefusesWhatItCannotFit) {
+  TempDir dir;
+  KnownScan k = known_scan();
+  geometry::write_mesh(dir / "mm.ply", geometry::Mesh{1000.0 * k.scan.points, k.scan.faces});
+  const std::string out = (dir / "out.ply").string();
+  const Result mm = tstn({"fit", "--body", "procedural:1500", "--scan", (dir / "mm.ply").string(), "--out", out});
+  EXPECT_EQ(mm.code, kFailure);
+  EXPECT_TRUE(contains(mm.err, "mm.ply") && contains(mm.err, "--scan-scale 0.001")) << mm.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // With the scale given, the same file fits.
+  EXPECT_EQ(tstn({"fit", "--body", "procedural:1500", "--scan", (dir / "mm.ply").string(), "--scan-scale", "0.001", "--out", out}).code,
+            kSuccess);
+  test::write_text(dir / "empty.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 0\nDATA ascii\n");
+  const Result empty = tstn({"fit", "--scan", (dir / "empty.pcd").string(), "--out", out});
+  EXPECT_EQ(empty.code, kFailure);
+  EXPECT_TRUE(contains(empty.err, "empty.pcd")) << empty.err;
+  EXPECT_EQ(tstn({"fit", "--scan", (dir / "mm.ply").string(), "--out", out, "--up", "w"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"fit", "--scan", (dir / "mm.ply").string(), "--out", out, "--scan-scale", "-1"}).code, kBadArguments);
+  EXPECT_EQ(tstn({"fit", "--scan", (dir / "mm.ply").string(), "--out", (dir / "out.xyz").string()}).code, kFailure);
+}
+
+TEST(Cli, TransferFitsACloudIdentityFirst) {
+  TempDir dir;
+  geometry::SyntheticScanOptions cloud;
+  cloud.cloud_points = 6000;
+  const KnownScan k = known_scan(cloud);
+  std::string pcd = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(k.scan.points.rows()) +
+                    "\nHEIGHT 1\nPOINTS " + std::to_string(k.scan.points.rows()) + "\nDATA ascii\n";
+  for (Eigen::Index i = 0; i < k.scan.points.rows(); ++i) {
+    pcd += std::to_string(k.scan.points(i, 0)) + " " + std::to_string(k.scan.points(i, 1)) + " " + std::to_string(k.scan.points(i, 2)) + "\n";
+  }
+  test::write_text(dir / "person.pcd", pcd);
+  const std::vector<std::string> base = {"transfer", "--method", "dt", "--body", "procedural:1500", "--identity",
+                                         (dir / "person.pcd").string(), "--motion", "wave", "--seconds", "0.2"};
+  std::vector<std::string> without = base, with = base;
+  without.insert(without.end(), {"--out", (dir / "no").string()});
+  const Result refused = tstn(without);
+  EXPECT_NE(refused.code, kSuccess);
+  EXPECT_TRUE(contains(refused.err, "--fit")) << refused.err;
+  with.insert(with.end(), {"--fit", "--out", (dir / "yes").string()});
+  const Result r = tstn(with);
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_EQ(geometry::read_sequence((dir / "yes").string()).num_frames(), 6);
+  // A mesh in another topology is refused by dt with the same way out.
+  geometry::write_mesh(dir / "remeshed.ply", geometry::make_icosphere(2));
+  without[6] = (dir / "remeshed.ply").string();
+  const Result other = tstn(without);
+  EXPECT_NE(other.code, kSuccess);
+  EXPECT_TRUE(contains(other.err, "transfer --fit")) << other.err << other.out;
 }
 
 TEST(Cli, PlotDrawsTrainingLogsAndNamesABadLine) {

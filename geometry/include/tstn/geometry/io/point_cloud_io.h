@@ -18,6 +18,9 @@ struct PointCloudFile {
                                      // points of organised clouds), left out of `points`
 };
 
+// Whether the extension is .pcd (any case).
+bool is_point_cloud_path(const std::filesystem::path& path);
+
 // Throws tstn::InvalidInput naming the file and the header line of anything malformed, and for a
 // cloud with no finite point.
 PointCloudFile read_pcd(const std::filesystem::path& path);
