@@ -53,6 +53,6 @@ target_link_libraries(tstn_geometry_baselines PUBLIC tstn::geometry_bodies)
 # CGAL's AABB tree is reached through bodies' internal cgal_mesh_ops.h, so no CGAL header here. It
 # uses motion's skeleton anchors to find the arms of any body's skeleton.
 tstn_module(tstn_geometry_fitting ALIAS tstn::geometry_fitting SUBJECT fitting SOURCES
-  body_model_fit.cpp correspondences.cpp fit_report.cpp fit_template.cpp initial_alignment.cpp nonrigid_icp.cpp
+  body_model_fit.cpp correspondences.cpp fit_report.cpp fit_template.cpp initial_alignment.cpp limb_search.cpp nonrigid_icp.cpp
   scan.cpp surface_search.cpp synthetic_scan.cpp)
 target_link_libraries(tstn_geometry_fitting PUBLIC tstn::geometry_motion)

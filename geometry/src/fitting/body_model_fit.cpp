@@ -8,14 +8,16 @@
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/core/median.h"
 #include "tstn/geometry/fitting/internal/correspondences.h"
+#include "tstn/geometry/fitting/limb_search.h"
 #include "tstn/geometry/mesh/normals.h"
+#include "tstn/geometry/motion/joint_map.h"
 
 namespace tstn::geometry {
 namespace {
 
 using internal::PairRules;
 
-constexpr double kMaxJointStep = 0.15;  // radians a joint may turn in one step
+constexpr double kMaxJointStep = 0.3;  // radians a joint may turn in one step
 
 Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
   const double a = w.norm();
@@ -93,16 +95,35 @@ double row_value(const Row& r, const Vertices& Y) {
   return r.sw * (r.n.dot(y) - r.target);
 }
 
-double prior_energy(const State& s, const BodyFitOptions& o) {
-  double e = o.shape_prior * s.beta.squaredNorm();
-  for (std::size_t j = 1; j < s.phi.size(); ++j) e += o.pose_prior * s.phi[j].squaredNorm();
+// Each joint's prior weight: the extremity prior for feet and hands and everything below them.
+std::vector<double> joint_priors(const Skeleton& skeleton, const BodyFitOptions& o) {
+  const SkeletonAnchors a = find_anchors(skeleton);
+  std::vector<char> extremity(static_cast<std::size_t>(skeleton.size()), 0);
+  for (int side = 0; side < 2; ++side) {
+    for (int j : {a.foot[side], a.toe[side], a.hand[side]}) {
+      if (j >= 0) extremity[static_cast<std::size_t>(j)] = 1;
+    }
+  }
+  for (int j = 1; j < skeleton.size(); ++j) {  // parents come first: one pass marks every descendant
+    if (extremity[static_cast<std::size_t>(skeleton.parents[static_cast<std::size_t>(j)])]) extremity[static_cast<std::size_t>(j)] = 1;
+  }
+  std::vector<double> w(static_cast<std::size_t>(skeleton.size()), o.pose_prior);
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    if (extremity[j]) w[j] = o.extremity_prior;
+  }
+  return w;
+}
+
+double prior_energy(const State& s, const BodyFitOptions& o, const std::vector<double>& joint_prior) {
+  double e = o.shape_prior * s.beta.squaredNorm() + o.scale_prior * std::pow(std::log(s.placement.scale), 2);
+  for (std::size_t j = 1; j < s.phi.size(); ++j) e += joint_prior[j] * s.phi[j].squaredNorm();
   return e;
 }
 
-double energy(const Problem& p, const Vertices& Y, const State& s, const BodyFitOptions& o) {
+double energy(const Problem& p, const Vertices& Y, const State& s, const BodyFitOptions& o, const std::vector<double>& joint_prior) {
   double e = 0.0;
   for (const Row& r : p.rows) e += row_value(r, Y) * row_value(r, Y);
-  return e / std::max(p.weight_sum, 1e-12) + prior_energy(s, o);
+  return e / std::max(p.weight_sum, 1e-12) + prior_energy(s, o, joint_prior);
 }
 
 // Welsch weights exp(-d^2 / 2 sigma^2), sigma = max(min_sigma, 2 x median distance).
@@ -189,6 +210,7 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
   }
   s.placement = start.placement;
   const Faces& F = body.faces();
+  const std::vector<double> joint_prior = joint_priors(body.skeleton(), o);
   Skinner skin{body, {}, {}, {}};
   const auto tmpl = internal::spread_indices(body.num_vertices(), o.template_samples);
   const auto pts = internal::spread_indices(scan.points.rows(), o.scan_samples);
@@ -202,6 +224,12 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
     if (it >= o.rigid_iterations) {
       L.shape = o.fit_shape ? static_cast<int>(s.beta.size()) : 0;
       L.joints = o.fit_pose ? J - 1 : 0;
+    }
+    if (it == o.rigid_iterations && o.fit_pose && o.search_limbs) {
+      const Pose searched = search_limbs(body, s.beta, s.pose(), s.placement, scan);
+      for (int j = 1; j < J; ++j) s.phi[static_cast<std::size_t>(j)] = log_so3(searched.rotations[static_cast<std::size_t>(j)]);
+      X = skin(s);
+      Y = s.placement.apply(X);
     }
     const double floor = std::max(o.min_sigma, o.start_sigma * std::pow(o.sigma_decay, it));
     const Problem p = build_problem(Y, F, scan, search, tmpl, pts, o, floor);
@@ -253,6 +281,8 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
     const double norm = 1.0 / std::max(p.weight_sum, 1e-12);
     H *= norm;
     g *= norm;
+    H(0, 0) += o.scale_prior;
+    g(0) += o.scale_prior * std::log(s.placement.scale);
     for (int k = 0; k < L.shape; ++k) {
       H(7 + k, 7 + k) += o.shape_prior;
       g(7 + k) += o.shape_prior * s.beta(k);
@@ -260,15 +290,19 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
     for (int j = 0; j < L.joints; ++j) {
       for (int c = 0; c < 3; ++c) {
         const int q = 7 + L.shape + 3 * j + c;
-        H(q, q) += o.pose_prior;
-        g(q) += o.pose_prior * s.phi[static_cast<std::size_t>(j + 1)](c);
+        H(q, q) += joint_prior[static_cast<std::size_t>(j + 1)];
+        g(q) += joint_prior[static_cast<std::size_t>(j + 1)] * s.phi[static_cast<std::size_t>(j + 1)](c);
       }
     }
-    const double e0 = energy(p, Y, s, o);
+    const double e0 = energy(p, Y, s, o, joint_prior);
     bool accepted = false;
     for (int tries = 0; tries < 6 && !accepted; ++tries) {
+      // Marquardt's scaling by the curvature, with a floor: a joint few vertices follow (a finger)
+      // has almost none, and would otherwise take long steps that the energy then refuses, which
+      // drives the damping of every parameter up.
       Eigen::MatrixXd A = H;
-      for (int q = 0; q < P; ++q) A(q, q) += lambda * H(q, q) + 1e-12;
+      const double floor = 1e-3 * H.diagonal().mean();
+      for (int q = 0; q < P; ++q) A(q, q) += lambda * std::max(H(q, q), floor) + 1e-12;
       Eigen::VectorXd d = -A.ldlt().solve(g);
       if (!d.allFinite()) break;
       // A trust region per joint: a joint that few vertices follow (a toe) has little curvature, so
@@ -280,7 +314,7 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
       const State trial = stepped(s, d, L, pivot);
       const Vertices Xt = skin(trial);
       const Vertices Yt = trial.placement.apply(Xt);
-      if (energy(p, Yt, trial, o) < e0) {
+      if (energy(p, Yt, trial, o, joint_prior) < e0) {
         s = trial;
         X = Xt;
         Y = Yt;
@@ -290,7 +324,7 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
         lambda *= 10.0;
       }
     }
-    log::debug("body fit step ", it, ": energy ", e0, accepted ? "" : " (no step lowered it)");
+    log::debug("body fit step ", it, ": energy ", e0, accepted ? "" : " (no step lowered it)", ", damping ", lambda, ", scale ", s.placement.scale);
     if (!accepted && it >= o.rigid_iterations) break;
   }
   BodyFit fit;

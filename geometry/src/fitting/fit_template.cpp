@@ -117,6 +117,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     BodyFitOptions rest = o.body;
     rest.iterations = o.body.iterations - first.iterations;
     rest.rigid_iterations = 0;
+    rest.search_limbs = false;  // done in the first run
     rest.start_sigma = o.body.start_sigma * std::pow(o.body.sigma_decay, first.iterations);  // go on shrinking
     const BodyFit more = fit_body_model(body, scan, search, {fit.placement, fit.beta, fit.pose}, rest);
     r.body_iterations += more.iterations;

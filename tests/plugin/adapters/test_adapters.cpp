@@ -5,13 +5,18 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
+#include "tstn/cgal/fit_template.h"
 #include "tstn/cgal/surface_mesh.h"
+#include "tstn/geometry/fitting/synthetic_scan.h"
 #include "tstn/geometry/baselines/deformation_transfer.h"
 #include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/mesh/primitives.h"
+#include "tstn/pcl/fit_template.h"
 #include "tstn/pcl/polygon_mesh.h"
 #include "planted_hand.h"
 #include "test_support.h"
@@ -184,6 +189,66 @@ TEST(PclAdapter, ShapeTransferInPclStyle) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].polygons.size(), static_cast<std::size_t>(body().faces().rows()));
   EXPECT_EQ(transfer->getTimings().frame_seconds.size(), 1u);
+}
+
+// A posed, shaped body whose template positions the fit must find from a scan in another topology.
+geometry::Mesh fitting_truth() {
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(10);
+  beta(geometry::ProceduralBody::kGirth) = 0.5;
+  return {body().posed_vertices(beta, test::shoulder_down(body(), 60)), body().faces()};
+}
+
+double rmsd(const geometry::Vertices& a, const geometry::Vertices& b) { return std::sqrt((a - b).rowwise().squaredNorm().mean()); }
+
+TEST(CgalAdapter, FitsTheTemplateToASurfaceMeshScan) {
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+  const geometry::Mesh truth = fitting_truth();
+  const geometry::Scan remeshed = geometry::synthetic_scan(truth, {});
+  const CGAL::Surface_mesh<Point> scan = cgal::to_surface_mesh<Point>(geometry::Mesh{remeshed.points, remeshed.faces});
+  const geometry::FitTemplateResult fit = cgal::fit_template(body(), scan);
+  EXPECT_LT(rmsd(fit.fitted.V, truth.V), 0.005);
+  EXPECT_FALSE(fit.report.poor) << fit.report.problem;
+  const CGAL::Surface_mesh<Point> fitted = cgal::fitted_surface_mesh<Point>(fit);
+  ASSERT_EQ(static_cast<Eigen::Index>(fitted.number_of_vertices()), body().num_vertices());
+  EXPECT_EQ(cgal::to_mesh(fitted).V, fit.fitted.V);
+  const auto [residual, found] = fitted.property_map<CGAL::Surface_mesh<Point>::Vertex_index, double>("v:tstn_fit_residual");
+  ASSERT_TRUE(found);
+  Eigen::Index i = 0;
+  for (auto v : fitted.vertices()) EXPECT_EQ(residual[v], fit.report.residual(i++));
+}
+
+TEST(PclAdapter, FitsTheTemplateToAPointCloudAndDropsInvalidPoints) {
+  const geometry::Mesh truth = fitting_truth();
+  geometry::SyntheticScanOptions o;
+  o.cloud_points = 8000;
+  o.cloud_normals = true;
+  const geometry::Scan sampled = geometry::synthetic_scan(truth, o);
+  ::pcl::PointCloud<::pcl::PointNormal> cloud;
+  for (Eigen::Index i = 0; i < sampled.points.rows(); ++i) {
+    ::pcl::PointNormal p;
+    p.x = static_cast<float>(sampled.points(i, 0));
+    p.y = static_cast<float>(sampled.points(i, 1));
+    p.z = static_cast<float>(sampled.points(i, 2));
+    p.normal_x = static_cast<float>(sampled.normals(i, 0));
+    p.normal_y = static_cast<float>(sampled.normals(i, 1));
+    p.normal_z = static_cast<float>(sampled.normals(i, 2));
+    cloud.push_back(p);
+  }
+  ::pcl::PointNormal invalid;
+  invalid.x = invalid.y = invalid.z = std::numeric_limits<float>::quiet_NaN();
+  cloud.push_back(invalid);
+  const geometry::Scan scan = tstn::pcl::to_scan(cloud);
+  EXPECT_EQ(scan.points.rows(), sampled.points.rows());
+  EXPECT_TRUE(scan.oriented);  // the cloud's own normals
+  const geometry::FitTemplateResult fit = tstn::pcl::fit_template(body(), cloud);
+  EXPECT_LT(rmsd(fit.fitted.V, truth.V), 0.008);
+  // A PolygonMesh with no polygons is a bare cloud; one with no finite point is refused.
+  ::pcl::PolygonMesh bare = tstn::pcl::to_polygon_mesh(truth);
+  bare.polygons.clear();
+  EXPECT_TRUE(tstn::pcl::to_scan(bare).is_point_cloud());
+  ::pcl::PointCloud<::pcl::PointXYZ> none;
+  none.push_back(::pcl::PointXYZ(std::nanf(""), 0.0f, 0.0f));
+  expect_error<InvalidInput>([&] { tstn::pcl::to_scan(none, "the kinect cloud"); }, {"the kinect cloud", "no point with finite"});
 }
 
 }  // namespace

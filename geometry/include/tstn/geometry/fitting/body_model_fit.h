@@ -15,15 +15,23 @@
 namespace tstn::geometry {
 
 struct BodyFitOptions {
-  int iterations = 30;          // steps, each with fresh correspondences
+  int iterations = 60;          // steps, each with fresh correspondences
   int rigid_iterations = 6;     // of which the first ones move only the placement
   bool fit_shape = true;
   bool fit_pose = true;
+  bool search_limbs = true;     // after the placement steps, a discrete search of the limbs'
+                                // directions (limb_search.h) before the local steps
   // The priors only steady what the scan does not decide (a limb's twist about its bone): the data
   // term is a mean squared distance, about 1e-5 m^2 once fitted, so a prior near it would hold the
   // pose at rest.
   double shape_prior = 1e-8;    // weight of |beta|^2 against the mean squared distance (m^2)
   double pose_prior = 1e-8;     // weight of each joint's squared rotation angle (rad^2)
+  // Feet, toes, hands and fingers: few vertices follow them, so the data barely holds their twist
+  // and a loose prior lets them fold (a toe turned 160 degrees, a thumb 100, were seen).
+  double extremity_prior = 1e-5;
+  // The placement's scale trades against shape parameters that set the size (height): a prior on
+  // its logarithm lets the body's own parameters explain the size where they can.
+  double scale_prior = 1e-4;
   int template_samples = 3000;  // template vertices paired with the scan
   int scan_samples = 3000;      // scan points paired with the template
   double min_sigma = 0.005;     // metres: the floor of the robust scale
