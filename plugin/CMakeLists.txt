@@ -24,13 +24,13 @@ endif()
 # The CGAL adapter: header-only templates over the Surface_mesh's point type.
 add_library(tstn_cgal INTERFACE)
 add_library(tstn::cgal ALIAS tstn_cgal)
-target_link_libraries(tstn_cgal INTERFACE tstn_methods CGAL::CGAL)
+target_link_libraries(tstn_cgal INTERFACE tstn_methods tstn::geometry_fitting CGAL::CGAL)
 set_target_properties(tstn_cgal PROPERTIES EXPORT_NAME cgal)
 
-# The PCL adapter: one translation unit with PCL's headers.
-tstn_module(tstn_pcl ALIAS tstn::pcl SUBJECT pcl SOURCES polygon_mesh.cpp)
+# The PCL adapter: two translation units with PCL's headers.
+tstn_module(tstn_pcl ALIAS tstn::pcl SUBJECT pcl SOURCES fit_template.cpp polygon_mesh.cpp)
 target_include_directories(tstn_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(tstn_pcl PUBLIC tstn_methods ${PCL_COMMON_LIBRARIES})
+target_link_libraries(tstn_pcl PUBLIC tstn_methods tstn::geometry_fitting ${PCL_COMMON_LIBRARIES})
 
 # The sanitized build stops here: the adapters' suite runs under the sanitizers without libtorch.
 if(TSTN_SANITIZE)
