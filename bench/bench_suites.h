@@ -29,6 +29,8 @@ int distributed_suite(const po::variables_map& vm, CommandContext& context);
 // tstn bench transfer: wall time and peak memory of `tstn transfer` (tstn, npt, dt, cpst) and of
 // one `tstn evaluate` column, each run as a child, at the cpu protocol's and the paper's sizes.
 int transfer_suite(const po::variables_map& vm, CommandContext& context);
+// tstn bench fitting: the template fitted to scans with a known answer (bench_fitting.cpp).
+int fitting_suite(const po::variables_map& vm, CommandContext& context);
 // tstn bench startup: wall time and peak memory of tstn --version, tstn info and tstn compare.
 int startup_suite(const po::variables_map& vm, CommandContext& context);
 

@@ -44,7 +44,7 @@ using Clock = BenchClock;
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
       ("suite", po::value<std::string>()->default_value("bodies"),
-       "what to measure: bodies, network, evaluation, distributed, transfer or startup")
+       "what to measure: bodies, network, evaluation, distributed, transfer, startup or fitting")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
       ("repeats", po::value<int>()->default_value(200), "timed runs for the medians (network: at most 10, 3 at width 1024)")
@@ -58,7 +58,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("micro", po::bool_switch(), "network: also time Conv1d against channels-last Linear, and AdaIN's fused form")
       ("breakdown", po::bool_switch(), "network: time a training step's phases at the last size and width")
       ("frames", po::value<int>()->default_value(1000), "transfer: frames of the transferred sequence")
-      ("sizes", po::value<std::string>()->default_value("2000,6890"), "transfer: template sizes (cpu, paper)");
+      ("sizes", po::value<std::string>()->default_value("2000,6890"), "transfer: template sizes (cpu, paper); fitting: the procedural body's sizes without the shared data");
   positional.add("suite", 1);
 }
 
@@ -449,13 +449,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (suite == "distributed") return distributed_suite(vm, context);
   if (suite == "transfer") return transfer_suite(vm, context);
   if (suite == "startup") return startup_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer, startup)");
+  if (suite == "fitting") return fitting_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer, startup, fitting)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer|startup] [--data DIR] [--json]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer|startup|fitting] [--data DIR] [--json]"};
 }
 
 }  // namespace tstn::cli

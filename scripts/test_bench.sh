@@ -6,6 +6,8 @@
 #   (the same architecture); without it, the bench says how to install it and goes on;
 # - `bench transfer --json` times every method's transfer and one evaluate column as children, and
 #   `bench startup --json` the light commands;
+# - `bench fitting --json`, without the shared data, fits the procedural body to its three known-answer
+#   scans and compares transfers from the fitted and the true identity;
 # - bad options get an error that names them.
 set -euo pipefail
 tstn="$1"
@@ -36,6 +38,11 @@ for key in transfer_tstn transfer_npt transfer_dt transfer_cpst evaluate_column 
 
 "$tstn" bench startup --repeats 3 --json > "$work/startup.json"
 for key in version info compare peak_rss_mib median_ms; do has "\"$key\"" "$work/startup.json"; done
+
+"$tstn" bench fitting --data "$work/no-data" --sizes 600 --repeats 1 --json > "$work/fitting.json" 2> "$work/fitting.err"
+for key in makehuman_skipped procedural_600 clean noise_holes cloud rmsd_mm scan_to_template_p95_mm from_fit_mm ratio; do
+  has "\"$key\"" "$work/fitting.json"
+done
 
 set +e
 "$tstn" bench network --vertices 2 2> "$work/bad.txt"; bad=$?

@@ -184,8 +184,8 @@ double symmetric_fit_score(const Mesh& placed, const Scan& scan, const SurfaceSe
   PairRules rules;  // no rejection: the score sees everything but the worst tenth
   rules.max_normal_angle = 180.0;
   const Vertices N = vertex_normals(placed.V, placed.F);
-  const auto t2s = internal::pair_template_to_scan(placed.V, N, internal::spread_indices(placed.V.rows(), samples), search, rules);
-  const auto s2t = internal::pair_scan_to_template(scan, internal::spread_indices(scan.points.rows(), samples), placed, rules);
+  const auto t2s = internal::pair_template_to_scan(placed.V, N, internal::even_samples(placed.V, samples), search, rules);
+  const auto s2t = internal::pair_scan_to_template(scan, internal::even_samples(scan.points, samples), placed, rules);
   std::vector<double> d;
   for (const auto& p : t2s) d.push_back(p.distance);
   for (const auto& p : s2t) d.push_back(p.distance);
@@ -212,8 +212,8 @@ BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSea
   const Faces& F = body.faces();
   const std::vector<double> joint_prior = joint_priors(body.skeleton(), o);
   Skinner skin{body, {}, {}, {}};
-  const auto tmpl = internal::spread_indices(body.num_vertices(), o.template_samples);
-  const auto pts = internal::spread_indices(scan.points.rows(), o.scan_samples);
+  const auto tmpl = internal::even_samples(body.rest_vertices(s.beta), o.template_samples);
+  const auto pts = internal::even_samples(scan.points, o.scan_samples);
 
   Vertices X = skin(s);
   Vertices Y = s.placement.apply(X);

@@ -1,6 +1,9 @@
 #include "tstn/geometry/fitting/internal/correspondences.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include "tstn/geometry/core/parallel_for.h"
 #include "tstn/geometry/mesh/normals.h"
@@ -21,6 +24,41 @@ std::vector<Eigen::Index> spread_indices(Eigen::Index size, Eigen::Index n) {
   std::vector<Eigen::Index> out(static_cast<std::size_t>(m));
   for (Eigen::Index i = 0; i < m; ++i) out[static_cast<std::size_t>(i)] = i * size / m;
   return out;
+}
+
+std::vector<Eigen::Index> even_samples(const Vertices& points, Eigen::Index n) {
+  if (points.rows() <= n) return spread_indices(points.rows(), points.rows());
+  const Eigen::RowVector3d lo = points.colwise().minCoeff();
+  const double extent = std::max((points.colwise().maxCoeff() - lo).maxCoeff(), 1e-12);
+  auto sample = [&](double cell) {
+    std::unordered_map<std::uint64_t, Eigen::Index> first;
+    first.reserve(static_cast<std::size_t>(2 * n));
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+      std::uint64_t key = 0;
+      for (int k = 0; k < 3; ++k) key = key * 2097152u + static_cast<std::uint64_t>((points(i, k) - lo(k)) / cell);
+      first.emplace(key, i);  // keeps the lowest index of the cell
+    }
+    std::vector<Eigen::Index> out;
+    out.reserve(first.size());
+    for (const auto& [key, i] : first) out.push_back(i);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // Occupied cells fall as the cell grows: bisect its logarithm for about n of them.
+  double small = extent / 2e6, large = extent;
+  std::vector<Eigen::Index> best = sample(large);
+  for (int it = 0; it < 30; ++it) {
+    const double mid = std::sqrt(small * large);
+    std::vector<Eigen::Index> s = sample(mid);
+    if (static_cast<Eigen::Index>(s.size()) > n) {
+      small = mid;
+    } else {
+      large = mid;
+      best = std::move(s);
+    }
+    if (large / small < 1.02) break;
+  }
+  return best;
 }
 
 std::vector<TemplateToScan> pair_template_to_scan(const Vertices& V, const Vertices& N, const std::vector<Eigen::Index>& which,

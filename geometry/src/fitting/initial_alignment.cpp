@@ -6,16 +6,17 @@
 #include <cmath>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/fitting/internal/correspondences.h"
 #include "tstn/geometry/mesh/kd_tree.h"
 
 namespace tstn::geometry {
 namespace {
 
-// At most n rows of V, evenly spread over its order.
+// About n rows of V, evenly spread in space.
 Vertices spread_sample(const Vertices& V, int n) {
-  const Eigen::Index m = std::min<Eigen::Index>(V.rows(), std::max(1, n));
-  Vertices out(m, 3);
-  for (Eigen::Index i = 0; i < m; ++i) out.row(i) = V.row(i * V.rows() / m);
+  const std::vector<Eigen::Index> rows = internal::even_samples(V, std::max(1, n));
+  Vertices out(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = V.row(rows[i]);
   return out;
 }
 

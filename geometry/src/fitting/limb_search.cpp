@@ -56,13 +56,13 @@ Pose search_limbs(const BodyModel& body, const Eigen::VectorXd& beta, const Pose
     limbs.emplace_back(a.upper_arm[side], a.forearm[side]);
     limbs.emplace_back(a.forearm[side], a.hand[side]);
   }
-  SampleSkinner skin{body, internal::spread_indices(body.num_vertices(), o.samples), {}, body.joints(beta)};
   const Vertices all_rest = body.rest_vertices(beta);
+  SampleSkinner skin{body, internal::even_samples(all_rest, o.samples), {}, body.joints(beta)};
   skin.rest.resize(static_cast<Eigen::Index>(skin.rows.size()), 3);
   for (std::size_t k = 0; k < skin.rows.size(); ++k) skin.rest.row(static_cast<Eigen::Index>(k)) = all_rest.row(skin.rows[k]);
   Vertices S(0, 3);
   {
-    const auto pts = internal::spread_indices(scan.points.rows(), o.samples);
+    const auto pts = internal::even_samples(scan.points, o.samples);
     S.resize(static_cast<Eigen::Index>(pts.size()), 3);
     for (std::size_t k = 0; k < pts.size(); ++k) S.row(static_cast<Eigen::Index>(k)) = scan.points.row(pts[k]);
   }

@@ -16,6 +16,8 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+constexpr double kReferenceVertices = 2000.0;  // the template size the stiffness schedule is given for
+
 // The normal matrix's fixed pattern: a full 4 x 4 block for every vertex and every edge, so that the
 // sparsity analysis is done once for all solves (explicit zeros are kept by setFromTriplets).
 void add_pattern(std::vector<Eigen::Triplet<double>>& t, const Edges& E, Eigen::Index n) {
@@ -67,8 +69,8 @@ NonrigidIcpResult nonrigid_icp(const Mesh& source, const Scan& scan, const Surfa
   rules.max_normal_angle = o.max_normal_angle;
   rules.oriented = scan.oriented;
   const auto all = internal::spread_indices(n, n);
-  const auto pts = internal::spread_indices(scan.points.rows(), o.scan_samples);
-  const double eps = 1e-8;  // a faint pull towards the identity: unpaired components stay put
+  const auto pts = internal::even_samples(scan.points, o.scan_samples);
+  const double eps = o.stay;  // a pull towards the identity: unpaired parts stay, paired ones do not slide
   const Eigen::Vector4d G2(1.0, 1.0, 1.0, o.gamma * o.gamma);
   for (double alpha : o.stiffness) {
     for (int it = 0; it < o.iterations_per_stiffness; ++it) {
@@ -78,7 +80,11 @@ NonrigidIcpResult nonrigid_icp(const Mesh& source, const Scan& scan, const Surfa
       // The values of the pattern: stiffness, then data, then the faint identity pull.
       std::vector<Eigen::Triplet<double>> t = pattern;
       Eigen::MatrixXd b = Eigen::MatrixXd::Zero(4 * n, 3);
-      const double a2 = alpha * alpha;
+      // The stiffness term sums edge differences, which for an even mesh does not depend on its
+      // resolution; the data term sums vertices, which grows with it. Above 2000 vertices the
+      // stiffness grows with the count (at 13,380 vertices unscaled, it followed 2 mm of scan
+      // noise); below, it is left as given (scaled down, a 600-vertex template slid on the scan).
+      const double a2 = alpha * alpha * std::max(1.0, static_cast<double>(n) / kReferenceVertices);
       for (Eigen::Index e = 0; e < E.rows(); ++e) {
         const Eigen::Index i = E(e, 0), j = E(e, 1);
         for (int r = 0; r < 4; ++r) {

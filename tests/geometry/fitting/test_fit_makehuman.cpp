@@ -2,7 +2,7 @@
 // vertices, at rest and posed by a retargeted CMU frame. Skips without the shared data.
 // The target is 3 mm; this body does not reach it today (its macro targets are piecewise
 // multilinear, and the fit settles on another age and ethnic mix with the same surface to 2 mm).
-// The bounds guard what it reaches, with a margin: 5.7 mm at rest and 19.8 mm posed when written.
+// The bounds guard what it reaches, with a margin: 5.5 mm at rest and 4.6 mm posed when written.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -27,7 +27,7 @@ TEST(FitMakeHuman, RemeshedScanOfAPosedBody) {
   // Within the sliders: MakeHuman clamps 0.5 + beta to [0, 1], so 0.7 would be 0.5.
   for (Eigen::Index k = 0; k < beta.size(); ++k) beta(k) = (k % 2 ? -0.25 : 0.35) / (1.0 + 0.2 * static_cast<double>(k));
   const auto poses = body_poses(load_motion((data / "mocap" / "cmu" / "01_01.bvh").string(), *body), *body, Eigen::VectorXd());
-  for (const auto& [which, bound] : {std::pair{-1, 0.008}, std::pair{60, 0.03}}) {
+  for (const auto& [which, bound] : {std::pair{-1, 0.008}, std::pair{60, 0.008}}) {
     Pose pose = which < 0 ? Pose::identity(body->skeleton().size()) : poses[static_cast<std::size_t>(which)];
     pose.translation.setZero();
     const Mesh truth = body->posed_mesh(beta, pose);

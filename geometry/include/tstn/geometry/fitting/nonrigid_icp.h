@@ -6,7 +6,8 @@
 // homogeneous form, U their targets, W the weights. Pairs on a hole's rim, with incompatible
 // normals or too far apart get weight 0; scan points pull the template surface too (a symmetric
 // term the paper leaves out, which keeps thin parts from being skipped). Coordinates are scaled by
-// the template's size, so alpha does not depend on units.
+// the template's size, so alpha does not depend on units, and above 2000 vertices the stiffness is
+// scaled by the vertex count over 2000, so that a finer template is not more pliable.
 #pragma once
 
 #include <vector>
@@ -17,13 +18,17 @@
 namespace tstn::geometry {
 
 struct NonrigidIcpOptions {
-  std::vector<double> stiffness = {10.0, 5.0, 2.5, 1.5, 1.0};  // alpha schedule, decreasing
+  std::vector<double> stiffness = {10.0, 5.0, 2.5, 1.5, 1.0};  // alpha schedule, decreasing, for 2000 vertices
   int iterations_per_stiffness = 3;  // at most; a stage ends early once vertices move < 0.1 mm
   double gamma = 1.0;                // weight of the translation column against the linear part
   double max_distance = 0.03;        // metres: farther pairs are dropped
   double max_normal_angle = 60.0;    // degrees
   double scan_weight = 0.5;          // the scan-to-template term's total weight against the other's
   int scan_samples = 6000;           // scan points pulling the template
+  // Weight of each vertex's pull back to where it started (its transform to the identity), against
+  // a data pair's 1: the surface distance does not see a vertex slide along the surface, and
+  // without it vertices the body fit had placed well slid away.
+  double stay = 0.01;
 };
 
 struct NonrigidIcpResult {

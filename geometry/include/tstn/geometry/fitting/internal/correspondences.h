@@ -43,4 +43,10 @@ std::vector<ScanToTemplate> pair_scan_to_template(const Scan& scan, const std::v
 // n indices spread evenly over [0, size) (all of them when size <= n).
 std::vector<Eigen::Index> spread_indices(Eigen::Index size, Eigen::Index n);
 
+// About n of the points, spread evenly in space rather than in index order: the lowest index in
+// each cell of a grid whose cell size is searched for so that about n cells are occupied. A body's
+// vertices are not even (MakeHuman's face and hands hold many), and a sample by index would fit
+// the face and neglect the legs. All of them when there are at most n.
+std::vector<Eigen::Index> even_samples(const Vertices& points, Eigen::Index n);
+
 }  // namespace tstn::geometry::internal
