@@ -17,6 +17,22 @@ bool compatible(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const PairRu
   return (rules.oriented ? c : std::abs(c)) >= std::cos(rules.max_normal_angle * M_PI / 180.0);
 }
 
+// make(k, pair) for every k < count, in parallel; the pairs it accepted (returned true for), in order.
+template <typename Pair, typename Make>
+std::vector<Pair> accepted_pairs(std::size_t count, const Make& make) {
+  std::vector<Pair> all(count);
+  std::vector<char> keep(count, 0);
+  parallel_for(static_cast<std::ptrdiff_t>(count), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t k = begin; k < end; ++k) keep[static_cast<std::size_t>(k)] = make(static_cast<std::size_t>(k), all[static_cast<std::size_t>(k)]);
+  }, 512);
+  std::vector<Pair> out;
+  out.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    if (keep[k]) out.push_back(all[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Eigen::Index> spread_indices(Eigen::Index size, Eigen::Index n) {
@@ -63,48 +79,28 @@ std::vector<Eigen::Index> even_samples(const Vertices& points, Eigen::Index n) {
 
 std::vector<TemplateToScan> pair_template_to_scan(const Vertices& V, const Vertices& N, const std::vector<Eigen::Index>& which,
                                                   const SurfaceSearch& scan, const PairRules& rules) {
-  std::vector<TemplateToScan> all(which.size());
-  std::vector<char> keep(which.size(), 0);
-  parallel_for(static_cast<std::ptrdiff_t>(which.size()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-    for (std::ptrdiff_t k = begin; k < end; ++k) {
-      const Eigen::Index i = which[static_cast<std::size_t>(k)];
-      const SurfaceHit hit = scan.closest(V.row(i).transpose());
-      const double d = std::sqrt(hit.squared_distance);
-      if (hit.on_border || d > rules.max_distance || !compatible(N.row(i).transpose(), hit.normal, rules)) continue;
-      all[static_cast<std::size_t>(k)] = {i, hit.point, hit.normal, d};
-      keep[static_cast<std::size_t>(k)] = 1;
-    }
-  }, 512);
-  std::vector<TemplateToScan> out;
-  out.reserve(all.size());
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    if (keep[k]) out.push_back(all[k]);
-  }
-  return out;
+  return accepted_pairs<TemplateToScan>(which.size(), [&](std::size_t k, TemplateToScan& pair) {
+    const Eigen::Index i = which[k];
+    const SurfaceHit hit = scan.closest(V.row(i).transpose());
+    const double d = std::sqrt(hit.squared_distance);
+    if (hit.on_border || d > rules.max_distance || !compatible(N.row(i).transpose(), hit.normal, rules)) return false;
+    pair = {i, hit.point, hit.normal, d};
+    return true;
+  });
 }
 
 std::vector<ScanToTemplate> pair_scan_to_template(const Scan& scan, const std::vector<Eigen::Index>& which, const Mesh& current,
                                                   const PairRules& rules) {
   const Scan surface = make_scan(current, "the template");
   const SurfaceSearch search(surface);
-  std::vector<ScanToTemplate> all(which.size());
-  std::vector<char> keep(which.size(), 0);
-  parallel_for(static_cast<std::ptrdiff_t>(which.size()), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-    for (std::ptrdiff_t k = begin; k < end; ++k) {
-      const Eigen::Index j = which[static_cast<std::size_t>(k)];
-      const SurfaceHit hit = search.closest(scan.points.row(j).transpose());
-      const double d = std::sqrt(hit.squared_distance);
-      if (d > rules.max_distance || !compatible(scan.normals.row(j).transpose(), hit.normal, rules)) continue;
-      all[static_cast<std::size_t>(k)] = {j, current.F.row(hit.face).transpose(), hit.barycentric, hit.normal, d};
-      keep[static_cast<std::size_t>(k)] = 1;
-    }
-  }, 512);
-  std::vector<ScanToTemplate> out;
-  out.reserve(all.size());
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    if (keep[k]) out.push_back(all[k]);
-  }
-  return out;
+  return accepted_pairs<ScanToTemplate>(which.size(), [&](std::size_t k, ScanToTemplate& pair) {
+    const Eigen::Index j = which[k];
+    const SurfaceHit hit = search.closest(scan.points.row(j).transpose());
+    const double d = std::sqrt(hit.squared_distance);
+    if (d > rules.max_distance || !compatible(scan.normals.row(j).transpose(), hit.normal, rules)) return false;
+    pair = {j, current.F.row(hit.face).transpose(), hit.barycentric, hit.normal, d};
+    return true;
+  });
 }
 
 }  // namespace tstn::geometry::internal

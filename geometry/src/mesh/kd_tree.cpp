@@ -73,6 +73,17 @@ int KdTree::build(int begin, int end, int leaf_size) {
   return id;
 }
 
+KdTree::Near KdTree::nearer_child(const Node& node, const double* q) const {
+  const Node& a = nodes_[static_cast<std::size_t>(node.left)];
+  const Node& b = nodes_[static_cast<std::size_t>(node.right)];
+  Near c{node.left, node.right, box_squared_distance(a.lo, a.hi, q), box_squared_distance(b.lo, b.hi, q)};
+  if (c.second_distance < c.first_distance) {
+    std::swap(c.first, c.second);
+    std::swap(c.first_distance, c.second_distance);
+  }
+  return c;
+}
+
 KdTree::Neighbour KdTree::nearest(const Eigen::Vector3d& q, double stop_below_squared) const {
   Neighbour best;
   if (nodes_.empty()) return best;
@@ -95,17 +106,10 @@ void KdTree::nearest(int id, const double* q, double stop, Neighbour& best) cons
     }
     return;
   }
-  const Node& a = nodes_[static_cast<std::size_t>(node.left)];
-  const Node& b = nodes_[static_cast<std::size_t>(node.right)];
-  double da = box_squared_distance(a.lo, a.hi, q), db = box_squared_distance(b.lo, b.hi, q);
-  int first = node.left, second = node.right;
-  if (db < da) {
-    std::swap(first, second);
-    std::swap(da, db);
-  }
-  if (da < best.squared_distance) nearest(first, q, stop, best);
+  const Near c = nearer_child(node, q);
+  if (c.first_distance < best.squared_distance) nearest(c.first, q, stop, best);
   if (best.squared_distance < stop) return;
-  if (db < best.squared_distance) nearest(second, q, stop, best);
+  if (c.second_distance < best.squared_distance) nearest(c.second, q, stop, best);
 }
 
 void KdTree::within(const Eigen::Vector3d& q, double radius, std::vector<Eigen::Index>& out) const {
@@ -160,17 +164,10 @@ void KdTree::k_nearest(int id, const double* q, std::size_t k, std::vector<Neigh
     }
     return;
   }
-  const Node& a = nodes_[static_cast<std::size_t>(node.left)];
-  const Node& b = nodes_[static_cast<std::size_t>(node.right)];
-  double da = box_squared_distance(a.lo, a.hi, q), db = box_squared_distance(b.lo, b.hi, q);
-  int first = node.left, second = node.right;
-  if (db < da) {
-    std::swap(first, second);
-    std::swap(da, db);
-  }
+  const Near c = nearer_child(node, q);
   const auto worst = [&] { return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front().squared_distance; };
-  if (da < worst()) k_nearest(first, q, k, heap);
-  if (db < worst()) k_nearest(second, q, k, heap);
+  if (c.first_distance < worst()) k_nearest(c.first, q, k, heap);
+  if (c.second_distance < worst()) k_nearest(c.second, q, k, heap);
 }
 
 }  // namespace tstn::geometry

@@ -43,6 +43,12 @@ class KdTree {
     int begin, end;       // range in points_ / order_
     int left, right;      // children, -1 for a leaf
   };
+  // An inner node's children, the one whose box is nearer to q first, with the boxes' squared distances.
+  struct Near {
+    int first, second;
+    double first_distance, second_distance;
+  };
+  Near nearer_child(const Node& node, const double* q) const;
   int build(int begin, int end, int leaf_size);
   void nearest(int node, const double* q, double stop, Neighbour& best) const;
   void within(int node, const double* q, double r2, std::vector<Eigen::Index>& out) const;
