@@ -25,7 +25,9 @@ fi
 cmake --build "$build" --target "fuzz_$target" fuzz_seeds > /dev/null
 
 work="$build/fuzz"
-if [ ! -f "$work/seeds/.done" ]; then
+# The seeds are remade whenever fuzz_seeds was rebuilt after them: a new target's seeds (pcd) were
+# once missing from an older seed folder.
+if [ ! -f "$work/seeds/.done" ] || [ "$build/tests/fuzz/fuzz_seeds" -nt "$work/seeds/.done" ]; then
   rm -rf "$work/seeds"
   "$build/tests/fuzz/fuzz_seeds" "$work/seeds" > /dev/null
   touch "$work/seeds/.done"
