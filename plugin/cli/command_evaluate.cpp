@@ -34,6 +34,9 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("no-contacts", "skip the contact and penetration rows (they need the dataset's body model)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto")
+      ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
+      ("smooth", po::value<double>()->default_value(0.0, "0"),
+       "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off)")
       ("title", po::value<std::string>()->default_value("Table 1: shape and motion transfer"), "the table's title")
       ("json", "print the table as JSON instead of Markdown");
   positional.add("methods", -1);
@@ -78,6 +81,8 @@ int run(const po::variables_map& vm, CommandContext& context) {
   }
   MethodOptions method_options;
   method_options.device = vm["device"].as<std::string>();
+  method_options.stride = vm["stride"].as<int>();
+  method_options.smoothing = vm["smooth"].as<double>();
   eval::EvaluationOptions options;
   options.splits = parse_splits(vm["splits"].as<std::string>());
   options.pairs = vm["pairs"].as<int>();

@@ -44,6 +44,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("out,o", po::value<std::string>()->required(), "output sequence: a folder, frame pattern or .txt list")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"), "frame file names")
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
+      ("smooth", po::value<double>()->default_value(0.0, "0"),
+       "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto");
   add_fit_options(options);
@@ -119,6 +121,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   MethodOptions options;
   options.device = vm["device"].as<std::string>();
   options.stride = vm["stride"].as<int>();
+  options.smoothing = vm["smooth"].as<double>();
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
   if (info.is_network) {

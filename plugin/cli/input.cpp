@@ -120,6 +120,11 @@ void validate_options(const po::variables_map& vm) {
       refuse(name, text.str(), "takes a positive number");
     }
   }
+  if (const double* v = value_of<double>(vm, "smooth"); v && !(std::isfinite(*v) && *v >= 0)) {
+    std::ostringstream text;
+    text << *v;
+    refuse("smooth", text.str(), "takes 0 or more frames");
+  }
   for (const char* name : {"threads", "decimate", "frames", "first-frame", "stride", "performers"}) {
     if (const int* v = value_of<int>(vm, name); v && *v < 0) refuse(name, std::to_string(*v), "takes 0 or more");
   }

@@ -20,6 +20,35 @@ int windows_per_batch(const NetworkOptions& network, std::int64_t identity_verti
   return static_cast<int>(std::clamp<std::int64_t>(kBatchActivationBudget / per_window, 1, 16));
 }
 
+namespace {
+
+void check_smoothing(double sigma) {
+  if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
+    throw InvalidInput("smoothing must be 0 or more frames, not " + std::to_string(sigma));
+  }
+}
+
+}  // namespace
+
+torch::Tensor smooth_correction(const torch::Tensor& out, const torch::Tensor& pose, double sigma) {
+  check_smoothing(sigma);
+  if (sigma == 0.0) return out;
+  const torch::Tensor correction = out - pose;  // [F, N, 3]
+  const int64_t F = correction.size(0);
+  const int64_t radius = std::min<int64_t>(F - 1, static_cast<int64_t>(std::ceil(3.0 * sigma)));
+  torch::Tensor sum = torch::zeros_like(correction);
+  torch::Tensor total = torch::zeros({F, 1, 1}, correction.options());
+  for (int64_t k = -radius; k <= radius; ++k) {
+    const float w = static_cast<float>(std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma)));
+    // Frame t takes frame t + k where that exists.
+    const int64_t first = std::max<int64_t>(0, -k), last = std::min<int64_t>(F, F - k);
+    if (first >= last) continue;
+    sum.slice(0, first, last).add_(correction.slice(0, first + k, last + k), w);
+    total.slice(0, first, last).add_(w);
+  }
+  return pose + sum / total;
+}
+
 geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Vertices& identity,
                                          const geometry::MeshSequence& motion, const InferenceOptions& options,
                                          const geometry::Faces* template_faces) {
@@ -39,6 +68,12 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
     throw InvalidInput("the motion's faces differ from the model's template (" + std::to_string(motion.F.rows()) +
                        " and " + std::to_string(template_faces->rows()) + " triangles)", {},
                        "the motion must have the template's connectivity");
+  }
+  check_smoothing(options.smoothing);
+  if (options.smoothing != 0.0 && identity.rows() != motion.num_vertices()) {
+    throw InvalidInput("smoothing needs the identity to have the motion's vertices (it has " +
+                           std::to_string(identity.rows()) + ", the motion " + std::to_string(motion.num_vertices()) + ")",
+                       {}, "leave smoothing at 0 for an identity of another topology");
   }
   const torch::Device device = select_device(options.device);
   const int stride = options.stride > 0 ? options.stride : std::max(1, T / 2);
@@ -78,7 +113,8 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
       total.slice(0, s, s + T) += weights;
     }
   }
-  const torch::Tensor out = (sum / total).slice(0, 0, F) + centroids;
+  const torch::Tensor blended = (sum / total).slice(0, 0, F);
+  const torch::Tensor out = smooth_correction(blended, frames.slice(0, 0, F), options.smoothing) + centroids;
   geometry::MeshSequence result;
   result.fps = motion.fps;
   result.F = o.pose_pool == PosePool::kNone ? motion.F : geometry::Faces();

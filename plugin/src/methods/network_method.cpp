@@ -45,6 +45,7 @@ class NetworkMethod final : public TransferMethod {
     const auto start = std::chrono::steady_clock::now();
     network::InferenceOptions inference;
     inference.stride = options_.stride;
+    inference.smoothing = options_.smoothing;
     inference.device = options_.device;
     geometry::MeshSequence out;
     try {

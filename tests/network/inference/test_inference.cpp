@@ -108,5 +108,69 @@ TEST(Inference, BlendingRemovesTheSeamsOfHardCuts) {
   EXPECT_LT(smooth, 0.6 * hard) << smooth << " vs " << hard;
 }
 
+// The correction's smoothing keeps what a low-pass filter must keep and removes frame-to-frame
+// jitter; the pose's own motion passes through untouched, however fast.
+TEST(Inference, SmoothingTheCorrectionKeepsThePoseAndRemovesJitter) {
+  const int64_t F = 30, N = 5;
+  const torch::Tensor t = torch::arange(F, torch::kFloat32).reshape({F, 1, 1});
+  // A fast pose (a jump of 1 m a frame) and a correction that is constant, then one that is linear.
+  const torch::Tensor pose = (t * t).expand({F, N, 3}) + torch::rand({F, N, 3});
+  const torch::Tensor constant = torch::rand({1, N, 3}).expand({F, N, 3});
+  EXPECT_TRUE(torch::allclose(smooth_correction(pose, pose, 3.0), pose, 0, 1e-4));
+  EXPECT_TRUE(torch::allclose(smooth_correction(pose + constant, pose, 2.0), pose + constant, 1e-5, 1e-4));
+  const torch::Tensor linear = 0.01f * t.expand({F, N, 3});
+  const torch::Tensor smoothed = smooth_correction(pose + linear, pose, 2.0) - pose;
+  // A symmetric kernel keeps a line wherever it is whole (3 sigma = 6 frames from either end).
+  EXPECT_TRUE(torch::allclose(smoothed.slice(0, 6, F - 6), linear.slice(0, 6, F - 6), 0, 1e-4));
+  // Jitter of +-1 cm from frame to frame: a sigma of 2 frames leaves almost none of it.
+  const torch::Tensor jitter = 0.01f * (1 - 2 * torch::remainder(t, 2)).expand({F, N, 3});
+  const torch::Tensor left = smooth_correction(pose + jitter, pose, 2.0) - pose;
+  EXPECT_LT(left.slice(0, 6, F - 6).abs().max().item<float>(), 1e-4);
+  EXPECT_LT(left.abs().max().item<float>(), 0.01 * 0.5);  // at the ends too, though less so
+  EXPECT_TRUE(torch::equal(smooth_correction(pose + jitter, pose, 0.0), pose + jitter));
+  expect_error<InvalidInput>([&] { smooth_correction(pose, pose, -1.0); }, {"0 or more", "-1"});
+  expect_error<InvalidInput>([&] { smooth_correction(pose, pose, std::nan("")); }, {"0 or more"});
+}
+
+// Through transfer_sequence: a smoothed sequence moves less from frame to frame than the raw one
+// on a motion that barely moves, keeps its frame count, and an identity of another vertex count is
+// refused by name.
+TEST(Inference, SmoothingInTransferSequence) {
+  torch::manual_seed(7);
+  NetworkOptions o = tiny();
+  o.temporal = Temporal::kNone;
+  o.num_vertices = 42;
+  Generator g(o);
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  geometry::MeshSequence motion;
+  motion.F = base.F;
+  for (int t = 0; t < 20; ++t) motion.push_back(base.V * (1.0 + 0.2 * (t % 2)));  // jumps every frame
+  InferenceOptions raw, smooth;
+  smooth.smoothing = 2.0;
+  const auto x = transfer_sequence(g, base.V, motion, raw), y = transfer_sequence(g, base.V, motion, smooth);
+  ASSERT_EQ(y.num_frames(), 20);
+  // The untrained network's correction flips with the pose; smoothed, it is nearly the same every
+  // frame, so the output's frame-to-frame change is the pose's own, plus little.
+  double raw_gap = 0, smooth_gap = 0;
+  for (int t = 8; t < 12; ++t) {
+    const geometry::Vertices pose_step = motion.frames[t + 1] - motion.frames[t];
+    raw_gap = std::max(raw_gap, (x.frames[t + 1] - x.frames[t] - pose_step).cwiseAbs().maxCoeff());
+    smooth_gap = std::max(smooth_gap, (y.frames[t + 1] - y.frames[t] - pose_step).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(smooth_gap, 0.1 * raw_gap) << smooth_gap << " vs " << raw_gap;
+  smooth.smoothing = -0.5;
+  expect_error<InvalidInput>([&] { transfer_sequence(g, base.V, motion, smooth); }, {"smoothing", "0 or more"});
+  // A model that takes other topologies: smoothing is per vertex, so it needs the motion's count.
+  NetworkOptions any = tiny();
+  any.pose_pool = PosePool::kMax;
+  any.temporal = Temporal::kPointwise;
+  any.pooled_discriminator = true;
+  Generator h(any);
+  smooth.smoothing = 2.0;
+  const geometry::Vertices other = geometry::make_icosphere(0, 0.5).V;
+  EXPECT_EQ(transfer_sequence(h, other, motion, raw).num_vertices(), 12);
+  expect_error<InvalidInput>([&] { transfer_sequence(h, other, motion, smooth); }, {"12", "42", "smoothing at 0"});
+}
+
 }  // namespace
 }  // namespace tstn::network

@@ -92,6 +92,8 @@ TEST(Cli, SemanticallyBadOptionsExitWith2BeforeAnyWork) {
         "--device", "tpu", "--out", out}, "--device tpu"},
       {{"transfer", "--method", "dt", "--body", "procedural:600", "--identity-beta", "0", "--motion", "wave",
         "--threads", "-3", "--out", out}, "--threads -3"},
+      {{"transfer", "--identity-beta", "0", "--motion", "wave", "--smooth", "-2", "--out", out}, "--smooth -2: takes 0 or more"},
+      {{"evaluate", "--data", (dir / "no-data").string(), "--smooth", "inf"}, "--smooth inf"},
       {{"train", "--data", (dir / "no-data").string(), "--width", "5", "--out", (dir / "m.pt").string()}, "width must be at least 8"},
       {{"render", (dir / "none.obj").string(), "--width", "0", "--out", (dir / "x.png").string()}, "--width 0"},
   };
@@ -256,6 +258,15 @@ TEST(Cli, GenerateTrainTransfer) {
   ASSERT_EQ(r.code, kSuccess) << r.err;
   const geometry::MeshSequence out = geometry::read_sequence((dir / "out").string());
   EXPECT_EQ(out.num_frames(), 6);
+  // --smooth reaches the network: the same frame count, and frames that differ from the raw ones.
+  const Result smoothed = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
+                                "--frames", "6", "--smooth", "2", "--out", (dir / "smooth").string(), "--threads", "1"});
+  ASSERT_EQ(smoothed.code, kSuccess) << smoothed.err;
+  const geometry::MeshSequence smooth = geometry::read_sequence((dir / "smooth").string());
+  ASSERT_EQ(smooth.num_frames(), 6);
+  double moved = 0;
+  for (int f = 0; f < 6; ++f) moved = std::max(moved, (smooth.frames[f] - out.frames[f]).cwiseAbs().maxCoeff());
+  EXPECT_GT(moved, 0.0);
   // A motion of another template is refused with both vertex counts.
   ASSERT_EQ(tstn({"animate", "--body", "procedural:800", "--frames", "4", "-o", (dir / "other").string()}).code, kSuccess);
   const Result m = tstn({"transfer", "--model", model, "--identity", (dir / "other" / "frame_0000.ply").string(),

@@ -20,6 +20,7 @@ struct MethodOptions {
   std::string model;            // networks: checkpoint file (tstn: empty means the shipped model)
   std::string device = "cpu";   // networks: cpu, cuda, cuda:N or auto
   int stride = 0;               // networks: frames between windows (0: half a window)
+  double smoothing = 0.0;       // networks: the correction low-passed over frames (InferenceOptions)
   // needs_body_parts: the template's body parts (BodyModel::part_labels and the skeleton's parents).
   std::vector<int> part_labels;
   std::vector<int> part_parents;
@@ -30,7 +31,7 @@ struct MethodOptions {
 struct MethodInfo {
   std::string name;              // the registry name
   std::string summary;           // one line, for --help and listings
-  bool is_network = false;       // a learned model: takes MethodOptions::model, device and stride
+  bool is_network = false;       // a learned model: takes MethodOptions::model, device, stride and smoothing
   bool has_default_model = false;  // is_network: the shipped model serves when no model is given
   bool needs_body_parts = false; // MethodOptions::part_labels and part_parents must be set
   bool needs_source_rest = false;  // set_source_rest() before transfer()

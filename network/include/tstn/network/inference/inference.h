@@ -21,7 +21,17 @@ struct InferenceOptions {
   // at N 6890, width 1024 (tstn bench network; docs/performance.md), and held 8.0 GiB there.
   int windows_per_batch = 0;
   std::string device = "cpu";
+  // Beyond the paper: the network's correction (its output minus the pose frame) low-passed over
+  // time by a Gaussian of this many frames' standard deviation, cut at 3 sigma and renormalised at
+  // the sequence's ends; 0 leaves it as predicted. The pose's own motion passes unfiltered, so a
+  // fast limb does not lag; what is removed is the correction's frame-to-frame jitter. Needs the
+  // identity to have the motion's vertex count (the correction is per vertex).
+  double smoothing = 0.0;
 };
+
+// The correction `out - pose` (both [F, N, 3]) low-passed over frames as InferenceOptions::smoothing
+// describes, added back to `pose`. Throws tstn::InvalidInput for a negative or non-finite sigma.
+torch::Tensor smooth_correction(const torch::Tensor& out, const torch::Tensor& pose, double sigma);
 
 // The automatic batch on a GPU: 32 Mi floats (128 MiB) for the widest activation.
 constexpr std::int64_t kBatchActivationBudget = std::int64_t{1} << 25;
