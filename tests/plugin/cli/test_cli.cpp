@@ -258,14 +258,15 @@ TEST(Cli, GenerateTrainTransfer) {
   ASSERT_EQ(r.code, kSuccess) << r.err;
   const geometry::MeshSequence out = geometry::read_sequence((dir / "out").string());
   EXPECT_EQ(out.num_frames(), 6);
-  // --smooth reaches the network: the same frame count, and frames that differ from the raw ones.
-  const Result smoothed = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
-                                "--frames", "6", "--smooth", "2", "--out", (dir / "smooth").string(), "--threads", "1"});
-  ASSERT_EQ(smoothed.code, kSuccess) << smoothed.err;
-  const geometry::MeshSequence smooth = geometry::read_sequence((dir / "smooth").string());
-  ASSERT_EQ(smooth.num_frames(), 6);
+  // --smooth (2 by default) reaches the network: the same frame count, and frames that differ from
+  // the raw ones.
+  const Result unsmoothed = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
+                                  "--frames", "6", "--smooth", "0", "--out", (dir / "raw").string(), "--threads", "1"});
+  ASSERT_EQ(unsmoothed.code, kSuccess) << unsmoothed.err;
+  const geometry::MeshSequence raw = geometry::read_sequence((dir / "raw").string());
+  ASSERT_EQ(raw.num_frames(), 6);
   double moved = 0;
-  for (int f = 0; f < 6; ++f) moved = std::max(moved, (smooth.frames[f] - out.frames[f]).cwiseAbs().maxCoeff());
+  for (int f = 0; f < 6; ++f) moved = std::max(moved, (raw.frames[f] - out.frames[f]).cwiseAbs().maxCoeff());
   EXPECT_GT(moved, 0.0);
   // A motion of another template is refused with both vertex counts.
   ASSERT_EQ(tstn({"animate", "--body", "procedural:800", "--frames", "4", "-o", (dir / "other").string()}).code, kSuccess);
