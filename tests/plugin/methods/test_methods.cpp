@@ -9,6 +9,7 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/methods/default_model.h"
 #include "tstn/methods/registry.h"
+#include "tstn/network/model/checkpoint.h"
 #include "tstn/network/training/trainer.h"
 #include "planted_hand.h"
 #include "test_support.h"
@@ -142,7 +143,19 @@ TEST(Methods, NetworksLoadTheirModels) {
   tstn->prepare();
   EXPECT_TRUE(tstn->prepared());
   // npt refuses a temporal model, naming what it found.
-  auto npt = create_method_from_spec("npt:" + shipped.string());
+  test::TempDir dir;
+  network::LoadedModel temporal;
+  network::NetworkOptions& o = temporal.info.network;
+  o.window = 4;  // E_t global by default
+  o.num_vertices = body().num_vertices();
+  o.width = 16;
+  o.global_hidden = 16;
+  o.lstm_hidden = 8;
+  o.lstm_layers = 1;
+  temporal.generator = network::Generator(o);
+  temporal.faces = body().faces();
+  network::save_model(temporal, dir / "t4.pt");
+  auto npt = create_method_from_spec("npt:" + (dir / "t4.pt").string());
   expect_error<ModelError>([&] { npt->prepare(); }, {"single-frame", "window 4"});
   expect_error<InvalidInput>([&] { create_method("npt")->prepare(); }, {"npt needs a model file"});
   // The shipped model's template is not this test's 600-vertex body: refused with both counts.
