@@ -286,9 +286,23 @@ TEST(Checkpoints, AFlippedBitInAWeightIsCaughtByTheChecksum) {
   out.write("generator", g);
   out.save_to((dir / "flipped.pt").string());
   expect_error<ModelError>([&] { load_model(dir / "flipped.pt"); }, {"flipped.pt", "checksum"});
-  // An inference-only copy keeps a checksum of its own, and the shipped kind without one still loads.
+  // An inference-only copy keeps a checksum of its own.
   save_model(load_model(dir / "m.pt"), dir / "ship.pt");
   EXPECT_EQ(load_model(dir / "ship.pt").info.checksum, m.info.checksum);
+  // A checkpoint written before tstn kept a checksum (no such line in its metadata) still loads.
+  std::string text = meta.toStringRef();
+  const auto at = text.find("checksum=");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find('\n', at) - at + 1);
+  torch::serialize::OutputArchive old, og;
+  load_model(dir / "m.pt").generator->save(og);
+  old.write("meta", c10::IValue(text));
+  old.write("faces", to_tensor(m.faces));
+  old.write("generator", og);
+  old.save_to((dir / "old.pt").string());
+  const LoadedModel legacy = load_model(dir / "old.pt");
+  EXPECT_TRUE(legacy.info.checksum.empty());
+  EXPECT_EQ(legacy.info.network.width, m.info.network.width);
 }
 
 TEST(Checkpoints, AnArchitectureOutOfRangeIsRefusedNamingTheFile) {
