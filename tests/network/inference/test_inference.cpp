@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <functional>
+
 #include "network_fixtures.h"
 #include "test_support.h"
 #include "tstn/geometry/core/error.h"
@@ -42,16 +44,27 @@ TEST(Inference, AnyLengthAndClearMismatches) {
   expect_error<InvalidInput>([&] { transfer_sequence(g, base.V, flipped, {}, &base.F); }, {"faces differ"});
 }
 
-TEST(Inference, FrameIndependentModelsGiveTheSameAnswerForAnyStride) {
-  torch::manual_seed(5);
+// An untrained generator without a temporal encoder on the 42-vertex icosphere, seeded.
+Generator frame_independent(std::uint64_t seed) {
+  torch::manual_seed(seed);
   NetworkOptions o = tiny();
   o.temporal = Temporal::kNone;
   o.num_vertices = 42;
-  Generator g(o);
-  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  return Generator(o);
+}
+
+// The icosphere's frames, frame t scaled by scale(t).
+geometry::MeshSequence scaled_sphere(const geometry::Mesh& base, int frames, const std::function<double(int)>& scale) {
   geometry::MeshSequence motion;
   motion.F = base.F;
-  for (int t = 0; t < 9; ++t) motion.push_back(base.V * (1.0 + 0.1 * std::sin(t)));
+  for (int t = 0; t < frames; ++t) motion.push_back(base.V * scale(t));
+  return motion;
+}
+
+TEST(Inference, FrameIndependentModelsGiveTheSameAnswerForAnyStride) {
+  Generator g = frame_independent(5);
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  const geometry::MeshSequence motion = scaled_sphere(base, 9, [](int t) { return 1.0 + 0.1 * std::sin(t); });
   InferenceOptions a, b;
   a.stride = 1;
   b.stride = 4;
@@ -132,19 +145,13 @@ TEST(Inference, SmoothingTheCorrectionKeepsThePoseAndRemovesJitter) {
   expect_error<InvalidInput>([&] { smooth_correction(pose, pose, std::nan("")); }, {"0 or more"});
 }
 
-// Through transfer_sequence: a smoothed sequence moves less from frame to frame than the raw one
-// on a motion that barely moves, keeps its frame count, and an identity of another vertex count is
-// refused by name.
+// Through transfer_sequence, on a pose that jumps every frame: smoothed, the output moves as the pose
+// does and the correction hardly at all; a negative sigma, and an identity of another vertex count
+// for a pooled model, are refused by name.
 TEST(Inference, SmoothingInTransferSequence) {
-  torch::manual_seed(7);
-  NetworkOptions o = tiny();
-  o.temporal = Temporal::kNone;
-  o.num_vertices = 42;
-  Generator g(o);
+  Generator g = frame_independent(7);
   const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
-  geometry::MeshSequence motion;
-  motion.F = base.F;
-  for (int t = 0; t < 20; ++t) motion.push_back(base.V * (1.0 + 0.2 * (t % 2)));  // jumps every frame
+  const geometry::MeshSequence motion = scaled_sphere(base, 20, [](int t) { return 1.0 + 0.2 * (t % 2); });
   InferenceOptions raw, smooth;
   smooth.smoothing = 2.0;
   const auto x = transfer_sequence(g, base.V, motion, raw), y = transfer_sequence(g, base.V, motion, smooth);
