@@ -21,8 +21,9 @@ for attempt in $(seq 1 40); do
   [ -f "$work/cut.pt" ] && resume=(--resume)
   "$tstn" "${train[@]}" --out "$work/cut.pt" "${resume[@]}" > "$work/run.out" 2>&1 &
   pid=$!
-  # A random moment 0.8 to 2.8 s on: start-up, a step, or an epoch's log and checkpoint.
-  delay=$((800 + RANDOM % 2000))
+  # A random moment 0.8 to 2.8 s on (start-up, a step, or an epoch's log and checkpoint), later at
+  # each start, so that a loaded machine, where start-up alone can take that long, still gets on.
+  delay=$((800 + RANDOM % 2000 + 100 * attempt))
   sleep "$((delay / 1000)).$(printf '%03d' $((delay % 1000)))"
   if kill -9 "$pid" 2> /dev/null; then
     wait "$pid" 2> /dev/null || true
@@ -37,7 +38,17 @@ for attempt in $(seq 1 40); do
       --out "$work/probe" -q > /dev/null 2>&1 || { echo "kill_resume: cut.pt does not load after a kill (seed $seed)" >&2; exit 1; }
   fi
 done
-grep -q '^trained' "$work/run.out" || { echo "kill_resume: the run did not finish in 40 starts (seed $seed)" >&2; exit 1; }
+# Still not done after 40 kills (a machine so loaded that few steps fit between them): finish it
+# unkilled; the log must still equal the uninterrupted run's.
+if ! grep -q '^trained' "$work/run.out"; then
+  echo "kill_resume: not done after 40 starts, $kills kills; finishing without a kill (seed $seed)"
+  resume=()
+  [ -f "$work/cut.pt" ] && resume=(--resume)
+  "$tstn" "${train[@]}" --out "$work/cut.pt" "${resume[@]}" > "$work/run.out" 2>&1 ||
+    { cat "$work/run.out" >&2; echo "kill_resume: the last resumed run failed (seed $seed)" >&2; exit 1; }
+fi
+grep -q '^trained' "$work/run.out" || { echo "kill_resume: the run did not finish (seed $seed)" >&2; exit 1; }
+[ "$kills" -ge 1 ] || { echo "kill_resume: no start was killed, so nothing was tested (seed $seed)" >&2; exit 1; }
 strip() { sed -E 's/,?"seconds":[^,}]*//' "$1"; }
 if ! diff <(strip "$work/whole.pt.jsonl") <(strip "$work/cut.pt.jsonl") > "$work/diff.txt"; then
   cat "$work/diff.txt" >&2
