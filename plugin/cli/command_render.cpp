@@ -27,7 +27,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("yaw", po::value<double>()->default_value(0.0), "turn about +Y in degrees; 0 shows the front")
       ("pitch", po::value<double>()->default_value(0.0), "tilt in degrees")
       ("width", po::value<int>()->default_value(800), "image width in pixels")
-      ("height", po::value<int>()->default_value(800), "image height in pixels");
+      ("height", po::value<int>()->default_value(800), "image height in pixels (with --frames: each row's)");
   positional.add("inputs", -1);
 }
 
