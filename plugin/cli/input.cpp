@@ -113,17 +113,19 @@ std::vector<int> subjects_from(const po::variables_map& vm, const char* name) {
 
 void validate_options(const po::variables_map& vm) {
   if (const std::string* up = value_of<std::string>(vm, "up")) up_from(*up);
-  for (const char* name : {"fps", "seconds", "speed", "scan-scale"}) {
-    if (const double* v = value_of<double>(vm, name); v && !(std::isfinite(*v) && *v > 0)) {
+  // Finite numbers, above 0 or (allow_zero) at least 0.
+  struct Bound {
+    const char* name;
+    bool allow_zero;
+  };
+  for (const Bound& b : {Bound{"fps", false}, Bound{"seconds", false}, Bound{"speed", false},
+                         Bound{"scan-scale", false}, Bound{"smooth", true}}) {
+    const double* v = value_of<double>(vm, b.name);
+    if (v && !(std::isfinite(*v) && (*v > 0 || (b.allow_zero && *v == 0)))) {
       std::ostringstream text;
       text << *v;
-      refuse(name, text.str(), "takes a positive number");
+      refuse(b.name, text.str(), b.allow_zero ? "takes 0 or more" : "takes a positive number");
     }
-  }
-  if (const double* v = value_of<double>(vm, "smooth"); v && !(std::isfinite(*v) && *v >= 0)) {
-    std::ostringstream text;
-    text << *v;
-    refuse("smooth", text.str(), "takes 0 or more frames");
   }
   for (const char* name : {"threads", "decimate", "frames", "first-frame", "stride", "performers"}) {
     if (const int* v = value_of<int>(vm, name); v && *v < 0) refuse(name, std::to_string(*v), "takes 0 or more");

@@ -40,9 +40,8 @@ torch::Tensor smooth_correction(const torch::Tensor& out, const torch::Tensor& p
   torch::Tensor total = torch::zeros({F, 1, 1}, correction.options());
   for (int64_t k = -radius; k <= radius; ++k) {
     const float w = static_cast<float>(std::exp(-0.5 * static_cast<double>(k * k) / (sigma * sigma)));
-    // Frame t takes frame t + k where that exists.
+    // Frame t takes frame t + k where that exists (never an empty range: |k| < F).
     const int64_t first = std::max<int64_t>(0, -k), last = std::min<int64_t>(F, F - k);
-    if (first >= last) continue;
     sum.slice(0, first, last).add_(correction.slice(0, first + k, last + k), w);
     total.slice(0, first, last).add_(w);
   }
