@@ -4,23 +4,32 @@
 # stopped (datasets and tables are written atomically and skipped when present; training resumes
 # from its checkpoint, exactly).
 #
-#   scripts/benchmark.sh [--scale cpu|tiny] [--out DIR] [--tstn PATH] [--data SHARED_DATA]
+#   scripts/benchmark.sh [--scale cpu|tiny] [--out DIR] [--tstn PATH] [--data SHARED_DATA] [--jobs N]
 #
 # cpu: the MakeHuman body decimated to 2,000 vertices, the CMU clips, 18/9 identities, soft-tissue
-# dynamics, every configuration 20 epochs x 100 steps (about 10 minutes each on 2 cores).
+# dynamics, every configuration 30 epochs x 100 steps, model selection on training subject 7 (held
+# out of training). Two trainings run at once on one thread each (--jobs; 12 to 20 minutes each
+# on 2 cores); their output goes to runs/NAME.log.
 # tiny: the same pipeline in a minute on the procedural body, for CI (tests/CMakeLists.txt).
+#
+# Every configuration but "paper" uses the recipe of issue 15 (docs/results.md): global codes, an
+# MLP decoder, a displacement output, warm-up, cosine decay and clipping, L_rec plus L_vel at
+# weight 30. "paper" is the paper's configuration (SPAdaIN decoder, absolute output, every loss) at
+# the same budget, so that each change is measured against it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scale=cpu
 out=benchmark-run
 tstn=$root/build/plugin/tstn
 shared=$root/../shared/data
+jobs=2
 while [ $# -gt 0 ]; do
   case "$1" in
     --scale) scale=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --tstn) tstn=$2; shift 2 ;;
     --data) shared=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
     *) echo "benchmark.sh: unknown argument $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
@@ -44,7 +53,7 @@ case "$scale" in
     # Every shared clip, whole, split by CMU subject (docs/benchmark.md), five performers per clip.
     generate=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions "$shared/mocap/cmu" "$shared/mocap/cmu-cc"
               --frames 0 --skip 1 --validation-subjects 6,131 --performers 5)
-    schedule=(--epochs 20 --steps 100 --validation 64)
+    schedule=(--epochs 30 --steps 100 --validation 48 --selection-subjects 7)
     pairs=12
     ;;
   tiny)
@@ -54,33 +63,66 @@ case "$scale" in
     ;;
   *) echo "benchmark.sh: --scale is cpu or tiny, got $scale" >&2; exit 2 ;;
 esac
-network=(--width 128 --global-hidden 256 --lstm-hidden 128 --lstm-layers 2 --threads 2)
+case "$jobs" in
+  ''|*[!0-9]*|0) echo "benchmark.sh: --jobs takes a positive integer, got '$jobs'" >&2; exit 2 ;;
+esac
+threads=$(( $(nproc) / jobs ))
+[ "$threads" -ge 1 ] || threads=1
+# The paper's generator and losses (tstn train's defaults) at width 128, and the recipe.
+paper=(--width 128 --global-hidden 256 --lstm-hidden 128 --lstm-layers 2)
+recipe=(--rest-identity --width 128 --global-codes --decoder mlp --output displacement --schedule cosine
+        --warmup 200 --clip 1)
+temporal=(--window 4 --batch 2 --temporal global --w-vel 30)
+# tstn train's loss weights are the paper's (1 each); the recipe turns L_int, L_ext and L_adv off.
+rec=(--w-int 0 --w-ext 0 --w-adv 0)
 
 [ -f "$data/manifest.json" ] || "$tstn" generate "${generate[@]}" --out "$data" -q
 
-# name: extra training options. "tstn_s1" is also the full-loss row of Table 2 and T = 4 of Table 3.
+# name: its options. "tstn_s1" is also the first row of Table 2 and T = 4 of Table 3. Each window
+# length takes about 8 frames a step (the batch times T), as the single-frame batch of 8 does.
 configs=(
-  "tstn_s1:--window 4 --seed 1"
-  "tstn_s2:--window 4 --seed 2"
-  "npt_s1:--window 1 --temporal none --seed 1"
-  "npt_s2:--window 1 --temporal none --seed 2"
-  "rec:--window 4 --seed 1 --w-int 0 --w-ext 0 --w-adv 0"
-  "rec_adv:--window 4 --seed 1 --w-int 0 --w-ext 0"
-  "rec_adv_int:--window 4 --seed 1 --w-ext 0"
-  "T1:--window 1 --seed 1"
-  "T2:--window 2 --seed 1"
-  "T3:--window 3 --seed 1"
-  "T5:--window 5 --seed 1"
+  "tstn_s1:${recipe[*]} ${rec[*]} ${temporal[*]} --seed 1"
+  "tstn_s2:${recipe[*]} ${rec[*]} ${temporal[*]} --seed 2"
+  "npt_s1:${recipe[*]} ${rec[*]} --window 1 --temporal none --batch 8 --seed 1"
+  "npt_s2:${recipe[*]} ${rec[*]} --window 1 --temporal none --batch 8 --seed 2"
+  "paper_s1:${paper[*]} --window 4 --seed 1"
+  "adv_int_ext:${recipe[*]} ${temporal[*]} --seed 1"
+  "adv_int:${recipe[*]} ${temporal[*]} --seed 1 --w-ext 0"
+  "adv:${recipe[*]} ${temporal[*]} --seed 1 --w-ext 0 --w-int 0"
+  "T1:${recipe[*]} ${rec[*]} --window 1 --batch 8 --temporal global --seed 1"
+  "T2:${recipe[*]} ${rec[*]} --window 2 --batch 4 --temporal global --w-vel 30 --seed 1"
+  "T3:${recipe[*]} ${rec[*]} --window 3 --batch 3 --temporal global --w-vel 30 --seed 1"
+  "T5:${recipe[*]} ${rec[*]} --window 5 --batch 2 --temporal global --w-vel 30 --seed 1"
 )
+# Up to --jobs trainings at once; each resumes from its checkpoint when one exists. A failed one
+# fails the script once every other has finished.
+pids=()
+names=()
 for config in "${configs[@]}"; do
   name=${config%%:*}
   read -r -a extra <<< "${config#*:}"
   checkpoint=$out/runs/$name.pt
   resume=()
   [ -f "$checkpoint" ] && resume=(--resume)
-  echo "== train $name (${extra[*]})"
-  "$tstn" train --data "$data" --out "$checkpoint" "${network[@]}" "${schedule[@]}" "${extra[@]}" "${resume[@]}"
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 2; done
+  echo "== train $name (${extra[*]}), log in $out/runs/$name.log"
+  "$tstn" train --data "$data" --out "$checkpoint" "${schedule[@]}" --threads "$threads" "${extra[@]}" \
+    "${resume[@]}" > "$out/runs/$name.log" 2>&1 &
+  pids+=("$!")
+  names+=("$name")
 done
+failed=()
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || failed+=("${names[$i]}")
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  for name in "${failed[@]}"; do
+    echo "benchmark.sh: training $name failed; its log, $out/runs/$name.log, ends with:" >&2
+    tail -n 5 "$out/runs/$name.log" >&2
+  done
+  echo "benchmark.sh: rerun the same command to resume" >&2
+  exit 1
+fi
 
 m() { echo "$1=tstn:$out/runs/$2.pt"; }
 # A table folder appears only once its evaluation has succeeded, so a rerun redoes a failed one.
@@ -95,9 +137,11 @@ evaluate() {
   mv "$out/tables/$table.partial" "$out/tables/$table"
 }
 evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" \
-  npt2=npt:"$out/runs/npt_s2.pt" dt cpst truth
-evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec rec)" "$(m +L_adv rec_adv)" "$(m +L_int rec_adv_int)" "$(m +L_ext tstn_s1)"
-evaluate table3 --title "Table 3: window length T (all losses)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
+  npt2=npt:"$out/runs/npt_s2.pt" "$(m paper paper_s1)" dt cpst truth
+evaluate table1_smooth --title "Table 1 at --smooth 2 (the networks, Val)" --splits val --heat-maps 0 --smooth 2 \
+  "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" npt2=npt:"$out/runs/npt_s2.pt" "$(m paper paper_s1)"
+evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec+L_vel tstn_s1)" "$(m +L_adv adv)" "$(m +L_int adv_int)" "$(m +L_ext adv_int_ext)"
+evaluate table3 --title "Table 3: window length T (L_rec, and L_vel from T = 2)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
 # Training curves of every configuration.
 logs=()
 for config in "${configs[@]}"; do name=${config%%:*}; logs+=("$name=$out/runs/$name.pt.jsonl"); done
