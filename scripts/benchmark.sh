@@ -8,8 +8,9 @@
 #
 # cpu: the MakeHuman body decimated to 2,000 vertices, the CMU clips, 18/9 identities, soft-tissue
 # dynamics, every configuration 30 epochs x 100 steps, model selection on training subject 7 (held
-# out of training). Two trainings run at once on one thread each (--jobs; 12 to 20 minutes each
-# on 2 cores); their output goes to runs/NAME.log.
+# out of training). Two trainings run at once on one thread each (--jobs): 10 to 15 minutes each
+# for the recipe, 24 for the paper's configuration and 39 with L_ext, on 2 cores, about 2 hours
+# in all, then 18 minutes of evaluation. Each training's output goes to runs/NAME.log.
 # tiny: the same pipeline in a minute on the procedural body, for CI (tests/CMakeLists.txt).
 #
 # Every configuration but "paper" uses the recipe of issue 15 (docs/results.md): global codes, an

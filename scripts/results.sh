@@ -125,6 +125,15 @@ tmp=$out.partial.$$
   echo "are not copied here (see the reading), and they are not comparable with these: other bodies, other"
   echo "motions, and a network of width 1024 trained for 10⁶ steps."
   echo
+  if [ -f "$tables/table1_smooth/table.md" ]; then
+    echo "### The networks at \`--smooth 2\`"
+    echo
+    echo "The same networks on Val with their correction to the pose low-passed over time (a Gaussian of"
+    echo "2 frames; \`tstn transfer\`'s default, off in the table above)."
+    echo
+    table_md table1_smooth
+    echo
+  fi
   echo "### Seed spread"
   echo
   echo "The same configuration trained with seeds 1 and 2 (all other configurations use seed 1)."
@@ -148,7 +157,8 @@ tmp=$out.partial.$$
   echo
   echo "## Training"
   echo
-  echo "Wall time is the sum of the epochs' times in each log (steps and validation, 2 threads)."
+  echo "Wall time is the sum of the epochs' times in each log (steps and validation). scripts/benchmark.sh"
+  echo "runs \`--jobs\` trainings at once (2 by default), with the cores shared out between them."
   echo
   training
   echo
