@@ -73,7 +73,8 @@ threads=$(( $(nproc) / jobs ))
 paper=(--width 128 --global-hidden 256 --lstm-hidden 128 --lstm-layers 2)
 recipe=(--rest-identity --width 128 --global-codes --decoder mlp --output displacement --schedule cosine
         --warmup 200 --clip 1)
-temporal=(--window 4 --batch 2 --temporal global --w-vel 30)
+motion=(--temporal global --w-vel 30)
+temporal=(--window 4 --batch 2 "${motion[@]}")
 # tstn train's loss weights are the paper's (1 each); the recipe turns L_int, L_ext and L_adv off.
 rec=(--w-int 0 --w-ext 0 --w-adv 0)
 
@@ -91,9 +92,9 @@ configs=(
   "adv_int:${recipe[*]} ${temporal[*]} --seed 1 --w-ext 0"
   "adv:${recipe[*]} ${temporal[*]} --seed 1 --w-ext 0 --w-int 0"
   "T1:${recipe[*]} ${rec[*]} --window 1 --batch 8 --temporal global --seed 1"
-  "T2:${recipe[*]} ${rec[*]} --window 2 --batch 4 --temporal global --w-vel 30 --seed 1"
-  "T3:${recipe[*]} ${rec[*]} --window 3 --batch 3 --temporal global --w-vel 30 --seed 1"
-  "T5:${recipe[*]} ${rec[*]} --window 5 --batch 2 --temporal global --w-vel 30 --seed 1"
+  "T2:${recipe[*]} ${rec[*]} --window 2 --batch 4 ${motion[*]} --seed 1"
+  "T3:${recipe[*]} ${rec[*]} --window 3 --batch 3 ${motion[*]} --seed 1"
+  "T5:${recipe[*]} ${rec[*]} --window 5 --batch 2 ${motion[*]} --seed 1"
 )
 # Up to --jobs trainings at once; each resumes from its checkpoint when one exists. A failed one
 # fails the script once every other has finished.
@@ -137,10 +138,10 @@ evaluate() {
   rm -rf "$out/tables/$table"
   mv "$out/tables/$table.partial" "$out/tables/$table"
 }
-evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" \
-  npt2=npt:"$out/runs/npt_s2.pt" "$(m paper paper_s1)" dt cpst truth
-evaluate table1_smooth --title "Table 1 at --smooth 2 (the networks, Val)" --splits val --heat-maps 0 --smooth 2 \
-  "$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" npt2=npt:"$out/runs/npt_s2.pt" "$(m paper paper_s1)"
+networks=("$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" npt2=npt:"$out/runs/npt_s2.pt"
+          "$(m paper paper_s1)")
+evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "${networks[@]}" dt cpst truth
+evaluate table1_smooth --title "Table 1 at --smooth 2 (the networks, Val)" --splits val --heat-maps 0 --smooth 2 "${networks[@]}"
 evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec+L_vel tstn_s1)" "$(m +L_adv adv)" "$(m +L_int adv_int)" "$(m +L_ext adv_int_ext)"
 evaluate table3 --title "Table 3: window length T (L_rec, and L_vel from T = 2)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"
 # Training curves of every configuration.
