@@ -55,11 +55,43 @@ void check_utf8(const std::string& text, const char* what) {
 
 }  // namespace
 
+void check_plain_name(const std::string& name, const char* what, const std::string& file) {
+  const bool plain = !name.empty() && name.size() <= 96 && name[0] != '.' &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                              c == '-' || c == '.';
+                     });
+  if (!plain) {
+    throw InvalidInput(std::string(what) + " \"" + printable(name.substr(0, 96)) + (name.size() > 96 ? "..." : "") +
+                           "\" is not a plain name",
+                       {file}, "names become file names inside the dataset folder: use 1 to 96 of A-Z a-z 0-9 _ - . "
+                               "(not starting with .)");
+  }
+}
+
+bool is_dataset_file(const std::string& relative) {
+  if (relative == "faces.i32") return true;
+  for (const char* folder : {"rest/", "seq/"}) {
+    const std::string prefix = folder;
+    if (relative.size() > prefix.size() + 4 && relative.compare(0, prefix.size(), prefix) == 0 &&
+        relative.compare(relative.size() - 4, 4, ".f32") == 0) {
+      const std::string stem = relative.substr(prefix.size(), relative.size() - prefix.size() - 4);
+      try {
+        check_plain_name(stem, "", "");
+      } catch (const InvalidInput&) {
+        return false;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
 nlohmann::json spec_to_json(const DatasetSpec& spec) {
   check_utf8(spec.body, "the body description");
-  for (const auto& i : spec.identities) check_utf8(i.name, "an identity's name");
+  for (const auto& i : spec.identities) check_plain_name(i.name, "an identity's name", "");
   for (const auto& m : spec.motions) {
-    check_utf8(m.name, "a motion's name");
+    check_plain_name(m.name, "a motion's name", "");
     check_utf8(m.source, "the motion source");
   }
   nlohmann::ordered_json j;
@@ -132,6 +164,8 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
   if (!(spec.fps > 0) || spec.frames_per_motion < 0 || spec.identities.empty() || spec.motions.empty()) {
     throw InvalidInput("the manifest needs a positive fps, a frame count of 0 or more, identities and motions", {file});
   }
+  for (const auto& i : spec.identities) check_plain_name(i.name, "an identity's name", file);
+  for (const auto& m : spec.motions) check_plain_name(m.name, "a motion's name", file);
   for (const auto& m : spec.motions) {
     for (const auto& name : m.performers) {
       const bool known = std::any_of(spec.identities.begin(), spec.identities.end(),
@@ -415,11 +449,50 @@ MeshSequence pose_sequence(const DatasetSpec& spec, const MotionSpec& m, const B
 
 }  // namespace
 
+namespace {
+
+// What replace may remove: only a folder that tstn generate wrote, holding nothing else. Throws
+// tstn::IoError naming the first entry that tstn did not write.
+void check_replaceable(const fs::path& folder) {
+  std::error_code ec;
+  const auto status = fs::symlink_status(folder, ec);
+  const ErrorLocation where{folder.string()};
+  const char* keep = "tstn replaces only a dataset it wrote; choose another --out, or move the folder away yourself";
+  if (!fs::is_directory(status)) throw IoError("exists and is not a dataset folder", where, keep);
+  auto foreign = [&](const fs::path& entry) {
+    throw IoError("is not a tstn dataset: it holds '" + entry.lexically_relative(folder).string() +
+                      "', which tstn did not write",
+                  where, keep);
+  };
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    const auto s = e.symlink_status();
+    if ((name == "manifest.json" || name == "faces.i32") && fs::is_regular_file(s)) continue;
+    if ((name == "rest" || name == "seq") && fs::is_directory(s)) {
+      for (const auto& f : fs::directory_iterator(e.path())) {
+        if (!fs::is_regular_file(f.symlink_status()) || !internal::is_dataset_file(name + "/" + f.path().filename().string())) {
+          foreign(f.path());
+        }
+      }
+      continue;
+    }
+    foreign(e.path());
+  }
+  try {
+    (void)read_dataset_spec(folder);
+  } catch (const Error&) {
+    throw IoError("is not a tstn dataset: its manifest.json is missing or not a dataset manifest", where, keep);
+  }
+}
+
+}  // namespace
+
 void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const ProgressCallback& progress,
                       bool replace) {
   std::error_code ec;
-  if (fs::exists(folder, ec) && !replace) {
-    throw IoError("the dataset folder exists already", {folder.string()}, "choose another --out or pass --force");
+  if (fs::exists(fs::symlink_status(folder, ec))) {
+    if (!replace) throw IoError("the dataset folder exists already", {folder.string()}, "choose another --out or pass --force");
+    check_replaceable(folder);
   }
   (void)internal::spec_to_json(spec);  // refuses names the manifest cannot hold, before any work
   const BodyModel::Ptr body = load_body_model(spec.body, spec.decimate);

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <string_view>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -13,6 +15,7 @@
 #include "tstn/geometry/core/error.h"
 #include "dataset_format.h"
 #include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/core/random.h"
 
 namespace fs = std::filesystem;
@@ -24,12 +27,22 @@ namespace {
 class Mapping {
  public:
   explicit Mapping(const fs::path& path) : path_(path) {
-    const int fd = ::open(path.c_str(), O_RDONLY);
-    if (fd < 0) throw IoError("cannot open the dataset file", {path.string()}, "the dataset is incomplete; regenerate it");
+    // Not through a link (a dataset's files stay inside its folder), and without blocking on a
+    // FIFO, which the regular-file check then refuses.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+      throw IoError(errno == ELOOP ? "the dataset file is a symbolic link" : "cannot open the dataset file",
+                    {path.string()}, "a dataset's files are regular files inside its folder; regenerate it");
+    }
     struct stat st;
     if (::fstat(fd, &st) != 0) {
       ::close(fd);
       throw IoError("cannot stat the dataset file", {path.string()});
+    }
+    if (!S_ISREG(st.st_mode)) {
+      ::close(fd);
+      throw IoError("the dataset file is not a regular file (a pipe, device or folder)", {path.string()},
+                    "a dataset's files are regular files; regenerate it");
     }
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ > 0) {
@@ -90,6 +103,11 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   try {
     d.vertices = manifest.at("vertices").get<Eigen::Index>();
     for (auto it = manifest.at("files").begin(); it != manifest.at("files").end(); ++it) {
+      if (!internal::is_dataset_file(it.key())) {
+        throw ModelError("the manifest lists the file \"" + internal::printable(it.key().substr(0, 120)) +
+                             "\", which is not a dataset file name (faces.i32, rest/NAME.f32, seq/NAME.f32)",
+                         {mfile}, "the manifest is damaged or hostile; regenerate the dataset with tstn generate");
+      }
       sizes[it.key()] = it.value().at("bytes").get<std::size_t>();
       d.checksums[it.key()] = it.value().at("fnv1a64").get<std::string>();
     }
@@ -100,6 +118,15 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   if (d.vertices < 3 || d.vertices > std::numeric_limits<int32_t>::max()) {
     throw ModelError("the manifest says the template has " + std::to_string(d.vertices) + " vertices", {mfile},
                      "the dataset is damaged; regenerate it with tstn generate");
+  }
+  // The sub-folders themselves must not lead elsewhere.
+  for (const char* sub : {"rest", "seq"}) {
+    std::error_code ec;
+    const auto status = fs::symlink_status(folder / sub, ec);
+    if (fs::exists(status) && !fs::is_directory(status)) {
+      throw IoError("is not a folder (a link or a file)", {(folder / sub).string()},
+                    "a dataset's rest/ and seq/ are folders inside it; regenerate the dataset");
+    }
   }
   auto open_checked = [&](const std::string& relative) {
     const auto it = sizes.find(relative);
@@ -261,7 +288,8 @@ std::vector<WindowIndex> DatasetReader::windows(Split split, const WindowOptions
 
 void DatasetReader::verify() const {
   for (const auto& [relative, expected] : data_->checksums) {
-    const std::string bytes = internal::read_file(data_->folder / relative);
+    const Mapping file(data_->folder / relative);  // the same checks as every other read
+    const std::string_view bytes(file.bytes() ? file.bytes() : "", file.size());
     if (internal::fnv1a64(bytes) != expected) {
       throw ModelError("the file's checksum differs from the manifest's", {(data_->folder / relative).string()},
                        "the dataset is damaged; regenerate it with tstn generate");

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -271,6 +273,73 @@ TEST(Dataset, FailedOrRefusedGenerationLeavesNothing) {
   bad.motions[3].source = (dir / "missing.bvh").string();
   EXPECT_THROW(generate_dataset(bad, dir / "ds"), IoError);
   EXPECT_TRUE(dir.entries().empty());  // no dataset and no partial folder
+}
+
+// Issue 29, defect 1: a manifest name of ../../../victim/PWNED wrote three files outside the folder.
+TEST(Dataset, NamesThatWouldLeaveTheFolderAreRefusedBeforeAnyWrite) {
+  TempDir dir;
+  for (const std::string& name : std::vector<std::string>{"../../../victim/PWNED", "a/b", "..", ".hidden", "", std::string(200, 'x')}) {
+    DatasetSpec bad = plan_dataset(tiny());
+    bad.identities[0].name = name;
+    EXPECT_THROW(generate_dataset(bad, dir / "ds"), InvalidInput) << name;
+    bad = plan_dataset(tiny());
+    bad.motions[0].name = name;
+    EXPECT_THROW(generate_dataset(bad, dir / "ds"), InvalidInput) << name;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+  // The same names read from a manifest: refused naming it.
+  std::string manifest = test::read_text(tiny_dataset() / "manifest.json");
+  const auto at = manifest.find("\"train00\"");
+  ASSERT_NE(at, std::string::npos);
+  manifest.replace(at, 9, "\"../../../victim/PWNED\"");
+  expect_error<InvalidInput>([&] { parse_dataset_spec(manifest, "m.json"); }, {"m.json", "not a plain name"});
+}
+
+// Issue 29, defect 1: a manifest `files` entry of /etc/hostname was read by verify(); a linked
+// sequence file was followed outside the folder.
+TEST(Dataset, TheReaderStaysInsideTheFolder) {
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  const std::string manifest = test::read_text(dir / "ds" / "manifest.json");
+  const std::string key = "\"faces.i32\"";
+  const auto at = manifest.find(key);
+  ASSERT_NE(at, std::string::npos);
+  for (const char* outside : {"/etc/hostname", "../outside.f32", "seq/../../x.f32"}) {
+    std::string edited = manifest;
+    edited.insert(at, "\"" + std::string(outside) + "\": {\"bytes\": 1, \"fnv1a64\": \"0\"}, ");
+    test::write_text(dir / "ds" / "manifest.json", edited);
+    expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"manifest.json", "not a dataset file name"});
+  }
+  test::write_text(dir / "ds" / "manifest.json", manifest);
+  const fs::path seq = dir / "ds" / "seq" / "train00_walk.f32";
+  fs::rename(seq, dir / "elsewhere.f32");
+  fs::create_symlink(dir / "elsewhere.f32", seq);
+  expect_error<IoError>([&] { DatasetReader r(dir / "ds"); }, {"train00_walk.f32", "symbolic link"});
+  fs::remove(seq);
+  // Defect 10: a FIFO in place of a frame file hung the reader.
+  ASSERT_EQ(::mkfifo(seq.c_str(), 0600), 0);
+  expect_error<IoError>([&] { DatasetReader r(dir / "ds"); }, {"train00_walk.f32", "not a regular file"});
+}
+
+// Issue 29, defect 2: generate --force deleted a folder holding a user's thesis.tex.
+TEST(Dataset, ReplaceRemovesOnlyADatasetTstnWrote) {
+  TempDir dir;
+  fs::create_directories(dir / "work" / "src");
+  test::write_text(dir / "work" / "thesis.tex", "chapter 1");
+  test::write_text(dir / "work" / "src" / "notes.txt", "notes");
+  expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), dir / "work", {}, /*replace=*/true); },
+                        {"work", "not a tstn dataset", "did not write"});
+  EXPECT_EQ(test::read_text(dir / "work" / "thesis.tex"), "chapter 1");
+  EXPECT_EQ(test::read_text(dir / "work" / "src" / "notes.txt"), "notes");
+  // A dataset with a stranger inside is not replaced either.
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  test::write_text(dir / "ds" / "seq" / "mine.txt", "mine");
+  expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), dir / "ds", {}, true); }, {"mine.txt"});
+  EXPECT_EQ(test::read_text(dir / "ds" / "seq" / "mine.txt"), "mine");
+  // A dataset tstn wrote is replaced.
+  fs::remove(dir / "ds" / "seq" / "mine.txt");
+  generate_dataset(plan_dataset(tiny()), dir / "ds", {}, true);
+  EXPECT_NO_THROW(DatasetReader r(dir / "ds"));
 }
 
 }  // namespace
