@@ -15,7 +15,8 @@ namespace {
 
 std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   static std::atomic<unsigned> counter{0};
-  const std::string name = "." + path.filename().string() + ".tmp-" +
+  // Cut, so that a long output name (255 bytes is the most a name may have) still has a temporary.
+  const std::string name = "." + path.filename().string().substr(0, 200) + ".tmp-" +
                            std::to_string(::getpid()) + "-" + std::to_string(counter++);
   return path.parent_path() / name;
 }
@@ -33,6 +34,19 @@ void remove_quietly(const std::filesystem::path& path) {
   std::filesystem::remove(path, ignored);
 }
 
+// Only a regular file is ever replaced: a rename over a device (/dev/null, run as root), a FIFO or
+// a symbolic link would put a regular file in its place.
+void require_replaceable(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::symlink_status(path, ec);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return;
+  const char* what = std::filesystem::is_symlink(status)     ? "a symbolic link"
+                     : std::filesystem::is_directory(status) ? "a folder"
+                                                             : "a device, pipe or socket";
+  throw IoError(std::string("cannot write: the output is ") + what + ", which tstn does not replace", {path.string()},
+                "name a regular file (or a new name) as the output");
+}
+
 // Writes `write`'s output to a new temporary file beside `path` and returns its name.
 std::filesystem::path write_temporary(const std::filesystem::path& path, const StreamWriter& write) {
   const ErrorLocation where{path.string()};
@@ -47,6 +61,7 @@ std::filesystem::path write_temporary(const std::filesystem::path& path, const S
   if (std::filesystem::is_directory(path, ec)) {
     throw IoError("cannot write: a folder of that name exists", where, "choose a file name");
   }
+  require_replaceable(path);
   const std::filesystem::path temporary = temporary_path_for(path);
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -69,6 +84,12 @@ std::filesystem::path write_temporary(const std::filesystem::path& path, const S
 
 void rename_into_place(const std::filesystem::path& temporary, const std::filesystem::path& path) {
   std::error_code ec;
+  try {
+    require_replaceable(path);
+  } catch (...) {
+    remove_quietly(temporary);
+    throw;
+  }
   std::filesystem::rename(temporary, path, ec);
   if (ec) {
     remove_quietly(temporary);

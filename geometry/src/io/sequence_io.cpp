@@ -1,6 +1,11 @@
 #include "tstn/geometry/io/sequence_io.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cctype>
 #include <set>
 #include <string>
@@ -347,6 +352,31 @@ std::vector<fs::path> stale_frames(SequenceSourceKind kind, const std::string& t
 
 }  // namespace
 
+namespace {
+
+// An exclusive advisory lock (flock) on a folder, held for the object's life; it writes nothing.
+class FolderLock {
+ public:
+  FolderLock(const fs::path& folder, const std::string& target) {
+    fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0) throw IoError("cannot open the output folder '" + folder.string() + "' to lock it", {target});
+    while (::flock(fd_, LOCK_EX) != 0) {
+      if (errno != EINTR) {
+        ::close(fd_);
+        throw IoError("cannot lock the output folder '" + folder.string() + "'", {target});
+      }
+    }
+  }
+  ~FolderLock() { ::close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
 std::vector<fs::path> write_sequence(const std::string& target, const MeshSequence& sequence,
                                      const SequenceWriteOptions& options) {
   if (sequence.frames.empty()) {
@@ -370,16 +400,18 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
     }
   }
   const MeshFormat format = mesh_format_from_path(paths.front());
-  const std::vector<fs::path> stale = stale_frames(kind, target, paths, options);
   std::error_code ec;
-  fs::create_directories(paths.front().parent_path().empty() ? fs::path(".")
-                                                             : paths.front().parent_path(),
-                         ec);
+  const fs::path folder = paths.front().parent_path().empty() ? fs::path(".") : paths.front().parent_path();
+  fs::create_directories(folder, ec);
   if (ec) {
     throw IoError("cannot create the folder '" + paths.front().parent_path().string() +
                       "': " + ec.message(),
                   {target});
   }
+  // Two writers into one folder take turns, so that it ends with one whole sequence, never frames
+  // of both: the lock spans finding the stale frames, the commit and their removal.
+  const FolderLock lock(folder, target);
+  const std::vector<fs::path> stale = stale_frames(kind, target, paths, options);
   AtomicFileSet files;
   for (long t = 0; t < sequence.num_frames(); ++t) {
     const Mesh mesh{sequence.frames[static_cast<std::size_t>(t)], sequence.F};

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include "tstn/geometry/core/atomic_file.h"
 #include "test_support.h"
 
@@ -52,6 +54,32 @@ TEST(AtomicFile, MissingFolderAndFolderTarget) {
   std::filesystem::create_directories(dir / "d");
   test::expect_error<IoError>([&] { write_file_atomically(dir / "d", [](std::ostream&) {}); },
                               {"folder of that name"});
+}
+
+// Issue 29, defect 4: an output that was a character device or a symbolic link was replaced by a
+// regular file (as root against /dev/null, a system device).
+TEST(AtomicFile, RefusesToReplaceLinksPipesAndDevices) {
+  TempDir dir;
+  write_text(dir / "target.txt", "kept");
+  std::filesystem::create_symlink(dir / "target.txt", dir / "link.txt");
+  test::expect_error<IoError>([&] { write_file_atomically(dir / "link.txt", [](std::ostream& o) { o << "x"; }); },
+                              {"link.txt", "symbolic link"});
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(read_text(dir / "target.txt"), "kept");
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  test::expect_error<IoError>([&] { write_file_atomically(dir / "pipe", [](std::ostream& o) { o << "x"; }); },
+                              {"pipe", "device, pipe or socket"});
+  EXPECT_TRUE(std::filesystem::is_fifo(dir / "pipe"));
+  // No temporary is left behind by either refusal.
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"link.txt", "pipe", "target.txt"}));
+}
+
+// Issue 29, defect 28: a 250-character output name failed, since its temporary's name passed 255 bytes.
+TEST(AtomicFile, ALongOutputNameStillGetsATemporary) {
+  TempDir dir;
+  const std::string name(250, 'n');
+  write_file_atomically(dir / name, [](std::ostream& o) { o << "long"; });
+  EXPECT_EQ(read_text(dir / name), "long");
 }
 
 TEST(AtomicFileSet, NothingIsVisibleBeforeCommit) {

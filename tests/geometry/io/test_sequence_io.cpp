@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <iterator>
+#include <thread>
 
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
@@ -188,6 +189,24 @@ TEST(SequenceIo, AShorterRewriteLeavesNoStaleFrames) {
   write_sequence(pattern, longer);
   write_sequence(pattern, shorter);
   expect_same_frames(shorter, read_sequence(pattern));
+}
+
+// Issue 29, defect 3: two transfers into one folder at once left frames 0-199 of one and 200-299
+// of the other. Writers now take turns, and the folder holds one whole sequence.
+TEST(SequenceIo, ConcurrentWritersIntoOneFolderLeaveOneWholeSequence) {
+  TempDir dir;
+  const MeshSequence a = moving_cube(120), b = moving_cube(80);
+  MeshSequence b_shifted = b;
+  for (auto& V : b_shifted.frames) V.col(2).array() += 5.0;  // tell b's frames from a's
+  for (int round = 0; round < 3; ++round) {
+    std::thread first([&] { write_sequence((dir / "out").string(), a); });
+    std::thread second([&] { write_sequence((dir / "out").string(), b_shifted); });
+    first.join();
+    second.join();
+    const MeshSequence back = read_sequence((dir / "out").string());
+    ASSERT_TRUE(back.num_frames() == 120 || back.num_frames() == 80) << back.num_frames();
+    expect_same_frames(back.num_frames() == 120 ? a : b_shifted, back);
+  }
 }
 
 TEST(SequenceIo, AFolderWithOtherMeshesIsRefusedBeforeWriting) {
