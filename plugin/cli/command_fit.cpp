@@ -95,6 +95,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const std::string body_spec = vm["body"].as<std::string>();
   const geometry::BodyModel::Ptr body = geometry::load_body_model(body_spec, vm["decimate"].as<int>());
   const std::string out = vm["out"].as<std::string>();
+  require_distinct_files(vm, {"scan"}, {"out", "rest", "heat-map", "report"});
   geometry::mesh_format_from_path(out);  // refuse a bad extension before the work
   const geometry::Scan scan = geometry::read_scan(vm["scan"].as<std::string>(), scan_read_options_from(vm));
   const geometry::FitTemplateResult r = geometry::fit_template(*body, scan, fit_options_from(vm));

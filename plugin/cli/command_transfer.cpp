@@ -146,6 +146,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     return *body;
   };
 
+  require_distinct_files(vm, {"identity", "motion", "source-rest", "model"}, {"out"});
   const std::string source = vm["motion"].as<std::string>();
   const Eigen::VectorXd source_beta = beta_from(vm["source-beta"].as<std::string>());
   geometry::MotionSourceOptions motion_options;

@@ -1,6 +1,7 @@
 #include "input.h"
 
 #include <cmath>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 
@@ -111,7 +112,37 @@ std::vector<int> subjects_from(const po::variables_map& vm, const char* name) {
   return subjects;
 }
 
+void require_distinct_files(const po::variables_map& vm, const std::vector<const char*>& inputs,
+                            const std::vector<const char*>& outputs) {
+  namespace fs = std::filesystem;
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec1, ec2;
+    if (fs::exists(a, ec1) && fs::exists(b, ec2)) return fs::equivalent(a, b, ec1);
+    return fs::weakly_canonical(a, ec1) == fs::weakly_canonical(b, ec2);
+  };
+  std::vector<std::pair<const char*, std::string>> seen;
+  // Only inputs on disk can be overwritten (a clip name such as "walk" is not a file).
+  for (const char* name : inputs) {
+    std::error_code ec;
+    if (vm.count(name) && !vm[name].defaulted() && fs::exists(vm[name].as<std::string>(), ec)) {
+      seen.emplace_back(name, vm[name].as<std::string>());
+    }
+  }
+  for (const char* name : outputs) {
+    if (!vm.count(name)) continue;
+    const std::string path = vm[name].as<std::string>();
+    for (const auto& [other, other_path] : seen) {
+      if (same(path, other_path)) {
+        throw po::error("--" + std::string(name) + " and --" + other + " name the same file (" + path +
+                        "); give every output its own file, apart from the inputs");
+      }
+    }
+    seen.emplace_back(name, path);
+  }
+}
+
 void validate_options(const po::variables_map& vm) {
+  constexpr int kMaxThreads = 1024;
   if (const std::string* up = value_of<std::string>(vm, "up")) up_from(*up);
   // Finite numbers, above 0 or (allow_zero) at least 0.
   struct Bound {
@@ -129,6 +160,10 @@ void validate_options(const po::variables_map& vm) {
   }
   for (const char* name : {"threads", "decimate", "frames", "first-frame", "stride", "performers"}) {
     if (const int* v = value_of<int>(vm, name); v && *v < 0) refuse(name, std::to_string(*v), "takes 0 or more");
+  }
+  // Issue 29, defect 11: --threads 100000 hung at 468 MB, and 2147483647 ran libgomp out of memory.
+  if (const int* v = value_of<int>(vm, "threads"); v && *v > kMaxThreads) {
+    refuse("threads", std::to_string(*v), "takes at most " + std::to_string(kMaxThreads) + " (0: all cores)");
   }
   for (const char* name : {"width", "height"}) {
     if (const int* v = value_of<int>(vm, name); v && *v < 1) refuse(name, std::to_string(*v), "takes 1 or more");

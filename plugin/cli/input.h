@@ -48,4 +48,10 @@ std::vector<int> subjects_from(const boost::program_options::variables_map& vm, 
 // parameters that parse. Throws po::error naming the option and what it takes.
 void validate_options(const boost::program_options::variables_map& vm);
 
+// Refuses (po::error, exit 2) outputs that name an input or each other: `fit --scan S --out S`
+// once replaced the scan by the fitted mesh and then by the report. The options are those given
+// among `inputs` and `outputs`; two paths are the same when they resolve to one file.
+void require_distinct_files(const boost::program_options::variables_map& vm, const std::vector<const char*>& inputs,
+                            const std::vector<const char*>& outputs);
+
 }  // namespace tstn::cli

@@ -594,6 +594,31 @@ TEST(Cli, FitRefusesWhatItCannotFit) {
   EXPECT_EQ(tstn({"fit", "--scan", (dir / "mm.ply").string(), "--out", (dir / "out.xyz").string()}).code, kFailure);
 }
 
+// Issue 29, defect 5: fit --scan S --out S --heat-map S --report S exited 0 with the scan gone.
+TEST(Cli, OutputsThatNameAnInputOrEachOtherAreRefused) {
+  TempDir dir;
+  KnownScan k = known_scan();
+  const std::string scan = (dir / "scan.ply").string();
+  geometry::write_mesh(scan, geometry::Mesh{k.scan.points, k.scan.faces});
+  const std::string before = test::read_text(scan);
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--out", scan}, {"--out", (dir / "f.ply").string(), "--heat-map", scan},
+        {"--out", (dir / "f.ply").string(), "--report", (dir / "." / "scan.ply").string()},
+        {"--out", (dir / "f.ply").string(), "--heat-map", (dir / "f.ply").string()}}) {
+    std::vector<std::string> args{"fit", "--scan", scan};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = tstn(args);
+    EXPECT_EQ(r.code, kBadArguments) << r.err;
+    EXPECT_TRUE(contains(r.err, "same file")) << r.err;
+  }
+  EXPECT_EQ(test::read_text(scan), before);
+  EXPECT_FALSE(std::filesystem::exists(dir / "f.ply"));
+  // transfer likewise: its output may not be the identity.
+  const Result t = tstn({"transfer", "--method", "pose-copy", "--identity", scan, "--motion", "walk", "--out", scan});
+  EXPECT_EQ(t.code, kBadArguments) << t.err;
+  EXPECT_EQ(test::read_text(scan), before);
+}
+
 TEST(Cli, TransferFitsACloudIdentityFirst) {
   TempDir dir;
   geometry::SyntheticScanOptions cloud;
