@@ -5,7 +5,8 @@
 # The modules (E_s, E_t, G, D), the losses, tensor conversion, devices, the CPU runtime, FLOP counts
 # and checkpoints.
 tstn_module(tstn_network_model ALIAS tstn::network_model SUBJECT model SOURCES
-  checkpoint.cpp checkpoint_info.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp tensor_convert.cpp)
+  checkpoint.cpp checkpoint_info.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp skinning.cpp
+  skinning_rig.cpp tensor_convert.cpp)
 target_link_libraries(tstn_network_model PUBLIC tstn::geometry_mesh torch PRIVATE ${CMAKE_DL_LIBS})
 
 # Inference over sequences of any length, with blended windows.
@@ -36,7 +37,7 @@ if(TSTN_NETWORK_ONLY)
 endif()
 
 # Training examples read from a dataset folder.
-tstn_module(tstn_network_dataset ALIAS tstn::network_dataset SUBJECT dataset SOURCES dataset_examples.cpp)
+tstn_module(tstn_network_dataset ALIAS tstn::network_dataset SUBJECT dataset SOURCES body_rig.cpp dataset_examples.cpp)
 target_link_libraries(tstn_network_dataset PUBLIC tstn::network_training tstn::geometry_dataset)
 
 # A training session around the trainer: resume, the JSONL log, checkpoint cadence, the leader rank.

@@ -9,6 +9,7 @@
 #include "progress.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
+#include "tstn/network/dataset/body_rig.h"
 #include "tstn/network/dataset/dataset_examples.h"
 #include "tstn/network/distributed/distributed.h"
 #include "tstn/network/model/runtime.h"
@@ -36,7 +37,10 @@ void describe(po::options_description& options, po::positional_options_descripti
                        "the pose and the identity, and the pose's coordinates")
       ("decoder", po::value<std::string>()->default_value("spadain"), "spadain (the paper's) or mlp")
       ("output", po::value<std::string>()->default_value("absolute"),
-       "absolute (the paper's) or displacement (added to the pose frame)")
+       "absolute (the paper's), displacement (added to the pose frame) or skinned (the identity's rest posed by "
+       "predicted joint rotations through the body's skinning, plus a bounded residual; needs --rest-identity)")
+      ("residual-bound", po::value<double>()->default_value(0.03, "0.03"), "skinned: the largest residual per coordinate, metres")
+      ("no-pose-estimate", "skinned: start from the identity rotation instead of the per-part Kabsch estimate")
       ("global-hidden", po::value<int>()->default_value(1024), "E_t global: first layer size")
       ("lstm-hidden", po::value<int>()->default_value(256), "E_t global: LSTM size")
       ("lstm-layers", po::value<int>()->default_value(3), "E_t global: LSTM layers")
@@ -88,7 +92,7 @@ int launch(int nproc, const po::variables_map& vm, CommandContext& context) {
   return launch_local_workers(nproc, args, context.err);
 }
 
-network::NetworkOptions network_options(const po::variables_map& vm, int num_vertices) {
+network::NetworkOptions network_options(const po::variables_map& vm, int num_vertices, int num_joints) {
   network::NetworkOptions net;
   net.num_vertices = num_vertices;
   net.window = vm["window"].as<int>();
@@ -102,6 +106,11 @@ network::NetworkOptions network_options(const po::variables_map& vm, int num_ver
   net.global_codes = vm.count("global-codes") > 0;
   net.decoder = network::parse_decoder(vm["decoder"].as<std::string>());
   net.output = network::parse_output(vm["output"].as<std::string>());
+  if (net.output == network::OutputKind::kSkinned) {
+    net.num_joints = num_joints;
+    net.residual_bound = vm["residual-bound"].as<double>();
+    net.pose_estimate = vm.count("no-pose-estimate") == 0;
+  }
   return net;
 }
 
@@ -169,7 +178,7 @@ std::string rank_figures(const network::TrainingSessionResult& result, int rank,
 // is a bad argument.
 void check_architecture(const po::variables_map& vm) {
   try {
-    network_options(vm, 1000).validate();  // any template size: the bounds do not depend on it
+    network_options(vm, 1000, 31).validate();  // any template and rig size: the bounds do not depend on them
   } catch (const InvalidInput& e) {
     throw po::error(e.reason() + (e.hint().empty() ? "" : ". " + e.hint()));
   }
@@ -183,6 +192,9 @@ void check_architecture(const po::variables_map& vm) {
   if (!(final_lr >= 0 && final_lr <= 1)) throw po::invalid_option_value("--final-lr (a fraction from 0 to 1)");
   if (!(clip >= 0) || !std::isfinite(clip)) throw po::invalid_option_value("--clip (a finite norm, 0 or more)");
   subjects_from(vm, "selection-subjects");
+  if (vm["output"].as<std::string>() == "skinned" && !vm.count("rest-identity")) {
+    throw po::error("--output skinned poses the identity's rest mesh: add --rest-identity");
+  }
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
@@ -202,7 +214,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const network::TrainOptions train = train_options(vm, *examples);
   const network::TrainingSessionOptions options = session_options(vm);
   const network::DistributedOptions dist = distributed_options(vm);
-  network::Trainer trainer(network_options(vm, static_cast<int>(examples->num_vertices())), train, examples);
+  network::NetworkOptions net = network_options(vm, static_cast<int>(examples->num_vertices()), 0);
+  network::SkinningRig rig;
+  if (net.output == network::OutputKind::kSkinned) {
+    rig = network::dataset_rig(examples->reader());
+    net.num_joints = rig.num_joints();
+  }
+  network::Trainer trainer(net, train, examples);
+  if (net.output == network::OutputKind::kSkinned) trainer.generator()->set_rig(rig);
   std::shared_ptr<network::ProcessGroup> group;
   if (dist.world_size > 1) {
     group = std::make_shared<network::GlooProcessGroup>(dist);

@@ -7,6 +7,7 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/device.h"
 #include "tstn/network/model/internal/checkpoint_archive.h"
+#include "tstn/network/model/skinning_rig.h"
 #include "tstn/network/model/tensor_convert.h"
 
 #include <sstream>
@@ -111,6 +112,8 @@ void save_model(const LoadedModel& model, const std::filesystem::path& path) {
     torch::NoGradGuard no_grad;
     auto source = model.generator->named_parameters();
     for (auto& p : copy->named_parameters()) p.value().copy_(source[p.key()].to(torch::kCPU));
+    auto buffers = model.generator->named_buffers();  // a skinned generator's rig
+    for (auto& b : copy->named_buffers()) b.value().copy_(buffers[b.key()].to(torch::kCPU));
   }
   CheckpointInfo info = model.info;
   info.checksum = internal::tensors_checksum(internal::generator_tensors(copy));
@@ -139,6 +142,13 @@ LoadedModel load_model(const std::filesystem::path& path, const std::string& dev
     throw ModelError("the checkpoint's generator does not load", {file}, "it is damaged; train again");
   }
   internal::verify_generator(m.generator, m.info, file);
+  if (m.info.network.output == OutputKind::kSkinned) {
+    try {
+      m.generator->rig().validate(m.info.network.num_vertices);
+    } catch (const InvalidInput& e) {
+      throw ModelError("the checkpoint's rig is inconsistent: " + e.reason(), {file}, "it is damaged; train again");
+    }
+  }
   m.generator->to(select_device(device));
   m.generator->eval();
   return m;

@@ -21,6 +21,11 @@ std::string encode_checkpoint_info(const CheckpointInfo& info) {
   if (o.global_codes) s << "global_codes=1\n";
   if (o.decoder != DecoderKind::kSpadain) s << "decoder=" << to_string(o.decoder) << "\n";
   if (o.output != OutputKind::kAbsolute) s << "output=" << to_string(o.output) << "\n";
+  if (o.output == OutputKind::kSkinned) {
+    s.precision(17);
+    s << "num_joints=" << o.num_joints << "\nresidual_bound=" << o.residual_bound
+      << "\npose_estimate=" << (o.pose_estimate ? 1 : 0) << "\n";
+  }
   if (!info.checksum.empty()) s << "checksum=" << info.checksum << "\n";
   return s.str();
 }
@@ -58,12 +63,23 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
     o.global_codes = kv.count("global_codes") && kv["global_codes"] == "1";
     if (kv.count("decoder")) o.decoder = parse_decoder(kv["decoder"]);
     if (kv.count("output")) o.output = parse_output(kv["output"]);
+    if (o.output == OutputKind::kSkinned) {
+      o.num_joints = std::stoi(get("num_joints"));
+      o.residual_bound = std::stod(get("residual_bound"));
+      o.pose_estimate = get("pose_estimate") == "1";
+    }
     info.step = std::stoll(get("step"));
     info.epoch = std::stoi(get("epoch"));
     info.seed = std::stoull(get("seed"));
     info.body = kv.count("body") ? kv["body"] : "";
     info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
     info.checksum = kv.count("checksum") ? kv["checksum"] : "";
+    // Issue 29, defect 9: step -9223372036854775807 reached libtorch as an "internal error".
+    if (info.step < 0 || info.step > (std::int64_t{1} << 40) || info.epoch < 0 || info.epoch > 10000000) {
+      throw ModelError("the checkpoint's training position (step " + std::to_string(info.step) + ", epoch " +
+                           std::to_string(info.epoch) + ") is out of range",
+                       {file}, "the file is damaged; train again");
+    }
     o.validate();
   } catch (const ModelError&) {
     throw;

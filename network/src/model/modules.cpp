@@ -5,6 +5,9 @@
 #include <torch/torch.h>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/network/model/skinning.h"
+#include "tstn/network/model/skinning_rig.h"
+#include "tstn/network/model/tensor_convert.h"
 #include "shape_string.h"
 
 namespace tstn::network {
@@ -111,11 +114,16 @@ torch::Tensor DecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& 
   return 2.0 * torch::tanh(fc4_->forward(h));
 }
 
-MlpDecoderImpl::MlpDecoderImpl(int c, int w)
+MlpDecoderImpl::MlpDecoderImpl(int c, int w, bool zero_output)
     : fc1_(register_module("fc1", Pointwise(c, w))),
       fc2_(register_module("fc2", Pointwise(w, w / 2))),
       fc3_(register_module("fc3", Pointwise(w / 2, w / 4))),
-      fc4_(register_module("fc4", Pointwise(w / 4, 3))) {}
+      fc4_(register_module("fc4", Pointwise(w / 4, 3))) {
+  if (zero_output) {
+    torch::NoGradGuard no_grad;
+    for (auto& p : fc4_->parameters()) p.zero_();
+  }
+}
 
 torch::Tensor MlpDecoderImpl::forward(const torch::Tensor& z) {
   auto h = torch::relu(fc1_->forward(z));
@@ -124,20 +132,81 @@ torch::Tensor MlpDecoderImpl::forward(const torch::Tensor& z) {
   return 2.0 * torch::tanh(fc4_->forward(h));
 }
 
+PoseHeadImpl::PoseHeadImpl(const NetworkOptions& options) : options_(options) {
+  const int J = options.num_joints, H = options.lstm_hidden;
+  in_ = register_module("project_in", torch::nn::Linear(options.width + 6 * J, H));
+  if (options.temporal != Temporal::kNone) {
+    lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(H, H).num_layers(options.lstm_layers)));
+  }
+  out_ = register_module("project_out", torch::nn::Linear(H, 6 * J));
+  // An untrained head keeps the starting rotations.
+  torch::NoGradGuard no_grad;
+  for (auto& p : out_->parameters()) p.zero_();
+}
+
+torch::Tensor PoseHeadImpl::forward(const torch::Tensor& code, const torch::Tensor& start) {
+  const int64_t B = code.size(0), T = code.size(1), J = options_.num_joints;
+  auto h = torch::relu(in_->forward(torch::cat({code, rotation_to_6d(start).reshape({B, T, 6 * J})}, 2)));  // [B, T, H]
+  if (lstm_) h = std::get<0>(lstm_->forward(h.transpose(0, 1))).transpose(0, 1);
+  const auto identity = torch::tensor({1.0, 0.0, 0.0, 0.0, 1.0, 0.0}, code.options());
+  const auto correction = rotation_from_6d(out_->forward(h).reshape({B, T, J, 6}) + identity);
+  return torch::matmul(start, correction);
+}
+
 GeneratorImpl::GeneratorImpl(const NetworkOptions& options) : options_(options) {
   options.validate();
   spatial_ = register_module("spatial", SpatialEncoder(options.width));
   if (options.temporal != Temporal::kNone) temporal_ = register_module("temporal", TemporalEncoder(options));
+  const bool skinned = options.output == OutputKind::kSkinned;
   // Registered after the paper's modules, so that a paper model's seeded initialisation is unchanged.
   if (options.decoder == DecoderKind::kMlp) {
-    mlp_decoder_ = register_module("decoder", MlpDecoder(options.decoder_channels(), options.width));
+    mlp_decoder_ = register_module("decoder", MlpDecoder(options.decoder_channels(), options.width, skinned));
   } else {
     decoder_ = register_module("decoder", Decoder(options.decoder_channels()));
   }
   if (options.global_codes) identity_spatial_ = register_module("identity_spatial", SpatialEncoder(options.width));
+  if (skinned) {
+    pose_head_ = register_module("pose_head", PoseHead(options));
+    const int64_t N = options.num_vertices, J = options.num_joints;
+    rig_weights_ = register_buffer("rig_weights", torch::zeros({N, J}));
+    rig_regressor_ = register_buffer("rig_regressor", torch::zeros({J, N}));
+    rig_rest_ = register_buffer("rig_rest", torch::zeros({N, 3}));
+    rig_parents_ = register_buffer("rig_parents", torch::full({J}, -1, torch::kInt64));
+  }
+}
+
+void GeneratorImpl::set_rig(const SkinningRig& rig) {
+  if (options_.output != OutputKind::kSkinned) throw InvalidInput("only a skinned generator holds a rig");
+  rig.validate(options_.num_vertices);
+  if (rig.num_joints() != options_.num_joints) {
+    throw InvalidInput("the rig has " + std::to_string(rig.num_joints()) + " joints, the generator was built for " +
+                       std::to_string(options_.num_joints));
+  }
+  torch::NoGradGuard no_grad;
+  const auto device = rig_weights_.device();
+  rig_weights_.copy_(matrix_to_tensor(rig.weights, torch::kFloat32, device));
+  rig_regressor_.copy_(matrix_to_tensor(rig.joint_regressor, torch::kFloat32, device));
+  rig_rest_.copy_(to_tensor(rig.template_rest, torch::kFloat32, device));
+  std::vector<std::int64_t> parents(rig.parents.begin(), rig.parents.end());
+  rig_parents_.copy_(torch::tensor(parents, torch::kInt64));
+}
+
+SkinningRig GeneratorImpl::rig() const {
+  if (options_.output != OutputKind::kSkinned) throw InvalidInput("only a skinned generator holds a rig");
+  SkinningRig rig;
+  const auto parents = rig_parents_.to(torch::kCPU).contiguous();
+  rig.parents.assign(parents.data_ptr<std::int64_t>(), parents.data_ptr<std::int64_t>() + parents.numel());
+  rig.weights = tensor_to_matrix(rig_weights_);
+  rig.joint_regressor = tensor_to_matrix(rig_regressor_);
+  rig.template_rest = to_vertices(rig_rest_);
+  return rig;
 }
 
 torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
+  return forward_parts(pose_in, identity_in).vertices;
+}
+
+GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
   if (pose_in.dim() != 4 || pose_in.size(3) != 3 || identity_in.dim() != 3 || identity_in.size(2) != 3 ||
       pose_in.size(0) != identity_in.size(0)) {
     throw InvalidInput("the generator takes a pose window [B, T, N, 3] and an identity [B, N, 3], got " +
@@ -180,7 +249,33 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
   const auto decoded = options_.decoder == DecoderKind::kMlp ? mlp_decoder_->forward(z) : decoder_->forward(z, id);
   auto out = decoded.reshape({B, T, 3, Nid}).transpose(2, 3);  // [B, T, N_id, 3] metres
   if (options_.output == OutputKind::kDisplacement) out = out + pose_in;
-  return out;
+  if (options_.output != OutputKind::kSkinned) return {out, {}, {}, {}};
+
+  // Skinned: the identity's rest posed by the head's rotations, plus the bounded residual.
+  const auto parents_tensor = rig_parents_.to(torch::kCPU).contiguous();
+  const std::vector<std::int64_t> parents(parents_tensor.data_ptr<std::int64_t>(),
+                                          parents_tensor.data_ptr<std::int64_t>() + parents_tensor.numel());
+  if (rig_weights_.abs().sum().item<double>() == 0) {
+    throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
+  }
+  const int64_t J = options_.num_joints;
+  torch::Tensor start;
+  if (options_.pose_estimate) {
+    start = local_rotations(part_rotations(rig_rest_, pose_in.reshape({B * T, N, 3}), rig_weights_, parents), parents);
+  } else {
+    start = torch::eye(3, pose_in.options()).expand({B * T, J, 3, 3});
+  }
+  const auto code = std::get<0>(features.max(2)).reshape({B, T, options_.width});
+  GeneratorOutput result;
+  result.rotations = pose_head_->forward(code, start.reshape({B, T, J, 3, 3}));
+  const auto joints = torch::matmul(rig_regressor_, identity_in);  // [B, J, 3]
+  result.skinned = skin_vertices(identity_in.unsqueeze(1).expand({B, T, N, 3}).reshape({B * T, N, 3}),
+                                joints.unsqueeze(1).expand({B, T, J, 3}).reshape({B * T, J, 3}),
+                                result.rotations.reshape({B * T, J, 3, 3}), rig_weights_, parents)
+                      .reshape({B, T, N, 3});
+  result.residual = (0.5 * options_.residual_bound) * out;  // the decoder's 2 tanh spans the bound
+  result.vertices = centre_frames(result.skinned + result.residual);
+  return result;
 }
 
 DiscriminatorImpl::DiscriminatorImpl(const NetworkOptions& options) : options_(options) {

@@ -22,6 +22,26 @@ void NetworkOptions::validate() const {
     throw InvalidInput("global_codes and output=displacement use the pose frame's own vertices, which pose_pool=max "
                        "lets differ from the identity's", {}, "use pose_pool=none with them");
   }
+  if (output == OutputKind::kSkinned) {
+    if (num_joints < 1 || num_joints > 512) {
+      throw InvalidInput("output=skinned needs the rig's joint count, from 1 to 512, got " + std::to_string(num_joints));
+    }
+    if (num_vertices == 0) throw InvalidInput("output=skinned holds the body's rig, so it needs the template's vertex count");
+    if (pose_pool == PosePool::kMax) {
+      throw InvalidInput("output=skinned poses the template's own vertices, which pose_pool=max lets differ", {},
+                         "use pose_pool=none");
+    }
+    if (decoder != DecoderKind::kMlp) {
+      throw InvalidInput("output=skinned takes its residual from the MLP decoder, which starts at zero", {},
+                         "use decoder=mlp");
+    }
+    if (!(residual_bound >= 0 && residual_bound <= 0.5)) {
+      throw InvalidInput("the residual bound must lie in [0, 0.5] m (well below a limb's length), got " +
+                         std::to_string(residual_bound));
+    }
+  } else if (num_joints != 0) {
+    throw InvalidInput("num_joints is for output=skinned only");
+  }
   if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
     throw InvalidInput("hidden sizes and layer counts must be positive");
   }
@@ -84,9 +104,12 @@ std::string to_string(DecoderKind d) { return d == DecoderKind::kMlp ? "mlp" : "
 OutputKind parse_output(const std::string& name) {
   if (name == "absolute") return OutputKind::kAbsolute;
   if (name == "displacement") return OutputKind::kDisplacement;
-  throw InvalidInput("unknown output '" + name + "'", {}, "use absolute (the paper's) or displacement");
+  if (name == "skinned") return OutputKind::kSkinned;
+  throw InvalidInput("unknown output '" + name + "'", {}, "use absolute (the paper's), displacement or skinned");
 }
 
-std::string to_string(OutputKind o) { return o == OutputKind::kDisplacement ? "displacement" : "absolute"; }
+std::string to_string(OutputKind o) {
+  return o == OutputKind::kDisplacement ? "displacement" : o == OutputKind::kSkinned ? "skinned" : "absolute";
+}
 
 }  // namespace tstn::network

@@ -83,6 +83,21 @@ torch::Tensor to_tensor(const geometry::Edges& E, const torch::Device& device) {
   return view.to(device, torch::kInt64, /*non_blocking=*/false, /*copy=*/true);
 }
 
+torch::Tensor matrix_to_tensor(const Eigen::MatrixXd& M, torch::Dtype dtype, const torch::Device& device) {
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = M;
+  auto view = torch::from_blob(const_cast<double*>(rows.data()), {rows.rows(), rows.cols()}, torch::kFloat64);
+  return view.to(device, dtype, /*non_blocking=*/false, /*copy=*/true);
+}
+
+Eigen::MatrixXd tensor_to_matrix(const torch::Tensor& tensor) {
+  require_floating(tensor, "tensor_to_matrix");
+  if (tensor.dim() != 2) throw InvalidInput("tensor_to_matrix: expected a 2-D tensor, got " + internal::shape_string(tensor));
+  const auto host = tensor.detach().to(torch::kCPU, torch::kFloat64).contiguous();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows(host.size(0), host.size(1));
+  std::copy(host.data_ptr<double>(), host.data_ptr<double>() + host.numel(), rows.data());
+  return rows;
+}
+
 torch::Tensor centre_frames(const torch::Tensor& frames) { return frames - frames.mean({-2}, true); }
 
 }  // namespace tstn::network

@@ -40,6 +40,10 @@ void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::s
   if (a.global_codes != b.global_codes) differ("global_codes", std::to_string(a.global_codes), std::to_string(b.global_codes));
   if (a.decoder != b.decoder) differ("decoder", to_string(a.decoder), to_string(b.decoder));
   if (a.output != b.output) differ("output", to_string(a.output), to_string(b.output));
+  if (a.num_joints != b.num_joints) differ("a rig of joint count", std::to_string(a.num_joints), std::to_string(b.num_joints));
+  if (a.residual_bound != b.residual_bound || a.pose_estimate != b.pose_estimate) {
+    differ("another residual bound or pose estimate", "", "different ones");
+  }
   if (a.global_hidden != b.global_hidden || a.lstm_hidden != b.lstm_hidden || a.lstm_layers != b.lstm_layers ||
       a.pointwise_hidden != b.pointwise_hidden || a.pooled_discriminator != b.pooled_discriminator) {
     differ("other hidden sizes", "", "different ones");

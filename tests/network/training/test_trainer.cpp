@@ -10,6 +10,7 @@
 #include "tstn/geometry/mesh/edges.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "tstn/network/model/checkpoint.h"
+#include "tstn/network/model/skinning_rig.h"
 #include "tstn/network/model/tensor_convert.h"
 #include "tstn/network/training/trainer.h"
 
@@ -322,6 +323,73 @@ TEST(Checkpoints, AnArchitectureOutOfRangeIsRefusedNamingTheFile) {
   out.save_to((dir / "wide.pt").string());
   expect_error<ModelError>([&] { load_model(dir / "wide.pt"); }, {"wide.pt", "width is 1000000000"});
   EXPECT_THROW(decode_checkpoint_info("format=tstn-checkpoint\nschema=1\nnum_vertices=99999999999\n", "x.pt"), ModelError);
+}
+
+// Issue 29, defect 9: a step of -9223372036854775807 reached libtorch as an "internal error".
+TEST(Checkpoints, ATrainingPositionOutOfRangeIsDamage) {
+  CheckpointInfo info;
+  info.network = tiny();
+  info.network.num_vertices = 40;
+  for (const char* bad : {"step=-9223372036854775807", "step=9223372036854775807", "epoch=-3"}) {
+    std::string text = encode_checkpoint_info(info);
+    const std::string key = std::string(bad).substr(0, std::string(bad).find('=') + 1);
+    const auto at = text.find(key);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, text.find('\n', at) - at, bad);
+    expect_error<ModelError>([&] { decode_checkpoint_info(text, "m.pt"); }, {"m.pt", "out of range"});
+  }
+}
+
+// A two-joint rig on the icosphere of synthetic(): the lower half on the root, the upper on joint 1.
+SkinningRig sphere_rig() {
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  SkinningRig rig;
+  rig.parents = {-1, 0};
+  rig.template_rest = base.V;
+  rig.weights = Eigen::MatrixXd::Zero(base.V.rows(), 2);
+  rig.joint_regressor = Eigen::MatrixXd::Zero(2, base.V.rows());
+  for (Eigen::Index v = 0; v < base.V.rows(); ++v) {
+    const int j = base.V(v, 1) > 0 ? 1 : 0;
+    rig.weights(v, j) = 1;
+  }
+  for (int j = 0; j < 2; ++j) rig.joint_regressor.row(j) = rig.weights.col(j).transpose() / rig.weights.col(j).sum();
+  return rig;
+}
+
+TEST(Checkpoints, ASkinnedGeneratorKeepsItsRigThroughTrainingCheckpointsAndExports) {
+  TempDir dir;
+  const auto data = synthetic(1);
+  NetworkOptions o = tiny(1);
+  o.temporal = Temporal::kNone;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kSkinned;
+  o.num_joints = 2;
+  {
+    Trainer unset(o, quick(1, 1), data);
+    expect_error<InvalidInput>([&] { unset.step(); }, {"no rig"});
+  }
+  Trainer t(o, quick(1, 3), data);
+  t.generator()->set_rig(sphere_rig());
+  t.run({}, {});
+  t.save(dir / "train.pt");
+  LoadedModel exported;
+  exported.info.network = t.network();
+  exported.generator = t.generator();
+  exported.faces = data->faces();
+  save_model(exported, dir / "ship.pt");
+  const Example e = data->get(geometry::Split::kValidation, 0);
+  torch::NoGradGuard no_grad;
+  const auto expected = t.generator()->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0));
+  EXPECT_EQ(t.generator()->rig().parents, (std::vector<int>{-1, 0}));
+  LoadedModel m = load_model(dir / "ship.pt");
+  EXPECT_EQ(m.info.network.num_joints, 2);
+  EXPECT_EQ(m.generator->rig().parents, (std::vector<int>{-1, 0}));
+  EXPECT_TRUE(m.generator->rig().weights.isApprox(sphere_rig().weights));
+  EXPECT_TRUE(torch::allclose(m.generator->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0)), expected, 1e-6, 1e-7));
+  // A resumed trainer gets the rig from its checkpoint without set_rig.
+  Trainer r(o, quick(2, 3), data);
+  r.resume(dir / "train.pt");
+  EXPECT_TRUE(torch::allclose(r.generator()->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0)), expected, 1e-6, 1e-7));
 }
 
 TEST(Trainer, NonFiniteDataStopsTrainingBeforeTheModelChanges) {

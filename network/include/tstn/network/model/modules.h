@@ -103,7 +103,9 @@ TORCH_MODULE(Decoder);
 // 2 tanh at the end, as the SPAdaIN decoder's range.
 class MlpDecoderImpl : public torch::nn::Module {
  public:
-  MlpDecoderImpl(int channels, int width);
+  // zero_output: the last layer starts at zero, so that an untrained decoder outputs 0 (the
+  // skinned generator's residual).
+  MlpDecoderImpl(int channels, int width, bool zero_output = false);
   torch::Tensor forward(const torch::Tensor& z);  // [B, C, N] -> [B, 3, N]
 
  private:
@@ -111,17 +113,54 @@ class MlpDecoderImpl : public torch::nn::Module {
 };
 TORCH_MODULE(MlpDecoder);
 
+// The skinned generator's pose head: per frame, the max-pooled pose code and the 6D form of the
+// starting rotations, through Linear -> ReLU, an LSTM over the window (unless temporal=none) and a
+// Linear layer to a 6D correction per joint, which starts at the identity rotation.
+class PoseHeadImpl : public torch::nn::Module {
+ public:
+  explicit PoseHeadImpl(const NetworkOptions& options);
+  // code [B, T, width], start [B, T, J, 3, 3] -> local rotations [B, T, J, 3, 3] (start x correction)
+  torch::Tensor forward(const torch::Tensor& code, const torch::Tensor& start);
+
+ private:
+  NetworkOptions options_;
+  torch::nn::Linear in_{nullptr}, out_{nullptr};
+  torch::nn::LSTM lstm_{nullptr};
+};
+TORCH_MODULE(PoseHead);
+
+// What the generator's forward computes, for a skinned generator in parts (empty otherwise).
+struct GeneratorOutput {
+  torch::Tensor vertices;   // [B, T, N_id, 3] metres, centred per frame for a skinned generator
+  torch::Tensor rotations;  // skinned: [B, T, J, 3, 3] local rotations
+  torch::Tensor skinned;    // skinned: [B, T, N, 3] the identity's rest posed by them
+  torch::Tensor residual;   // skinned: [B, T, N, 3] the decoder's bounded residual
+};
+
+struct SkinningRig;  // tstn/network/model/skinning_rig.h
+
 // E_s, E_t and G together: the identity takes the pose window's motion.
 class GeneratorImpl : public torch::nn::Module {
  public:
   explicit GeneratorImpl(const NetworkOptions& options);
   // pose [B, T, N, 3] and identity [B, N_id, 3], metres, centred; returns [B, T, N_id, 3] metres.
-  // N_id must equal N unless pose_pool=max. Throws tstn::InvalidInput for other shapes.
+  // N_id must equal N unless pose_pool=max. A skinned generator takes the identity at rest and
+  // returns frames centred on their centroid. Throws tstn::InvalidInput for other shapes, and for
+  // a skinned generator whose rig was never set.
   torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& identity);
+  GeneratorOutput forward_parts(const torch::Tensor& pose, const torch::Tensor& identity);
   const NetworkOptions& options() const { return options_; }
+
+  // output=skinned: the body's rig, stored in the generator's buffers (and so in checkpoints).
+  // Throws tstn::InvalidInput when it does not fit the options or is inconsistent.
+  void set_rig(const SkinningRig& rig);
+  // The rig held (output=skinned only; throws tstn::InvalidInput otherwise).
+  SkinningRig rig() const;
 
  private:
   NetworkOptions options_;
+  PoseHead pose_head_{nullptr};
+  torch::Tensor rig_weights_, rig_regressor_, rig_rest_, rig_parents_;
   SpatialEncoder spatial_{nullptr};
   SpatialEncoder identity_spatial_{nullptr};  // global_codes: E_s on the identity
   TemporalEncoder temporal_{nullptr};

@@ -9,7 +9,7 @@ namespace tstn::network {
 enum class Temporal { kGlobal, kPointwise, kNone };
 enum class PosePool { kNone, kMax };
 enum class DecoderKind { kSpadain, kMlp };
-enum class OutputKind { kAbsolute, kDisplacement };
+enum class OutputKind { kAbsolute, kDisplacement, kSkinned };
 
 struct NetworkOptions {
   int num_vertices = 0;          // N of the template; the global temporal encoder and D's MLP need it
@@ -30,8 +30,18 @@ struct NetworkOptions {
   // the decoder: the paper's SPAdaIN blocks, as wide as their input C (so they widen with the
   // global codes), or a pointwise MLP C -> W -> W/2 -> W/4 -> 3 (ReLU);
   DecoderKind decoder = DecoderKind::kSpadain;
-  // the output: absolute coordinates, or a displacement added to the pose frame.
+  // the output: absolute coordinates, a displacement added to the pose frame, or skinned: the
+  // identity's own rest posed by linear blend skinning with a rotation per joint that a pose head
+  // predicts for each frame (6D, over the window through an LSTM unless temporal=none), plus the
+  // decoder's per-vertex residual bounded by residual_bound (tstn/network/model/skinning.h). A
+  // skinned generator holds its body's rig (skinning_rig.h) and needs the identity at rest.
   OutputKind output = OutputKind::kAbsolute;
+  int num_joints = 0;            // skinned: the rig's joint count
+  double residual_bound = 0.03;  // skinned: the largest residual per coordinate, metres
+  // skinned: start each frame's rotations from the per-part Kabsch estimate of the pose frame
+  // against the template's rest (part_rotations), the head predicting a correction; else from
+  // the identity rotation.
+  bool pose_estimate = true;
 
   // Throws tstn::InvalidInput saying which option is out of range or which combination cannot work.
   void validate() const;
@@ -53,7 +63,7 @@ PosePool parse_pose_pool(const std::string& name);
 std::string to_string(PosePool pool);
 DecoderKind parse_decoder(const std::string& name);  // spadain, mlp
 std::string to_string(DecoderKind decoder);
-OutputKind parse_output(const std::string& name);    // absolute, displacement
+OutputKind parse_output(const std::string& name);    // absolute, displacement, skinned
 std::string to_string(OutputKind output);
 
 }  // namespace tstn::network

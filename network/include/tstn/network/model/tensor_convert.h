@@ -30,6 +30,12 @@ torch::Tensor to_tensor(const geometry::Faces& F, const torch::Device& device = 
 // Edges as a [#E, 2] int64 tensor.
 torch::Tensor to_tensor(const geometry::Edges& E, const torch::Device& device = torch::kCPU);
 
+// A matrix (any size) -> a tensor of the same shape, and back. Throws tstn::InvalidInput for a
+// tensor that is not 2-D or not floating.
+torch::Tensor matrix_to_tensor(const Eigen::MatrixXd& M, torch::Dtype dtype = torch::kFloat32,
+                               const torch::Device& device = torch::kCPU);
+Eigen::MatrixXd tensor_to_matrix(const torch::Tensor& tensor);
+
 // Centres each frame of [..., N, 3] on its vertex centroid: how examples and inference remove the
 // root translation (docs/design.md, Network).
 torch::Tensor centre_frames(const torch::Tensor& frames);

@@ -1,0 +1,234 @@
+// The skinning layer of the structured generator: 6D rotations, linear blend skinning against a
+// hand-posed chain, its gradient against finite differences, the per-part Kabsch estimate against
+// known rotations, and an untrained skinned generator that is exactly its identity's rest posed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <torch/torch.h>
+
+#include "tstn/geometry/core/error.h"
+#include "tstn/network/model/modules.h"
+#include "tstn/network/model/skinning.h"
+#include "tstn/network/model/skinning_rig.h"
+
+namespace tstn::network {
+namespace {
+
+torch::Tensor axis_angle(double x, double y, double z, torch::Dtype dtype = torch::kFloat64) {
+  const double a = std::sqrt(x * x + y * y + z * z);
+  if (a == 0) return torch::eye(3, dtype);
+  const double k[3] = {x / a, y / a, z / a};
+  auto K = torch::tensor({0.0, -k[2], k[1], k[2], 0.0, -k[0], -k[1], k[0], 0.0}, dtype).reshape({3, 3});
+  return torch::eye(3, dtype) + std::sin(a) * K + (1 - std::cos(a)) * torch::matmul(K, K);
+}
+
+TEST(Rotation6d, RoundTripsRotationsAndOrthonormalisesAnything) {
+  torch::manual_seed(3);
+  const auto R = rotation_from_6d(torch::randn({50, 6}, torch::kFloat64));
+  const auto I = torch::eye(3, torch::kFloat64).expand({50, 3, 3});
+  EXPECT_LT((torch::matmul(R.transpose(1, 2), R) - I).abs().max().item<double>(), 1e-12);
+  EXPECT_LT((torch::linalg_det(R) - 1).abs().max().item<double>(), 1e-12);
+  EXPECT_LT((rotation_from_6d(rotation_to_6d(R)) - R).abs().max().item<double>(), 1e-12);
+  const auto identity = rotation_from_6d(torch::tensor({1.0, 0.0, 0.0, 0.0, 1.0, 0.0}, torch::kFloat64));
+  EXPECT_LT((identity - torch::eye(3, torch::kFloat64)).abs().max().item<double>(), 1e-15);
+}
+
+// A two-bone chain: joint 0 at the origin, joint 1 at (0, 1, 0); vertex 0 on bone 0, vertex 1 on
+// bone 1, vertex 2 blended half and half.
+struct Chain {
+  torch::Tensor rest = torch::tensor({0.5, 0.2, 0.0, 0.0, 1.5, 0.3, 0.1, 1.0, 0.0}, torch::kFloat64).reshape({1, 3, 3});
+  torch::Tensor joints = torch::tensor({0.0, 0.0, 0.0, 0.0, 1.0, 0.0}, torch::kFloat64).reshape({1, 2, 3});
+  torch::Tensor weights = torch::tensor({1.0, 0.0, 0.0, 1.0, 0.5, 0.5}, torch::kFloat64).reshape({3, 2});
+  std::vector<std::int64_t> parents{-1, 0};
+};
+
+TEST(SkinVertices, PosesAChainAsComposedRigidMotions) {
+  Chain c;
+  const auto R0 = axis_angle(0, 0, 0.7), R1 = axis_angle(0.4, 0, 0);
+  const auto out = skin_vertices(c.rest, c.joints, torch::stack({R0, R1}).unsqueeze(0), c.weights, c.parents)[0];
+  const auto v = c.rest[0];
+  const auto j1 = c.joints[0][1];
+  // Bone 0 turns about the root; bone 1 about its posed joint, by R0 R1.
+  const auto on0 = torch::matmul(R0, v[0]);
+  const auto posed_j1 = torch::matmul(R0, j1);
+  const auto on1 = posed_j1 + torch::matmul(torch::matmul(R0, R1), v[1] - j1);
+  const auto blended = 0.5 * torch::matmul(R0, v[2]) + 0.5 * (posed_j1 + torch::matmul(torch::matmul(R0, R1), v[2] - j1));
+  EXPECT_LT((out[0] - on0).abs().max().item<double>(), 1e-12);
+  EXPECT_LT((out[1] - on1).abs().max().item<double>(), 1e-12);
+  EXPECT_LT((out[2] - blended).abs().max().item<double>(), 1e-12);
+  // The identity pose gives the rest mesh.
+  const auto rest = skin_vertices(c.rest, c.joints, torch::eye(3, torch::kFloat64).expand({1, 2, 3, 3}), c.weights, c.parents);
+  EXPECT_LT((rest - c.rest).abs().max().item<double>(), 1e-15);
+}
+
+TEST(SkinVertices, GradientMatchesFiniteDifferences) {
+  Chain c;
+  torch::manual_seed(5);
+  auto x = (torch::tensor({1.0, 0.0, 0.0, 0.0, 1.0, 0.0}, torch::kFloat64).repeat({1, 2, 1}) +
+            0.3 * torch::randn({1, 2, 6}, torch::kFloat64)).requires_grad_(true);
+  const auto probe = torch::randn({1, 3, 3}, torch::kFloat64);
+  auto loss = [&](const torch::Tensor& six) {
+    return (skin_vertices(c.rest, c.joints, rotation_from_6d(six), c.weights, c.parents) * probe).sum();
+  };
+  loss(x).backward();
+  const auto analytic = x.grad().clone();
+  const double h = 1e-6;
+  torch::NoGradGuard no_grad;
+  for (int64_t k = 0; k < 12; ++k) {
+    auto plus = x.detach().clone(), minus = x.detach().clone();
+    plus.view({-1})[k] += h;
+    minus.view({-1})[k] -= h;
+    const double numeric = (loss(plus).item<double>() - loss(minus).item<double>()) / (2 * h);
+    EXPECT_NEAR(analytic.view({-1})[k].item<double>(), numeric, 1e-7) << "entry " << k;
+  }
+}
+
+TEST(SkinVertices, RefusesParentsAfterTheirChildren) {
+  Chain c;
+  EXPECT_THROW(skin_vertices(c.rest, c.joints, torch::eye(3, torch::kFloat64).expand({1, 2, 3, 3}), c.weights, {1, -1}),
+               InvalidInput);
+  EXPECT_THROW(skin_vertices(c.rest, c.joints, torch::eye(3, torch::kFloat64).expand({1, 3, 3, 3}), c.weights, c.parents),
+               InvalidInput);
+}
+
+// A small rig: three parts along y, each a jittered ring of vertices.
+SkinningRig ring_rig(int per_part) {
+  SkinningRig rig;
+  rig.parents = {-1, 0, 1};
+  const int N = 3 * per_part;
+  rig.template_rest.resize(N, 3);
+  rig.weights = Eigen::MatrixXd::Zero(N, 3);
+  rig.joint_regressor = Eigen::MatrixXd::Zero(3, N);
+  for (int p = 0; p < 3; ++p) {
+    for (int k = 0; k < per_part; ++k) {
+      const double a = 2 * M_PI * k / per_part;
+      const int v = p * per_part + k;
+      rig.template_rest.row(v) << (0.1 + 0.03 * (k % 3)) * std::cos(a), 0.4 * p + 0.1 * std::sin(3 * a), 0.08 * std::sin(a);
+      rig.weights(v, p) = 1.0;
+      rig.joint_regressor(p, v) = 1.0 / per_part;
+    }
+  }
+  return rig;
+}
+
+TEST(PartRotations, RecoversEachPartsRotation) {
+  const SkinningRig rig = ring_rig(24);
+  const auto X = torch::from_blob(const_cast<double*>(rig.template_rest.data()), {72, 3}, torch::kFloat64).clone();
+  const std::vector<torch::Tensor> G = {axis_angle(0.1, 0.5, 0.2), axis_angle(-0.8, 0.1, 0.0), axis_angle(0.2, 0.2, 1.4)};
+  std::vector<torch::Tensor> posed;
+  for (int p = 0; p < 3; ++p) {
+    posed.push_back(torch::matmul(X.narrow(0, 24 * p, 24), G[p].t()) + torch::tensor({0.3 * p, 1.0, -0.2}, torch::kFloat64));
+  }
+  const auto Y = torch::cat(posed, 0).unsqueeze(0);
+  const auto W = torch::from_blob(const_cast<double*>(Eigen::Matrix<double, -1, -1, Eigen::RowMajor>(rig.weights).data()),
+                                  {72, 3}, torch::kFloat64).clone();
+  const auto found = part_rotations(X, Y, W, {-1, 0, 1}, /*parent_share=*/0.0)[0];
+  for (int p = 0; p < 3; ++p) EXPECT_LT((found[p] - G[p]).abs().max().item<double>(), 1e-7) << "part " << p;
+  // Local rotations compose back to the global ones.
+  const auto local = local_rotations(found.unsqueeze(0), {-1, 0, 1})[0];
+  EXPECT_LT((torch::matmul(found[0], local[1]) - found[1]).abs().max().item<double>(), 1e-12);
+}
+
+TEST(PartRotations, APartWithoutWeightTakesItsParentsRotation) {
+  const SkinningRig rig = ring_rig(24);
+  const auto X = torch::from_blob(const_cast<double*>(rig.template_rest.data()), {72, 3}, torch::kFloat64).clone();
+  const auto G = axis_angle(0.3, -0.6, 0.2);
+  const auto Y = torch::matmul(X, G.t()).unsqueeze(0);
+  auto W = torch::zeros({72, 3}, torch::kFloat64);
+  W.narrow(0, 0, 48).select(1, 0).fill_(1.0);  // parts 0 and 1 both on joint 0; joint 2 has none
+  W.narrow(0, 48, 24).select(1, 1).fill_(1.0);
+  const auto found = part_rotations(X, Y, W, {-1, 0, 1})[0];
+  EXPECT_LT((found[2] - G).abs().max().item<double>(), 1e-6);
+}
+
+NetworkOptions skinned_options(int N, int J, Temporal temporal, int window) {
+  NetworkOptions o;
+  o.num_vertices = N;
+  o.num_joints = J;
+  o.window = window;
+  o.width = 16;
+  o.temporal = temporal;
+  o.lstm_hidden = 16;
+  o.lstm_layers = 1;
+  o.pointwise_hidden = 8;
+  o.global_hidden = 16;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kSkinned;
+  o.pooled_discriminator = true;
+  return o;
+}
+
+TEST(SkinnedGenerator, UntrainedItPosesTheIdentitysRestByItsRotations) {
+  torch::manual_seed(1);
+  const SkinningRig rig = ring_rig(24);
+  for (const Temporal temporal : {Temporal::kNone, Temporal::kPointwise}) {
+    Generator g(skinned_options(72, 3, temporal, 2));
+    g->set_rig(rig);
+    const auto rest = torch::from_blob(const_cast<double*>(rig.template_rest.data()), {72, 3}, torch::kFloat64)
+                          .to(torch::kFloat32);
+    // The pose source: the whole template turned rigidly, one turn per frame; the identity: a
+    // wider rest.
+    const auto R0 = axis_angle(0.2, 0.9, 0.1, torch::kFloat32), R1 = axis_angle(-0.5, 0.3, 0.0, torch::kFloat32);
+    auto pose = torch::stack({torch::matmul(rest, R0.t()), torch::matmul(rest, R1.t())}).unsqueeze(0);
+    pose = pose - pose.mean(2, true);
+    auto identity = rest * torch::tensor({1.2f, 1.0f, 1.1f});
+    identity = (identity - identity.mean(0, true)).unsqueeze(0);
+    const GeneratorOutput parts = g->forward_parts(pose, identity);
+    // The residual starts at zero, and the output is the skinned identity, centred.
+    EXPECT_EQ(parts.residual.abs().max().item<float>(), 0.0f);
+    EXPECT_LT((parts.vertices - (parts.skinned - parts.skinned.mean(2, true))).abs().max().item<float>(), 1e-6);
+    // The rotations start at the per-part estimate: here the whole body's turn, every local
+    // rotation below the root the identity.
+    const auto rot = parts.rotations[0];
+    EXPECT_LT((rot[0][0] - R0).abs().max().item<float>(), 1e-4);
+    EXPECT_LT((rot[1][0] - R1).abs().max().item<float>(), 1e-4);
+    EXPECT_LT((rot.narrow(1, 1, 2) - torch::eye(3)).abs().max().item<float>(), 1e-4);
+    // So the identity is turned as the source was.
+    auto expected = torch::stack({torch::matmul(identity[0], R0.t()), torch::matmul(identity[0], R1.t())}).unsqueeze(0);
+    expected = expected - expected.mean(2, true);
+    EXPECT_LT((parts.vertices - expected).abs().max().item<float>(), 1e-4) << to_string(temporal);
+  }
+}
+
+TEST(SkinnedGenerator, ResidualStaysWithinItsBoundAndGradientsReachTheHead) {
+  torch::manual_seed(2);
+  const SkinningRig rig = ring_rig(16);
+  NetworkOptions o = skinned_options(48, 3, Temporal::kNone, 1);
+  o.residual_bound = 0.01;
+  Generator g(o);
+  g->set_rig(rig);
+  // A step of training moves the residual off zero; it can never pass the bound.
+  torch::optim::Adam opt(g->parameters(), torch::optim::AdamOptions(0.5));
+  const auto pose = torch::randn({2, 1, 48, 3}) * 0.2, identity = torch::randn({2, 48, 3}) * 0.2;
+  for (int k = 0; k < 3; ++k) {
+    opt.zero_grad();
+    const auto out = g->forward(pose, identity);
+    (out - torch::randn_like(out)).pow(2).sum().backward();
+    opt.step();
+  }
+  const GeneratorOutput parts = g->forward_parts(pose, identity);
+  EXPECT_GT(parts.residual.abs().max().item<float>(), 0.0f);
+  EXPECT_LE(parts.residual.abs().max().item<float>(), 0.01f + 1e-7f);
+  const auto eye = torch::eye(3).expand_as(parts.rotations);
+  EXPECT_LT((torch::matmul(parts.rotations.transpose(-1, -2), parts.rotations) - eye).abs().max().item<float>(), 1e-4);
+}
+
+TEST(SkinnedGenerator, RefusesAMissingOrMismatchedRig) {
+  Generator g(skinned_options(72, 3, Temporal::kNone, 1));
+  EXPECT_THROW(g->forward(torch::zeros({1, 1, 72, 3}), torch::zeros({1, 72, 3})), InvalidInput);
+  SkinningRig rig = ring_rig(24);
+  rig.parents = {-1, 0};
+  EXPECT_THROW(g->set_rig(rig), InvalidInput);
+  rig = ring_rig(24);
+  rig.weights(5, 0) = 0.5;  // a row that no longer sums to 1
+  EXPECT_THROW(g->set_rig(rig), InvalidInput);
+  NetworkOptions o = skinned_options(72, 3, Temporal::kNone, 1);
+  o.decoder = DecoderKind::kSpadain;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o = skinned_options(72, 0, Temporal::kNone, 1);
+  EXPECT_THROW(o.validate(), InvalidInput);
+}
+
+}  // namespace
+}  // namespace tstn::network
