@@ -340,7 +340,9 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
   for (std::size_t k = 0; k < randoms.size(); ++k) {
     std::string name = randoms[k];
     std::replace(name.begin(), name.end(), ':', '-');
-    spec.motions.push_back({name, k % 3 == 1 ? Split::kValidation : Split::kTrain, randoms[k], 1.0, 0, {}});
+    // With validation subjects, Val is those subjects' mocap alone: random motions train.
+    const bool validation = options.validation_subjects.empty() && k % 3 == 1;
+    spec.motions.push_back({name, validation ? Split::kValidation : Split::kTrain, randoms[k], 1.0, 0, {}});
   }
   std::sort(files.begin(), files.end());
   const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));

@@ -101,6 +101,28 @@ TEST(DatasetPlan, MocapSplitsBySubjectAndCountsACaptureOnce) {
   expect_error<InvalidInput>([&] { plan_dataset(o); }, {"walk.bvh", "SUBJECT_TRIAL"});
 }
 
+// Issue 27: random motions beside the CMU clips of the cpu protocol train; with validation
+// subjects, Val stays those subjects' mocap. Without them every third random motion is Val.
+TEST(DatasetPlan, RandomMotionsTrainWhenSubjectsSplitTheMocap) {
+  TempDir dir;
+  fs::create_directories(dir / "a");
+  for (const char* f : {"a/01_01.bvh", "a/06_01.bvh"}) test::write_text(dir / f, "not read by the plan\n");
+  DatasetPlanOptions o = tiny();
+  o.motions = {(dir / "a").string(), "random:1", "random:2", "random:3"};
+  o.validation_subjects = {6};
+  std::map<std::string, Split> split;
+  for (const auto& m : plan_dataset(o).motions) split[m.name] = m.split;
+  EXPECT_EQ(split, (std::map<std::string, Split>{{"01-01", Split::kTrain}, {"06-01", Split::kValidation},
+                                                 {"random-1", Split::kTrain}, {"random-2", Split::kTrain},
+                                                 {"random-3", Split::kTrain}}));
+  o.motions = {"random:1", "random:2", "random:3"};
+  o.validation_subjects.clear();
+  split.clear();
+  for (const auto& m : plan_dataset(o).motions) split[m.name] = m.split;
+  EXPECT_EQ(split.at("random-2"), Split::kValidation);
+  EXPECT_EQ(split.at("random-1"), Split::kTrain);
+}
+
 // Performers bound the disk: each motion is performed by P identities in turn, and only pairs of
 // its performers are windows and triples.
 TEST(Dataset, PerformersLimitTheSequencesAndThePairs) {

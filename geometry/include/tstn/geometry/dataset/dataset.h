@@ -75,7 +75,8 @@ struct DatasetPlanOptions {
 //  - shapes are drawn from the seed within each body's plausible range;
 //  - procedural clips: every clip is a training motion at tempo 1, and a validation motion at
 //    tempo 1.2 starting half a second in, so that no validation frame is a training frame;
-//  - random motions, in the order given: every third (the 2nd, 5th, ...) is a validation motion;
+//  - random motions, in the order given: every third (the 2nd, 5th, ...) is a validation motion,
+//    or, with validation_subjects, every one is a training motion (Val is those subjects' mocap);
 //  - mocap files, sorted by path: every third (the 2nd, 5th, ...) is a validation motion, or with
 //    validation_subjects those of the listed subjects;
 //  - with performers_per_motion, motion k of a split is performed by identities k*P to k*P+P-1
