@@ -7,6 +7,7 @@
 
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/motion/random_motion.h"
 
 namespace tstn::cli {
 
@@ -177,6 +178,14 @@ void validate_options(const po::variables_map& vm) {
       geometry::check_body_spec(*body);
     } catch (const Error& e) {
       refuse("body", *body, e.reason() + "; " + e.hint());
+    }
+  }
+  // Issue 29, defect 29: random:abc and random:-1 failed (exit 1) after seconds of work.
+  if (const std::string* motion = value_of<std::string>(vm, "motion")) {
+    try {
+      geometry::random_motion_seed(*motion);
+    } catch (const Error& e) {
+      refuse("motion", *motion, e.reason());
     }
   }
   for (const char* name : {"beta", "source-beta", "identity-beta"}) {

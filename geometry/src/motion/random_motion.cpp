@@ -1,11 +1,15 @@
 #include "tstn/geometry/motion/random_motion.h"
 
+#include <charconv>
+#include <limits>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <map>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/bodies/linear_blend_skinning.h"
 #include "tstn/geometry/core/random.h"
 #include "tstn/geometry/motion/amass.h"
@@ -109,9 +113,16 @@ std::optional<std::uint64_t> random_motion_seed(const std::string& source) {
   const std::string prefix = "random:";
   if (source.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
   const std::string digits = source.substr(prefix.size());
-  const bool ok = !digits.empty() && digits.size() <= 19 && digits.find_first_not_of("0123456789") == std::string::npos;
-  if (!ok) throw InvalidInput("the motion '" + source + "' should read random:SEED with a decimal SEED", {}, "for example random:7");
-  return std::stoull(digits);
+  // Every 64-bit seed, 0 to 18446744073709551615, and nothing else.
+  std::uint64_t seed = 0;
+  const char* end = digits.data() + digits.size();
+  const auto parsed = std::from_chars(digits.data(), end, seed);
+  if (digits.empty() || parsed.ec != std::errc() || parsed.ptr != end) {
+    throw InvalidInput("the motion '" + internal::printable(source) + "' should read random:SEED with a decimal SEED from 0 to " +
+                           std::to_string(std::numeric_limits<std::uint64_t>::max()),
+                       {}, "for example random:7");
+  }
+  return seed;
 }
 
 }  // namespace tstn::geometry

@@ -323,6 +323,11 @@ TEST(RandomMotion, IsSeededSmoothAndPlausibleOnAnyBody) {
   EXPECT_EQ(*random_motion_seed("random"), 0u);
   EXPECT_FALSE(random_motion_seed("walk"));
   expect_error<InvalidInput>([] { random_motion_seed("random:x1"); }, {"random:SEED"});
+  // Issue 29, defect 29: the largest 64-bit seed was refused; one past it, or a sign, is not a seed.
+  EXPECT_EQ(*random_motion_seed("random:18446744073709551615"), 18446744073709551615u);
+  for (const char* bad : {"random:18446744073709551616", "random:-1", "random:+1", "random:", "random:1 "}) {
+    expect_error<InvalidInput>([&] { random_motion_seed(bad); }, {"random:SEED"});
+  }
   // The SMPL template's rotations retarget onto the procedural body.
   const JointPositions P = body().joints(Eigen::VectorXd());
   const Plausibility p = judge(body().skeleton(), P, body_poses(a, body(), Eigen::VectorXd()));

@@ -594,6 +594,17 @@ TEST(Cli, FitRefusesWhatItCannotFit) {
   EXPECT_EQ(tstn({"fit", "--scan", (dir / "mm.ply").string(), "--out", (dir / "out.xyz").string()}).code, kFailure);
 }
 
+// Issue 29, defect 29: --motion random:abc and random:-1 exited 1 after seconds of work.
+TEST(Cli, AMalformedRandomSeedIsABadArgument) {
+  TempDir dir;
+  for (const char* bad : {"random:abc", "random:-1"}) {
+    const Result r = tstn({"animate", "--motion", bad, "-o", (dir / "out").string()});
+    EXPECT_EQ(r.code, kBadArguments) << r.err;
+    EXPECT_TRUE(contains(r.err, "random:SEED")) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 // Issue 29, defect 5: fit --scan S --out S --heat-map S --report S exited 0 with the scan gone.
 TEST(Cli, OutputsThatNameAnInputOrEachOtherAreRefused) {
   TempDir dir;
