@@ -38,9 +38,7 @@ JointRegressor fit_joint_regressor(const BodyModel& body, const JointRegressorOp
     throw InvalidInput("the joint regressor needs at least one sample and one neighbour per joint");
   }
   const Eigen::Index V = body.num_vertices();
-  const int J = body.skeleton().size(), K = options.neighbours;
-  if (V < K) throw InvalidInput("the body has " + std::to_string(V) + " vertices, fewer than the regressor's " +
-                                std::to_string(K) + " neighbours per joint");
+  const int J = body.skeleton().size(), K = static_cast<int>(std::min<Eigen::Index>(options.neighbours, V));
   const double range = options.beta_range > 0 ? options.beta_range : body.name() == "makehuman" ? 0.4 : 1.5;
   std::mt19937_64 g(options.seed);
   std::vector<Vertices> rests;

@@ -14,9 +14,12 @@
 namespace tstn::geometry {
 
 struct JointRegressorOptions {
-  int samples = 48;          // shapes fitted on (the mean shape first)
+  int samples = 160;         // shapes fitted on (the mean shape first)
   int held_out = 8;          // further shapes the error is measured on
-  int neighbours = 48;       // rest vertices per joint, the nearest to it at the mean shape
+  // Rest vertices per joint, the nearest to it at the mean shape (at most all of them). On
+  // MakeHuman at 2,000 vertices, 48 of them on 48 shapes gave 4.8 mm rms (15.9 at most) on held-out
+  // shapes, 128 on 96 shapes 1.5 mm (5.5), and these 1.2 mm (5.4).
+  int neighbours = 256;
   double beta_range = 0.0;   // shape parameters drawn from [-range, range]; 0: 0.4 for makehuman, 1.5 else
   double ridge = 1e-6;       // relative to the mean diagonal of the normal equations
   std::uint64_t seed = 1;
@@ -28,8 +31,7 @@ struct JointRegressor {
   double rms_error = 0;      // metres, over joints and held-out shapes
 };
 
-// Throws tstn::InvalidInput when `neighbours` or `samples` is below 1, or the body has fewer
-// vertices than `neighbours`.
+// Throws tstn::InvalidInput when `neighbours` or `samples` is below 1.
 JointRegressor fit_joint_regressor(const BodyModel& body, const JointRegressorOptions& options = {});
 
 }  // namespace tstn::geometry
