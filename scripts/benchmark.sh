@@ -13,10 +13,17 @@
 # in all, then 18 minutes of evaluation. Each training's output goes to runs/NAME.log.
 # tiny: the same pipeline in a minute on the procedural body, for CI (tests/CMakeLists.txt).
 #
-# Every configuration but "paper" uses the recipe of issue 15 (docs/results.md): global codes, an
-# MLP decoder, a displacement output, warm-up, cosine decay and clipping, L_rec plus L_vel at
-# weight 30. "paper" is the paper's configuration (SPAdaIN decoder, absolute output, every loss) at
-# the same budget, so that each change is measured against it.
+# Every configuration but "paper" and "skinned" uses the recipe of issue 15 (docs/results.md):
+# global codes, an MLP decoder, a displacement output, warm-up, cosine decay and clipping, L_rec plus
+# L_vel at weight 30. "paper" is the paper's configuration (SPAdaIN decoder, absolute output, every
+# loss) at the same budget, so that each change is measured against it. "skinned" is the structured
+# generator of issue 27 (--output skinned: joint rotations pose the identity's rest through the
+# body's skinning, plus a bounded residual), single-frame and temporal.
+#
+# The training motions are the CMU clips of the training subjects and 40 random motions
+# (random:1 to random:40); Val is CMU subjects 6 and 131. A second dataset, ood, holds random
+# motions no training set uses (random:1001 to random:1009), every third performed by the Val
+# identities (the same shapes: the same seed): Table 1 is evaluated on its Val split too.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scale=cpu
@@ -53,12 +60,14 @@ case "$scale" in
     fi
     # Every shared clip, whole, split by CMU subject (docs/benchmark.md), five performers per clip.
     generate=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions "$shared/mocap/cmu" "$shared/mocap/cmu-cc"
-              --frames 0 --skip 1 --validation-subjects 6,131 --performers 5)
+              $(seq -f 'random:%g' 1 40) --frames 0 --skip 1 --validation-subjects 6,131 --performers 5)
+    generate_ood=(--body "makehuman:$shared/makehuman" --decimate 2000 --motions $(seq -f 'random:%g' 1001 1009) --frames 0)
     schedule=(--epochs 30 --steps 100 --validation 48 --selection-subjects 7)
     pairs=12
     ;;
   tiny)
-    generate=(--body procedural:600 --identities 2+2 --frames 8)
+    generate=(--body procedural:600 --identities 2+2 --frames 8 --motions walk squat random:1)
+    generate_ood=(--body procedural:600 --identities 2+2 --frames 8 --motions random:1001 random:1002)
     schedule=(--epochs 1 --steps 2 --validation 2)
     pairs=1
     ;;
@@ -77,8 +86,12 @@ motion=(--temporal global --w-vel 30)
 temporal=(--window 4 --batch 2 "${motion[@]}")
 # tstn train's loss weights are the paper's (1 each); the recipe turns L_int, L_ext and L_adv off.
 rec=(--w-int 0 --w-ext 0 --w-adv 0)
+# The structured generator: L_rec alone, the recipe's schedule, no global codes.
+skinned=(--rest-identity --width 128 --decoder mlp --output skinned --schedule cosine --warmup 200 --clip 1 "${rec[@]}")
 
 [ -f "$data/manifest.json" ] || "$tstn" generate "${generate[@]}" --out "$data" -q
+ood=$out/ood
+[ -f "$ood/manifest.json" ] || "$tstn" generate "${generate_ood[@]}" --out "$ood" -q
 
 # name: its options. "tstn_s1" is also the first row of Table 2 and T = 4 of Table 3. Each window
 # length takes about 8 frames a step (the batch times T), as the single-frame batch of 8 does.
@@ -95,6 +108,9 @@ configs=(
   "T2:${recipe[*]} ${rec[*]} --window 2 --batch 4 ${motion[*]} --seed 1"
   "T3:${recipe[*]} ${rec[*]} --window 3 --batch 3 ${motion[*]} --seed 1"
   "T5:${recipe[*]} ${rec[*]} --window 5 --batch 2 ${motion[*]} --seed 1"
+  "skinned_s1:${skinned[*]} --window 1 --temporal none --batch 8 --seed 1"
+  "skinned_s2:${skinned[*]} --window 1 --temporal none --batch 8 --seed 2"
+  "skinned_t4:${skinned[*]} --window 4 --temporal pointwise --lstm-hidden 128 --lstm-layers 1 --batch 2 --w-vel 30 --seed 1"
 )
 # Up to --jobs trainings at once; each resumes from its checkpoint when one exists. A failed one
 # fails the script once every other has finished.
@@ -128,19 +144,22 @@ fi
 
 m() { echo "$1=tstn:$out/runs/$2.pt"; }
 # A table folder appears only once its evaluation has succeeded, so a rerun redoes a failed one.
+# TSTN_DATA names the dataset (default: the protocol's).
 evaluate() {
   local table=$1
   shift
   [ -f "$out/tables/$table/table.md" ] && return 0
   rm -rf "$out/tables/$table.partial"
-  "$tstn" evaluate --data "$data" --pairs "$pairs" --out "$out/tables/$table.partial" --threads 2 "$@" \
+  "$tstn" evaluate --data "${TSTN_DATA:-$data}" --pairs "$pairs" --out "$out/tables/$table.partial" --threads 2 "$@" \
     > "$out/tables/$table.log"
   rm -rf "$out/tables/$table"
   mv "$out/tables/$table.partial" "$out/tables/$table"
 }
 networks=("$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" npt2=npt:"$out/runs/npt_s2.pt"
-          "$(m paper paper_s1)")
+          "$(m paper paper_s1)" "$(m skinned1 skinned_s1)" "$(m skinned2 skinned_s2)" "$(m skinned_T4 skinned_t4)")
 evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "${networks[@]}" dt cpst truth
+TSTN_DATA=$ood evaluate table1_ood --title "Table 1 on random motions no training set uses (Val identities)" --splits val \
+  --heat-maps 0 --no-contacts "${networks[@]}" dt truth
 evaluate table1_smooth --title "Table 1 at --smooth 2 (the networks, Val)" --splits val --heat-maps 0 --smooth 2 "${networks[@]}"
 evaluate table2 --title "Table 2: loss ablation (T = 4)" --heat-maps 0 "$(m L_rec+L_vel tstn_s1)" "$(m +L_adv adv)" "$(m +L_int adv_int)" "$(m +L_ext adv_int_ext)"
 evaluate table3 --title "Table 3: window length T (L_rec, and L_vel from T = 2)" --heat-maps 0 "$(m T=1 T1)" "$(m T=2 T2)" "$(m T=3 T3)" "$(m T=4 tstn_s1)" "$(m T=5 T5)"

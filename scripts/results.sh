@@ -134,6 +134,15 @@ tmp=$out.partial.$$
     table_md table1_smooth
     echo
   fi
+  if [ -f "$tables/table1_ood/table.md" ]; then
+    echo "### Out of distribution: random motions no training set uses"
+    echo
+    echo "The same networks on the ood dataset's Val split: the Val identities performing random motions"
+    echo "(random:1002, 1005, 1008) whose seeds no training set uses."
+    echo
+    table_md table1_ood
+    echo
+  fi
   echo "### Seed spread"
   echo
   echo "The same configuration trained with seeds 1 and 2 (all other configurations use seed 1)."
@@ -141,6 +150,8 @@ tmp=$out.partial.$$
   spread TSTN_s1 TSTN_s2
   echo
   spread npt1 npt2
+  echo
+  spread skinned1 skinned2
   echo
   echo "## Table 2: loss ablation"
   echo
