@@ -63,6 +63,12 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
   for (const auto& [b, m] : guess.map) {
     if (!m.empty()) src[static_cast<std::size_t>(body.find(b))] = source.find(m);
   }
+  // Issue 29, defect 19: a map line "pelvis -" left the root unmapped, and -1 became an index.
+  if (src[0] < 0) {
+    throw InvalidInput("the joint map leaves the body's root joint " + body.names[0] +
+                           " unmapped, but the root carries the motion's translation",
+                       {motion.source}, "map " + body.names[0] + " to the motion's root joint (" + source.names[0] + ")");
+  }
   return src;
 }
 // Each body joint's rest-pose correction C_b, which turns the body's rest bone direction into the

@@ -177,6 +177,10 @@ TEST(JointMap, AFileMapPlacesAnUnguessableSkeleton) {
   expect_error<InvalidInput>([&] { retarget(renamed, body().skeleton(), P, {}); }, {"pelvis (root)", "l_knee (left shin)"});
   RetargetOptions options;
   options.joint_map = map;
+  // Issue 29, defect 19: "pelvis -" left the root unmapped, and its -1 was used as an index.
+  RetargetOptions rootless = options;
+  rootless.joint_map["pelvis"] = "";
+  expect_error<InvalidInput>([&] { retarget(renamed, body().skeleton(), P, rootless); }, {"root joint pelvis", "unmapped"});
   const std::vector<Pose> poses = retarget(renamed, body().skeleton(), P, options);
   const double shift = poses[0].translation.y() - clip.frames[0].translation.y();
   for (std::size_t t = 0; t < poses.size(); t += 7) {
