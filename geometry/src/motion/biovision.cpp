@@ -177,6 +177,12 @@ Motion parse_biovision(std::string_view text, const std::string& file, const Bio
   tokens.expect("Time:");
   const double dt = tokens.number("the frame time");
   if (!(dt > 0)) tokens.fail("the frame time must be positive");
+  // Issue 29, defect 12: 2 frames 100000 s apart resampled to 30 fps asked for over 3 GB. Motion
+  // capture samples at 24 to 1000 Hz; a frame a second is already far below any of it.
+  if (dt > 1.0) {
+    tokens.fail("the frame time is " + std::to_string(dt) + " s, longer than a second, which no motion capture has",
+                "the file is damaged, or its Frame Time is not in seconds");
+  }
   m.fps = 1.0 / dt;
 
   std::size_t channels = 0;

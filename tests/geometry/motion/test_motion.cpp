@@ -127,16 +127,18 @@ std::string nested_hierarchy(int depth) {
 TEST(Bvh, TheFrameTimeDoesNotSetTheMemory) {
   TempDir dir;
   const std::string head = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Yrotation Xrotation\n}\nMOTION\n";
-  // Two frames 10^5 s apart: resampled whole at 30 fps, 3 million frames (3.25 GB once, for 5 kept).
+  // Two frames 10^5 s apart: resampled whole at 30 fps, 3 million frames (3.25 GB once; issue 29,
+  // defect 12: `animate` without --frames took over 3 GB). A frame time over a second is refused
+  // when the file is read, with or without a frame limit.
   write_text(dir / "slow.bvh", head + "Frames: 2\nFrame Time: 100000\n0 0 0\n10 20 30\n");
   MotionSourceOptions o;
-  o.max_frames = 5;
-  const Motion five = load_motion((dir / "slow.bvh").string(), body(), o);
-  EXPECT_EQ(five.num_frames(), 5);
-  o.max_frames = 0;  // all of it: 10^9 s at 30 fps, refused by the bound instead of allocated
-  write_text(dir / "slower.bvh", head + "Frames: 2\nFrame Time: 1e9\n0 0 0\n10 20 30\n");
-  expect_error<InvalidInput>([&] { load_motion((dir / "slower.bvh").string(), body(), o); },
-                             {"slower.bvh", "more than 10000000", "frame time"});
+  for (int most : {5, 0}) {
+    o.max_frames = most;
+    expect_error<InvalidInput>([&] { load_motion((dir / "slow.bvh").string(), body(), o); },
+                               {"slow.bvh:", "longer than a second"});
+  }
+  write_text(dir / "second.bvh", head + "Frames: 2\nFrame Time: 1\n0 0 0\n10 20 30\n");
+  EXPECT_EQ(load_motion((dir / "second.bvh").string(), body(), o).num_frames(), 31);  // 1 s at 30 fps
   write_text(dir / "many.bvh", head + "Frames: 1e300\nFrame Time: 0.1\n0 0 0\n");
   expect_error<InvalidInput>([&] { read_biovision(dir / "many.bvh"); }, {"many.bvh:", "frames, more than any motion capture has"});
   ClipOptions clip;
