@@ -32,10 +32,13 @@ void check_smoothing(double sigma) {
 
 torch::Tensor smooth_correction(const torch::Tensor& out, const torch::Tensor& pose, double sigma) {
   check_smoothing(sigma);
-  if (sigma == 0.0) return out;
+  // Below 0.05 frames a neighbour's weight is under e^-200: no smoothing at all, and sigma^2 of
+  // 1e-300 would underflow to 0 and make the own frame's weight 0/0 (issue 29, defect 22).
+  if (sigma < 0.05) return out;
   const torch::Tensor correction = out - pose;  // [F, N, 3]
   const int64_t F = correction.size(0);
-  const int64_t radius = std::min<int64_t>(F - 1, static_cast<int64_t>(std::ceil(3.0 * sigma)));
+  // In double before the cast: 3 sigma of 1e308 is no int64.
+  const int64_t radius = static_cast<int64_t>(std::min<double>(static_cast<double>(F - 1), std::ceil(3.0 * sigma)));
   torch::Tensor sum = torch::zeros_like(correction);
   torch::Tensor total = torch::zeros({F, 1, 1}, correction.options());
   for (int64_t k = -radius; k <= radius; ++k) {
@@ -76,6 +79,12 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   }
   const torch::Device device = select_device(options.device);
   const int stride = options.stride > 0 ? options.stride : std::max(1, T / 2);
+  // A stride beyond the window leaves frames that no window covers (issue 29, defect 22: NaN frames).
+  if (stride > T) {
+    throw InvalidInput("the stride is " + std::to_string(stride) + " frames, more than the model's window of " +
+                           std::to_string(T) + ", so frames between windows would have no prediction",
+                       {}, "give a stride from 1 to " + std::to_string(T) + ", or 0 for half the window");
+  }
   torch::NoGradGuard no_grad;
   generator->eval();
 

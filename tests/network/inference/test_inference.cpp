@@ -143,6 +143,30 @@ TEST(Inference, SmoothingTheCorrectionKeepsThePoseAndRemovesJitter) {
   EXPECT_TRUE(torch::equal(smooth_correction(pose + jitter, pose, 0.0), pose + jitter));
   expect_error<InvalidInput>([&] { smooth_correction(pose, pose, -1.0); }, {"0 or more", "-1"});
   expect_error<InvalidInput>([&] { smooth_correction(pose, pose, std::nan("")); }, {"0 or more"});
+  // Issue 29, defect 22: a sigma of 1e-300 gave NaN frames, and 1e308 an undefined cast.
+  EXPECT_TRUE(torch::equal(smooth_correction(pose + jitter, pose, 1e-300), pose + jitter));
+  const torch::Tensor flat = smooth_correction(pose + jitter, pose, 1e308) - pose;
+  EXPECT_TRUE(torch::isfinite(flat).all().item<bool>());
+  EXPECT_LT(flat.abs().max().item<float>(), 0.01 * 0.1);  // every frame equally: the mean correction
+}
+
+// Issue 29, defect 22: --stride 2 on a one-frame model left every other frame without a window (NaN).
+TEST(Inference, AStrideBeyondTheWindowIsRefused) {
+  torch::manual_seed(1);
+  NetworkOptions single = tiny(1);
+  single.temporal = Temporal::kNone;
+  single.num_vertices = 42;
+  Generator g(single);
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  const geometry::MeshSequence motion = scaled_sphere(base, 6, [](int t) { return 1.0 + 0.1 * t; });
+  InferenceOptions o;
+  for (int stride : {2, 2147483647}) {
+    o.stride = stride;
+    expect_error<InvalidInput>([&] { transfer_sequence(g, base.V, motion, o); }, {"stride", "window of 1"});
+  }
+  o.stride = 1;
+  const auto out = transfer_sequence(g, base.V, motion, o);
+  for (const auto& V : out.frames) EXPECT_TRUE(V.allFinite());
 }
 
 // Through transfer_sequence, on a pose that jumps every frame: smoothed, the output moves as the pose
