@@ -36,6 +36,11 @@ class NetworkMethod final : public TransferMethod {
     path_ = path;
   }
 
+  // A skinned model poses the identity's own rest: it must be at rest.
+  bool needs_rest_identity() const override {
+    return prepared() && model_.info.network.output == network::OutputKind::kSkinned;
+  }
+
   bool accepts_other_topology() const override {
     return prepared() && model_.info.network.pose_pool == network::PosePool::kMax;
   }
