@@ -151,12 +151,21 @@ void validate_options(const po::variables_map& vm) {
     bool allow_zero;
   };
   for (const Bound& b : {Bound{"fps", false}, Bound{"seconds", false}, Bound{"speed", false},
-                         Bound{"scan-scale", false}, Bound{"smooth", true}}) {
+                         Bound{"scan-scale", false}, Bound{"smooth", true}, Bound{"max-value", false},
+                         Bound{"heat-max", true}}) {
     const double* v = value_of<double>(vm, b.name);
     if (v && !(std::isfinite(*v) && (*v > 0 || (b.allow_zero && *v == 0)))) {
       std::ostringstream text;
       text << *v;
       refuse(b.name, text.str(), b.allow_zero ? "takes 0 or more" : "takes a positive number");
+    }
+  }
+  // Issue 29, defect 21: --yaw nan drew a blank image, and exited 0.
+  for (const char* name : {"yaw", "pitch"}) {
+    if (const double* v = value_of<double>(vm, name); v && !std::isfinite(*v)) {
+      std::ostringstream text;
+      text << *v;
+      refuse(name, text.str(), "takes a finite number of degrees");
     }
   }
   for (const char* name : {"threads", "decimate", "frames", "first-frame", "stride", "performers"}) {

@@ -96,6 +96,12 @@ TEST(Cli, SemanticallyBadOptionsExitWith2BeforeAnyWork) {
       {{"evaluate", "--data", (dir / "no-data").string(), "--smooth", "inf"}, "--smooth inf"},
       {{"train", "--data", (dir / "no-data").string(), "--width", "5", "--out", (dir / "m.pt").string()}, "width must be at least 8"},
       {{"render", (dir / "none.obj").string(), "--width", "0", "--out", (dir / "x.png").string()}, "--width 0"},
+      // Issue 29, defects 11 and 21: a thread count that hung, and NaN angles and scales that drew
+      // blank or all-red images with exit 0.
+      {{"transfer", "--identity-beta", "0", "--motion", "wave", "--threads", "100000", "--out", out}, "--threads 100000"},
+      {{"render", (dir / "none.obj").string(), "--yaw", "nan", "--out", (dir / "x.png").string()}, "--yaw nan"},
+      {{"render", (dir / "none.obj").string(), "--max-value", "nan", "--out", (dir / "x.png").string()}, "--max-value nan"},
+      {{"evaluate", "--data", (dir / "no-data").string(), "--heat-max", "nan"}, "--heat-max nan"},
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(args[0] + " " + message);
