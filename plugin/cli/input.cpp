@@ -116,16 +116,22 @@ std::vector<int> subjects_from(const po::variables_map& vm, const char* name) {
 void require_distinct_files(const po::variables_map& vm, const std::vector<const char*>& inputs,
                             const std::vector<const char*>& outputs) {
   namespace fs = std::filesystem;
-  auto same = [](const std::string& a, const std::string& b) {
+  // A frame pattern (frames/%04d.ply) stands for its folder, so that it meets the folder, or
+  // another pattern, of the same frames.
+  auto place = [](const std::string& path) {
+    return path.find('%') != std::string::npos ? fs::path(path).parent_path().string() : path;
+  };
+  auto same = [&place](const std::string& a_in, const std::string& b_in) {
+    const std::string a = place(a_in), b = place(b_in);
     std::error_code ec1, ec2;
     if (fs::exists(a, ec1) && fs::exists(b, ec2)) return fs::equivalent(a, b, ec1);
-    return fs::weakly_canonical(a, ec1) == fs::weakly_canonical(b, ec2);
+    return fs::weakly_canonical(a.empty() ? "." : a, ec1) == fs::weakly_canonical(b.empty() ? "." : b, ec2);
   };
   std::vector<std::pair<const char*, std::string>> seen;
   // Only inputs on disk can be overwritten (a clip name such as "walk" is not a file).
   for (const char* name : inputs) {
     std::error_code ec;
-    if (vm.count(name) && !vm[name].defaulted() && fs::exists(vm[name].as<std::string>(), ec)) {
+    if (vm.count(name) && !vm[name].defaulted() && fs::exists(place(vm[name].as<std::string>()), ec)) {
       seen.emplace_back(name, vm[name].as<std::string>());
     }
   }

@@ -55,13 +55,21 @@ void check_utf8(const std::string& text, const char* what) {
 
 }  // namespace
 
+namespace {
+
+// 1 to `longest` characters of A-Z a-z 0-9 _ - ., not starting with '.'.
+bool plain_name(const std::string& name, std::size_t longest) {
+  return !name.empty() && name.size() <= longest && name[0] != '.' &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+                  c == '.';
+         });
+}
+
+}  // namespace
+
 void check_plain_name(const std::string& name, const char* what, const std::string& file) {
-  const bool plain = !name.empty() && name.size() <= 96 && name[0] != '.' &&
-                     std::all_of(name.begin(), name.end(), [](char c) {
-                       return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-                              c == '-' || c == '.';
-                     });
-  if (!plain) {
+  if (!plain_name(name, 96)) {
     throw InvalidInput(std::string(what) + " \"" + printable(name.substr(0, 96)) + (name.size() > 96 ? "..." : "") +
                            "\" is not a plain name",
                        {file}, "names become file names inside the dataset folder: use 1 to 96 of A-Z a-z 0-9 _ - . "
@@ -75,13 +83,8 @@ bool is_dataset_file(const std::string& relative) {
     const std::string prefix = folder;
     if (relative.size() > prefix.size() + 4 && relative.compare(0, prefix.size(), prefix) == 0 &&
         relative.compare(relative.size() - 4, 4, ".f32") == 0) {
-      const std::string stem = relative.substr(prefix.size(), relative.size() - prefix.size() - 4);
-      try {
-        check_plain_name(stem, "", "");
-      } catch (const InvalidInput&) {
-        return false;
-      }
-      return true;
+      // A sequence's stem is IDENTITY_MOTION, two plain names of up to 96 characters each.
+      return plain_name(relative.substr(prefix.size(), relative.size() - prefix.size() - 4), 2 * 96 + 1);
     }
   }
   return false;
@@ -93,6 +96,20 @@ nlohmann::json spec_to_json(const DatasetSpec& spec) {
   for (const auto& m : spec.motions) {
     check_plain_name(m.name, "a motion's name", "");
     check_utf8(m.source, "the motion source");
+  }
+  // Two sequences may not share a file: identity a_b with motion c, and a with b_c, would.
+  std::set<std::string> files;
+  for (const auto& i : spec.identities) {
+    if (!files.insert(rest_file(i)).second) {
+      throw InvalidInput("two identities are named " + i.name, {}, "give every identity its own name");
+    }
+    for (const auto& m : spec.motions) {
+      if (!files.insert(sequence_file(i, m)).second) {
+        throw InvalidInput("identity " + i.name + " with motion " + m.name + " names the file " + sequence_file(i, m) +
+                               " that another identity and motion name too",
+                           {}, "rename one of them (a '_' in a name can do it)");
+      }
+    }
   }
   nlohmann::ordered_json j;
   j["body"] = spec.body;
@@ -367,6 +384,45 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
 
 namespace {
 
+// What replace may remove: only a folder that tstn generate wrote, holding nothing else. Throws
+// tstn::IoError naming the first entry that tstn did not write.
+void check_replaceable(const fs::path& folder) {
+  std::error_code ec;
+  const auto status = fs::symlink_status(folder, ec);
+  const ErrorLocation where{folder.string()};
+  const char* keep = "tstn replaces only a dataset it wrote; choose another --out, or move the folder away yourself";
+  if (!fs::is_directory(status)) {
+    throw IoError(fs::is_symlink(status) ? "is a link, which tstn does not replace" : "exists and is not a dataset folder",
+                  where, keep);
+  }
+  if (fs::is_empty(folder, ec)) return;  // an empty folder holds nothing to lose
+  auto foreign = [&](const fs::path& entry) {
+    throw IoError("is not a tstn dataset: it holds '" + entry.lexically_relative(folder).string() +
+                      "', which tstn did not write",
+                  where, keep);
+  };
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    const auto s = e.symlink_status();
+    if ((name == "manifest.json" || name == "faces.i32") && fs::is_regular_file(s)) continue;
+    if ((name == "rest" || name == "seq") && fs::is_directory(s)) {
+      for (const auto& f : fs::directory_iterator(e.path())) {
+        if (!fs::is_regular_file(f.symlink_status()) || !internal::is_dataset_file(name + "/" + f.path().filename().string())) {
+          foreign(f.path());
+        }
+      }
+      continue;
+    }
+    foreign(e.path());
+  }
+  try {
+    (void)read_dataset_spec(folder);
+  } catch (const Error&) {
+    throw IoError("is not a tstn dataset: its manifest.json is missing or not a dataset manifest", where, keep);
+  }
+}
+
+
 // A dataset being written into a hidden folder beside its target: files with their checksums, then
 // the manifest, then one rename into place. Destroyed unfinished, it removes the partial folder.
 class DatasetWriter {
@@ -412,7 +468,8 @@ class DatasetWriter {
       fs::rename(from, to, error);
       if (error) throw IoError("cannot move the finished dataset into place: " + error.message(), {folder_.string()});
     };
-    if (fs::exists(folder_, ec)) {
+    if (fs::exists(fs::symlink_status(folder_, ec))) {
+      check_replaceable(folder_);  // again: minutes have passed since generation began
       const fs::path old = parent_ / ("." + folder_.filename().string() + ".old-" + std::to_string(::getpid()));
       move(folder_, old);
       move(partial_, folder_);
@@ -451,43 +508,6 @@ MeshSequence pose_sequence(const DatasetSpec& spec, const MotionSpec& m, const B
 
 }  // namespace
 
-namespace {
-
-// What replace may remove: only a folder that tstn generate wrote, holding nothing else. Throws
-// tstn::IoError naming the first entry that tstn did not write.
-void check_replaceable(const fs::path& folder) {
-  std::error_code ec;
-  const auto status = fs::symlink_status(folder, ec);
-  const ErrorLocation where{folder.string()};
-  const char* keep = "tstn replaces only a dataset it wrote; choose another --out, or move the folder away yourself";
-  if (!fs::is_directory(status)) throw IoError("exists and is not a dataset folder", where, keep);
-  auto foreign = [&](const fs::path& entry) {
-    throw IoError("is not a tstn dataset: it holds '" + entry.lexically_relative(folder).string() +
-                      "', which tstn did not write",
-                  where, keep);
-  };
-  for (const auto& e : fs::directory_iterator(folder)) {
-    const std::string name = e.path().filename().string();
-    const auto s = e.symlink_status();
-    if ((name == "manifest.json" || name == "faces.i32") && fs::is_regular_file(s)) continue;
-    if ((name == "rest" || name == "seq") && fs::is_directory(s)) {
-      for (const auto& f : fs::directory_iterator(e.path())) {
-        if (!fs::is_regular_file(f.symlink_status()) || !internal::is_dataset_file(name + "/" + f.path().filename().string())) {
-          foreign(f.path());
-        }
-      }
-      continue;
-    }
-    foreign(e.path());
-  }
-  try {
-    (void)read_dataset_spec(folder);
-  } catch (const Error&) {
-    throw IoError("is not a tstn dataset: its manifest.json is missing or not a dataset manifest", where, keep);
-  }
-}
-
-}  // namespace
 
 void generate_dataset(const DatasetSpec& spec, const fs::path& folder, const ProgressCallback& progress,
                       bool replace) {

@@ -91,6 +91,10 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   Data& d = *data_;
   d.folder = folder;
   const fs::path manifest_path = folder / "manifest.json";
+  if (std::error_code ec; fs::is_symlink(fs::symlink_status(manifest_path, ec))) {
+    throw IoError("the dataset's manifest is a symbolic link", {manifest_path.string()},
+                  "a dataset's files are regular files inside its folder; regenerate it");
+  }
   d.spec = read_dataset_spec(manifest_path);
   const std::string mfile = manifest_path.string();
   nlohmann::json manifest;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <cctype>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
 #include "mesh_formats.h"
 #include "tstn/geometry/core/internal/read_file.h"
 #include "tstn/geometry/core/internal/text_parse.h"
@@ -361,10 +363,17 @@ class FolderLock {
     fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd_ < 0) throw IoError("cannot open the output folder '" + folder.string() + "' to lock it", {target});
     while (::flock(fd_, LOCK_EX) != 0) {
-      if (errno != EINTR) {
-        ::close(fd_);
-        throw IoError("cannot lock the output folder '" + folder.string() + "'", {target});
+      if (errno == EINTR) continue;
+      // NFS turns flock into a byte-range lock, which a folder opened for reading cannot take
+      // (EBADF); some FUSE and CIFS mounts have no locks at all. There the writers cannot take
+      // turns, and the sequence is written unlocked, as before the lock existed.
+      if (errno == EBADF || errno == ENOLCK || errno == EOPNOTSUPP || errno == EINVAL) {
+        log::debug("no lock on the output folder ", folder.string(), ": ", std::strerror(errno));
+        break;
       }
+      const std::string reason = std::strerror(errno);
+      ::close(fd_);
+      throw IoError("cannot lock the output folder '" + folder.string() + "': " + reason, {target});
     }
   }
   ~FolderLock() { ::close(fd_); }  // closing releases the lock

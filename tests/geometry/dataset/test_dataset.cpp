@@ -358,10 +358,31 @@ TEST(Dataset, ReplaceRemovesOnlyADatasetTstnWrote) {
   test::write_text(dir / "ds" / "seq" / "mine.txt", "mine");
   expect_error<IoError>([&] { generate_dataset(plan_dataset(tiny()), dir / "ds", {}, true); }, {"mine.txt"});
   EXPECT_EQ(test::read_text(dir / "ds" / "seq" / "mine.txt"), "mine");
-  // A dataset tstn wrote is replaced.
+  // A dataset tstn wrote is replaced, and so is an empty folder.
   fs::remove(dir / "ds" / "seq" / "mine.txt");
   generate_dataset(plan_dataset(tiny()), dir / "ds", {}, true);
   EXPECT_NO_THROW(DatasetReader r(dir / "ds"));
+  fs::create_directories(dir / "empty");
+  generate_dataset(plan_dataset(tiny()), dir / "empty", {}, true);
+  EXPECT_NO_THROW(DatasetReader r(dir / "empty"));
+}
+
+// Review of issue 29's fix: names of up to 96 characters each make a sequence stem of up to 193,
+// which the reader must accept; and two sequences may never share a file.
+TEST(Dataset, LongNamesReadBackAndSharedFileNamesAreRefused) {
+  TempDir dir;
+  DatasetSpec spec = plan_dataset(tiny());
+  spec.motions.resize(2);
+  spec.motions[0].name = std::string(96, 'm');
+  generate_dataset(spec, dir / "ds");
+  EXPECT_NO_THROW(DatasetReader r(dir / "ds"));
+  spec = plan_dataset(tiny());
+  spec.identities[0].name = "a_b";
+  spec.identities[1].name = "a";
+  spec.motions[0].name = "c";
+  spec.motions[1].name = "b_c";
+  expect_error<InvalidInput>([&] { generate_dataset(spec, dir / "clash"); }, {"seq/a_b_c.f32"});
+  EXPECT_FALSE(fs::exists(dir / "clash"));
 }
 
 }  // namespace

@@ -633,7 +633,19 @@ TEST(Cli, OutputsThatNameAnInputOrEachOtherAreRefused) {
   // transfer likewise: its output may not be the identity.
   const Result t = tstn({"transfer", "--method", "pose-copy", "--identity", scan, "--motion", "walk", "--out", scan});
   EXPECT_EQ(t.code, kBadArguments) << t.err;
+  EXPECT_TRUE(contains(t.err, "same file")) << t.err;
   EXPECT_EQ(test::read_text(scan), before);
+  // A motion's frames and an output pattern over the same folder.
+  std::filesystem::create_directories(dir / "frames");
+  geometry::write_mesh(dir / "frames" / "frame_0000.ply", geometry::Mesh{k.scan.points, k.scan.faces});
+  const std::string frame0 = test::read_text(dir / "frames" / "frame_0000.ply");
+  for (const std::string& motion : {(dir / "frames").string(), (dir / "frames" / "frame_%04d.ply").string()}) {
+    const Result p = tstn({"transfer", "--method", "pose-copy", "--identity", scan, "--motion", motion, "--out",
+                           (dir / "frames" / "frame_%04d.ply").string()});
+    EXPECT_EQ(p.code, kBadArguments) << p.err;
+    EXPECT_TRUE(contains(p.err, "same file")) << p.err;
+  }
+  EXPECT_EQ(test::read_text(dir / "frames" / "frame_0000.ply"), frame0);
 }
 
 TEST(Cli, TransferFitsACloudIdentityFirst) {
