@@ -1,5 +1,6 @@
 #include "tstn/network/model/skinning_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -28,14 +29,16 @@ void SkinningRig::validate(Eigen::Index num_vertices) const {
     throw InvalidInput("the rig holds a non-finite number");
   }
   if (weights.minCoeff() < 0) throw InvalidInput("the rig's skinning weights include a negative one");
+  // Tolerances for a rig stored as float32 (a checkpoint's buffers): each entry rounds by about
+  // 6e-8 of its magnitude.
   for (Eigen::Index v = 0; v < num_vertices; ++v) {
-    if (std::abs(weights.row(v).sum() - 1.0) > 1e-6) {
+    if (std::abs(weights.row(v).sum() - 1.0) > 1e-5) {
       throw InvalidInput("the rig's skinning weights of vertex " + std::to_string(v) + " sum to " +
                          std::to_string(weights.row(v).sum()) + ", not 1");
     }
   }
   for (Eigen::Index j = 0; j < J; ++j) {
-    if (std::abs(joint_regressor.row(j).sum() - 1.0) > 1e-6) {
+    if (std::abs(joint_regressor.row(j).sum() - 1.0) > 1e-5 * std::max(1.0, joint_regressor.row(j).cwiseAbs().sum())) {
       throw InvalidInput("the rig's joint regressor row " + std::to_string(j) + " sums to " +
                          std::to_string(joint_regressor.row(j).sum()) + ", not 1");
     }

@@ -1,5 +1,7 @@
 #include "tstn/network/training/trainer.h"
 
+#include "tstn/network/model/skinning_rig.h"
+
 #include "tstn/network/training/process_group.h"
 
 #include <torch/torch.h>
@@ -318,6 +320,13 @@ void Trainer::resume(const std::filesystem::path& path) {
     throw ModelError("the checkpoint's modules or optimiser state do not load", {file}, "it is damaged; train again");
   }
   internal::verify_generator(generator_, info, file);
+  if (network_.output == OutputKind::kSkinned) {
+    try {
+      generator_->rig().validate(network_.num_vertices);
+    } catch (const InvalidInput& e) {
+      throw ModelError("the checkpoint's rig is inconsistent: " + e.reason(), {file}, "it is damaged; train again");
+    }
+  }
   generator_->to(device_);
   discriminator_->to(device_);
   step_ = info.step;

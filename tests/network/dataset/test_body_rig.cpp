@@ -2,6 +2,8 @@
 // model's own posing, and its joint regressor gives the body's joints from a rest mesh alone.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <random>
 
 #include <torch/torch.h>
@@ -9,11 +11,14 @@
 #include "tstn/geometry/bodies/joint_regressor.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/network/dataset/body_rig.h"
+#include "tstn/network/model/checkpoint.h"
 #include "tstn/network/model/skinning.h"
 #include "tstn/network/model/tensor_convert.h"
 
 namespace tstn::network {
 namespace {
+
+using test::TempDir;
 
 geometry::Pose random_pose(int joints, std::uint64_t seed, double spread) {
   std::mt19937_64 g(seed);
@@ -70,6 +75,35 @@ TEST(BodyRig, TheJointRegressorGivesTheJointsOfShapesItNeverSaw) {
   const geometry::JointPositions mean = body->joints(Eigen::VectorXd::Zero(body->num_shape_parameters()));
   EXPECT_LT((predicted - truth).rowwise().norm().maxCoeff(), 0.01);
   EXPECT_GT((truth - mean).rowwise().norm().maxCoeff(), 0.03);  // the shape did move the joints
+}
+
+// Review: the rig is stored as float32 buffers; a body's regressor (hundreds of coefficients a
+// row) must still pass the loader's checks and come back within float precision.
+TEST(BodyRig, ASkinnedModelOfARealRigSavesAndLoads) {
+  TempDir dir;
+  const auto body = geometry::load_body_model("procedural:800");
+  const SkinningRig rig = body_rig(*body);
+  NetworkOptions o;
+  o.num_vertices = static_cast<int>(body->num_vertices());
+  o.num_joints = rig.num_joints();
+  o.window = 1;
+  o.width = 16;
+  o.temporal = Temporal::kNone;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kSkinned;
+  o.pooled_discriminator = true;
+  LoadedModel model;
+  model.info.network = o;
+  model.generator = Generator(o);
+  model.generator->set_rig(rig);
+  model.faces = body->faces();
+  save_model(model, dir / "m.pt");
+  const LoadedModel back = load_model(dir / "m.pt");
+  const SkinningRig again = back.generator->rig();
+  EXPECT_EQ(again.parents, rig.parents);
+  EXPECT_LT((again.joint_regressor - rig.joint_regressor).cwiseAbs().maxCoeff(), 1e-5 * rig.joint_regressor.cwiseAbs().maxCoeff());
+  EXPECT_LT((again.weights - rig.weights).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((again.template_rest - rig.template_rest).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 }  // namespace

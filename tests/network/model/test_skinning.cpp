@@ -201,6 +201,12 @@ TEST(SkinnedGenerator, ResidualStaysWithinItsBoundAndGradientsReachTheHead) {
   // A step of training moves the residual off zero; it can never pass the bound.
   torch::optim::Adam opt(g->parameters(), torch::optim::AdamOptions(0.5));
   const auto pose = torch::randn({2, 1, 48, 3}) * 0.2, identity = torch::randn({2, 48, 3}) * 0.2;
+  std::vector<torch::Tensor> head_before;
+  for (const auto& p : g->named_parameters()) {
+    if (p.key().rfind("pose_head.", 0) == 0) head_before.push_back(p.value().detach().clone());
+  }
+  ASSERT_FALSE(head_before.empty());
+  const auto start = g->forward_parts(pose, identity).rotations.detach().clone();
   for (int k = 0; k < 3; ++k) {
     opt.zero_grad();
     const auto out = g->forward(pose, identity);
@@ -208,6 +214,14 @@ TEST(SkinnedGenerator, ResidualStaysWithinItsBoundAndGradientsReachTheHead) {
     opt.step();
   }
   const GeneratorOutput parts = g->forward_parts(pose, identity);
+  // The head learnt: its parameters and the rotations it gives moved off their start.
+  double moved = 0;
+  std::size_t k = 0;
+  for (const auto& p : g->named_parameters()) {
+    if (p.key().rfind("pose_head.", 0) == 0) moved += (p.value() - head_before[k++]).abs().sum().item<double>();
+  }
+  EXPECT_GT(moved, 0.0);
+  EXPECT_GT((parts.rotations - start).abs().max().item<float>(), 1e-3f);
   EXPECT_GT(parts.residual.abs().max().item<float>(), 0.0f);
   EXPECT_LE(parts.residual.abs().max().item<float>(), 0.01f + 1e-7f);
   const auto eye = torch::eye(3).expand_as(parts.rotations);
