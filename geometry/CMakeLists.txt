@@ -4,7 +4,7 @@
 
 # Errors, logging, atomic writes, seeded RNG, the version: std only.
 tstn_module(tstn_geometry_core ALIAS tstn::geometry_core SUBJECT core SOURCES
-  atomic_file.cpp error.cpp log.cpp read_file.cpp split.cpp version.cpp)
+  atomic_file.cpp error.cpp log.cpp read_file.cpp split.cpp version.cpp zip_directory.cpp)
 target_link_libraries(tstn_geometry_core PUBLIC Threads::Threads)
 target_compile_definitions(tstn_geometry_core PRIVATE TSTN_VERSION="${PROJECT_VERSION}")
 

@@ -5,7 +5,7 @@
 # The modules (E_s, E_t, G, D), the losses, tensor conversion, devices, the CPU runtime, FLOP counts
 # and checkpoints.
 tstn_module(tstn_network_model ALIAS tstn::network_model SUBJECT model SOURCES
-  checkpoint.cpp checkpoint_info.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp skinning.cpp
+  checkpoint.cpp checkpoint_info.cpp checkpoint_records.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp skinning.cpp
   skinning_rig.cpp tensor_convert.cpp)
 target_link_libraries(tstn_network_model PUBLIC tstn::geometry_mesh torch PRIVATE ${CMAKE_DL_LIBS})
 

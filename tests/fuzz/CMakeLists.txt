@@ -1,8 +1,9 @@
 # libFuzzer targets for every reader of untrusted files (TSTN_SANITIZE builds only), and the seed
 # corpora of valid files they start from. scripts/fuzz.sh TARGET SECONDS runs one.
-set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info)
+set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records)
 
-# The checkpoint metadata codec needs no libtorch: its two sources are built into its target.
+# The checkpoint metadata codec and the check of a checkpoint's records need no libtorch: their
+# sources are built into their targets.
 set(fuzz_obj_libs tstn::geometry_io)
 set(fuzz_ply_libs tstn::geometry_io)
 set(fuzz_off_libs tstn::geometry_io)
@@ -12,6 +13,8 @@ set(fuzz_npy_libs tstn::geometry_io)
 set(fuzz_npz_libs tstn::geometry_io)
 set(fuzz_manifest_libs tstn::geometry_dataset)
 set(fuzz_checkpoint_info_libs tstn::geometry_core)
+set(fuzz_checkpoint_records_libs tstn::geometry_core)
+set(fuzz_checkpoint_records_sources ${PROJECT_SOURCE_DIR}/network/src/model/checkpoint_records.cpp)
 set(fuzz_checkpoint_info_sources
   ${PROJECT_SOURCE_DIR}/network/src/model/checkpoint_info.cpp ${PROJECT_SOURCE_DIR}/network/src/model/options.cpp)
 

@@ -7,6 +7,7 @@
 
 #include "npz_writer.h"
 #include "small_dataset.h"
+#include "torch_pickle.h"
 #include "test_support.h"
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/geometry/io/mesh_io.h"
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* t : {"obj", "ply", "off", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info"}) {
+  for (const char* t : {"obj", "ply", "off", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info",
+                        "checkpoint_records"}) {
     fs::create_directories(out / t);
   }
   const geometry::Mesh cube = geometry::make_cube(), sphere = geometry::make_icosphere(1);
@@ -80,7 +82,25 @@ int main(int argc, char** argv) {
   info.network.width = 128;
   info.body = "procedural:1000";
   info.checksum = "8b2f6a1c0d9e4b37";
+  info.training_checksum = "5d0c93e1aa7b2f64";
   test::write_text(out / "checkpoint_info" / "meta.txt", network::encode_checkpoint_info(info));
+  // Checkpoint archives as libtorch lays them out: a float and a long tensor, views of them, and the
+  // shapes of issue 29's defects 6 and 7 (a storage past its record, a far offset and stride).
+  const std::vector<test::ZipOut> records = {{"archive/data/0", std::string(24, '\1'), {}, false},
+                                             {"archive/data/1", std::string(96, '\2'), {}, false}};
+  std::vector<test::PickledTensor> tensors = {{"FloatStorage", "0", 6, 0, {2, 3}, {3, 1}},
+                                              {"LongStorage", "1", 12, 0, {4, 3}, {3, 1}}};
+  const fs::path ck = out / "checkpoint_records";
+  test::write_text(ck / "two.pt", test::checkpoint_zip(test::tensors_pickle(tensors), records));
+  auto view = tensors;
+  view[1].sizes = {3, 4};
+  view[1].strides = {1, 3};
+  test::write_text(ck / "transposed.pt", test::checkpoint_zip(test::tensors_pickle(view), records));
+  auto far = tensors;
+  far[1].numel = 16 * 1024 * 1024;
+  far[1].offset = 4096;
+  far[0].strides = {65536, 1};
+  test::write_text(ck / "far.pt", test::checkpoint_zip(test::tensors_pickle(far), records));
   std::cout << "seeds in " << out.string() << "\n";
   return 0;
 }

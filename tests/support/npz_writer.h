@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "test_support.h"
+#include "zip_writer.h"
 
 namespace tstn::test {
 
@@ -70,42 +71,25 @@ inline std::string npy_bytes(const NpyOut& a) {
 
 // A zip archive of the arrays, each as NAME.npy, deflated or stored.
 inline void write_npz(const std::filesystem::path& path, const std::vector<NpyOut>& arrays, bool compress) {
-  std::string zip, directory;
-  auto u16 = [](std::string& s, unsigned v) { s += static_cast<char>(v & 0xff); s += static_cast<char>((v >> 8) & 0xff); };
-  auto u32 = [&u16](std::string& s, std::uint32_t v) { u16(s, v & 0xffff); u16(s, v >> 16); };
+  std::vector<ZipOut> entries;
   for (const auto& a : arrays) {
-    const std::string data = npy_bytes(a);
-    std::string body = data;
+    ZipOut e{a.name + ".npy", npy_bytes(a), {}, false};
     if (compress) {
-      body.assign(compressBound(static_cast<uLong>(data.size())) + 64, '\0');
+      e.deflated = true;
+      e.body.assign(compressBound(static_cast<uLong>(e.data.size())) + 64, '\0');
       z_stream z{};
       deflateInit2(&z, 6, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
-      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-      z.avail_in = static_cast<uInt>(data.size());
-      z.next_out = reinterpret_cast<Bytef*>(body.data());
-      z.avail_out = static_cast<uInt>(body.size());
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(e.data.data()));
+      z.avail_in = static_cast<uInt>(e.data.size());
+      z.next_out = reinterpret_cast<Bytef*>(e.body.data());
+      z.avail_out = static_cast<uInt>(e.body.size());
       ::deflate(&z, Z_FINISH);
-      body.resize(z.total_out);
+      e.body.resize(z.total_out);
       deflateEnd(&z);
     }
-    const std::uint32_t crc = static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(data.data()), static_cast<uInt>(data.size())));
-    const std::string name = a.name + ".npy";
-    const std::uint32_t offset = static_cast<std::uint32_t>(zip.size());
-    u32(zip, 0x04034b50); u16(zip, 20); u16(zip, 0); u16(zip, compress ? 8 : 0); u16(zip, 0); u16(zip, 0);
-    u32(zip, crc); u32(zip, static_cast<std::uint32_t>(body.size())); u32(zip, static_cast<std::uint32_t>(data.size()));
-    u16(zip, static_cast<unsigned>(name.size())); u16(zip, 0); zip += name; zip += body;
-    u32(directory, 0x02014b50); u16(directory, 20); u16(directory, 20); u16(directory, 0); u16(directory, compress ? 8 : 0);
-    u16(directory, 0); u16(directory, 0); u32(directory, crc); u32(directory, static_cast<std::uint32_t>(body.size()));
-    u32(directory, static_cast<std::uint32_t>(data.size())); u16(directory, static_cast<unsigned>(name.size()));
-    u16(directory, 0); u16(directory, 0); u16(directory, 0); u16(directory, 0); u32(directory, 0); u32(directory, offset);
-    directory += name;
+    entries.push_back(std::move(e));
   }
-  const std::uint32_t dir_offset = static_cast<std::uint32_t>(zip.size());
-  zip += directory;
-  u32(zip, 0x06054b50); u16(zip, 0); u16(zip, 0); u16(zip, static_cast<unsigned>(arrays.size()));
-  u16(zip, static_cast<unsigned>(arrays.size())); u32(zip, static_cast<std::uint32_t>(directory.size()));
-  u32(zip, dir_offset); u16(zip, 0);
-  write_text(path, zip);
+  write_text(path, zip_bytes(entries));
 }
 
 }  // namespace tstn::test

@@ -10,21 +10,13 @@
 
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/internal/read_file.h"
+#include "tstn/geometry/core/internal/zip_directory.h"
 
 namespace tstn::geometry {
 namespace {
 
-std::uint32_t le32(const std::string& b, std::size_t at) {
-  std::uint32_t v = 0;
-  for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(k)]);
-  return v;
-}
-std::uint16_t le16(const std::string& b, std::size_t at) {
-  return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) | (static_cast<unsigned char>(b[at + 1]) << 8));
-}
-std::uint64_t le64(const std::string& b, std::size_t at) {
-  return static_cast<std::uint64_t>(le32(b, at)) | (static_cast<std::uint64_t>(le32(b, at + 4)) << 32);
-}
+using internal::le16;
+using internal::le32;
 
 // Inflates a raw deflate stream that declares `declared` bytes. The output grows with what the data
 // really inflates to, never with the declaration (a 10 KB file once declared 1.5 GiB and got it up
@@ -271,75 +263,11 @@ NpzFile::NpzFile(std::string bytes, const std::filesystem::path& path) : data_(s
   d.bytes = std::move(bytes);
   const std::string& b = d.bytes;
   const std::string file = path.string();
-  // The end-of-central-directory record is in the last 64 KiB + 22 bytes.
-  std::size_t eocd = std::string::npos;
-  if (b.size() >= 22) {
-    const std::size_t lowest = b.size() > 22 + 65535 ? b.size() - 22 - 65535 : 0;
-    for (std::size_t i = b.size() - 22 + 1; i-- > lowest;) {
-      if (le32(b, i) == 0x06054b50) {
-        eocd = i;
-        break;
-      }
-    }
-  }
-  if (eocd == std::string::npos) {
-    throw InvalidInput("not a zip archive (no end-of-directory record)", {file},
-                       "an .npz file is a zip of .npy arrays; the file may be truncated");
-  }
-  std::uint64_t count = le16(b, eocd + 10);
-  std::uint64_t dir = le32(b, eocd + 16);
-  // Zip64: the locator sits just before the record.
-  if ((count == 0xFFFF || dir == 0xFFFFFFFF) && eocd >= 20 && le32(b, eocd - 20) == 0x07064b50) {
-    const std::uint64_t z64 = le64(b, eocd - 20 + 8);
-    if (z64 + 56 <= b.size() && le32(b, z64) == 0x06064b50) {
-      count = le64(b, z64 + 32);
-      dir = le64(b, z64 + 48);
-    }
-  }
-  std::size_t p = static_cast<std::size_t>(dir);
-  for (std::uint64_t k = 0; k < count; ++k) {
-    if (p + 46 > b.size() || le32(b, p) != 0x02014b50) {
-      throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k), {file});
-    }
-    Data::Entry e;
-    e.method = le16(b, p + 10);
-    e.compressed = le32(b, p + 20);
-    e.uncompressed = le32(b, p + 24);
-    const std::uint16_t name_len = le16(b, p + 28), extra_len = le16(b, p + 30), comment_len = le16(b, p + 32);
-    if (p + 46 + name_len + extra_len + comment_len > b.size()) {
-      throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k) +
-                         ": its name and extra fields run past the end of the file", {file});
-    }
-    e.local_offset = le32(b, p + 42);
-    std::string name = b.substr(p + 46, name_len);
-    // Zip64 extended sizes, in the order the 32-bit fields overflowed; every read stays inside the
-    // extra field.
-    std::size_t x = p + 46 + name_len;
-    const std::size_t x_end = x + extra_len;
-    while (x + 4 <= x_end) {
-      const std::uint16_t id = le16(b, x), size = le16(b, x + 2);
-      if (x + 4 + size > x_end) {
-        throw InvalidInput("the zip directory is corrupt at entry " + std::to_string(k) + ": an extra field overruns",
-                           {file});
-      }
-      if (id == 0x0001) {
-        std::size_t f = x + 4;
-        auto take = [&](std::uint64_t& field) {
-          if (field != 0xFFFFFFFF) return;
-          if (f + 8 > x + 4 + size) throw InvalidInput("the zip64 field of entry " + std::to_string(k) + " is short", {file});
-          field = le64(b, f);
-          f += 8;
-        };
-        take(e.uncompressed);
-        take(e.compressed);
-        take(e.local_offset);
-      }
-      x += 4 + size;
-    }
-    p = x_end + comment_len;
+  for (auto& e : internal::read_zip_directory(b, file, "an .npz file is a zip of .npy arrays; the file may be truncated")) {
+    std::string name = std::move(e.name);
     if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
     d.order.push_back(name);
-    d.entries[name] = e;
+    d.entries[name] = Data::Entry{e.method, e.compressed, e.uncompressed, e.local_offset};
   }
 }
 
@@ -362,12 +290,8 @@ NpyArray NpzFile::leading_rows(const std::string& key, std::int64_t max_rows) co
   }
   const auto& e = it->second;
   const std::string& b = d.bytes;
-  const std::size_t local = static_cast<std::size_t>(e.local_offset);
-  if (local + 30 > b.size() || le32(b, local) != 0x04034b50) {
-    throw InvalidInput("the entry '" + key + "' is corrupt (bad local header)", {file});
-  }
-  const std::size_t start = local + 30 + le16(b, local + 26) + le16(b, local + 28);
-  if (start + e.compressed > b.size()) throw InvalidInput("the entry '" + key + "' is truncated", {file});
+  const internal::ZipEntry entry{key, e.method, e.compressed, e.uncompressed, e.local_offset};
+  const std::size_t start = internal::zip_entry_data(b, entry, "the entry '" + key + "'", file);
   const std::string where = file + ":" + key;
   std::string raw;
   if (e.method == 0) {

@@ -5,8 +5,10 @@
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/read_file.h"
 #include "tstn/network/model/device.h"
 #include "tstn/network/model/internal/checkpoint_archive.h"
+#include "tstn/network/model/internal/checkpoint_records.h"
 #include "tstn/network/model/skinning_rig.h"
 #include "tstn/network/model/tensor_convert.h"
 
@@ -15,26 +17,70 @@
 
 namespace tstn::network {
 namespace internal {
-namespace {
+void Fnv1a::add(const std::string& text) {
+  for (unsigned char c : text) h_ = (h_ ^ c) * 1099511628211ull;
+}
 
-}  // namespace
+void Fnv1a::add(const torch::Tensor& tensor) {
+  const auto c = tensor.detach().to(torch::kCPU).contiguous();
+  const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
+  for (std::size_t i = 0; i < c.nbytes(); ++i) h_ = (h_ ^ bytes[i]) * 1099511628211ull;
+}
 
-std::string tensors_checksum(const std::vector<torch::Tensor>& tensors) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const auto& t : tensors) {
-    const auto c = t.detach().to(torch::kCPU).contiguous();
-    const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
-    for (std::size_t i = 0; i < c.nbytes(); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  }
+std::string Fnv1a::hex() const {
   std::ostringstream s;
-  s << std::hex << h;
+  s << std::hex << h_;
   return s.str();
 }
 
-void verify_generator(const Generator& generator, const CheckpointInfo& info, const std::string& file) {
-  if (!info.checksum.empty() && tensors_checksum(generator_tensors(generator)) != info.checksum) {
-    throw ModelError("the generator's tensors do not match the checkpoint's checksum", {file},
-                     "the file is damaged (one flipped bit changes every output); restore it or train again");
+std::string tensors_checksum(const std::vector<torch::Tensor>& tensors) {
+  Fnv1a h;
+  for (const auto& t : tensors) h.add(t);
+  return h.hex();
+}
+
+namespace {
+
+// The metadata without its checksum line(s).
+std::string without_checksum(const std::string& meta) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < meta.size()) {
+    std::size_t end = meta.find('\n', at);
+    end = end == std::string::npos ? meta.size() : end + 1;
+    if (meta.compare(at, 9, "checksum=") != 0) out.append(meta, at, end - at);
+    at = end;
+  }
+  return out;
+}
+
+constexpr const char* kDamagedHint = "the file is damaged (one flipped bit changes every output); restore it or train again";
+
+}  // namespace
+
+std::string model_checksum(const std::string& covered_meta, const torch::Tensor& faces, const Generator& generator) {
+  Fnv1a h;
+  h.add(covered_meta);
+  h.add(faces);
+  for (const auto& t : generator_tensors(generator)) h.add(t);
+  return h.hex();
+}
+
+void verify_model(const CheckpointHeader& header, const torch::Tensor& faces, const Generator& generator,
+                  const std::string& file) {
+  const CheckpointInfo& info = header.info;
+  if (info.schema == 1) {  // written before the checksum covered the metadata and faces
+    if (!info.checksum.empty() && tensors_checksum(generator_tensors(generator)) != info.checksum) {
+      throw ModelError("the generator's tensors do not match the checkpoint's checksum", {file}, kDamagedHint);
+    }
+    return;
+  }
+  if (info.checksum.empty()) {
+    throw ModelError("the checkpoint's metadata has no checksum, which every schema-" + std::to_string(info.schema) +
+                         " checkpoint carries", {file}, kDamagedHint);
+  }
+  if (model_checksum(header.covered_meta, faces, generator) != info.checksum) {
+    throw ModelError("the checkpoint's metadata, faces or generator do not match its checksum", {file}, kDamagedHint);
   }
 }
 
@@ -65,19 +111,28 @@ geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, 
   return out;
 }
 
-void write_checkpoint_header(torch::serialize::OutputArchive& archive, const CheckpointInfo& info,
-                             const geometry::Faces& faces) {
+void write_checkpoint_header(torch::serialize::OutputArchive& archive, CheckpointInfo info, const geometry::Faces& faces,
+                             const Generator& generator) {
+  info.schema = kCheckpointSchema;
+  info.checksum.clear();
+  const torch::Tensor faces_tensor = to_tensor(faces);
+  // The checksum line goes last, so the text without it is what encode writes without it.
+  info.checksum = model_checksum(encode_checkpoint_info(info), faces_tensor, generator);
   archive.write("meta", c10::IValue(encode_checkpoint_info(info)));
-  archive.write("faces", to_tensor(faces));
+  archive.write("faces", faces_tensor);
 }
 
 // The archive of a checkpoint file, with torch's errors turned into ours.
 torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw IoError("no such checkpoint", {path.string()});
+  // The records and the tensors they declare are checked before libtorch sees them, from the same
+  // bytes that it then reads.
+  const std::string bytes = geometry::internal::read_file(path);
+  check_checkpoint_records(bytes, path.string());
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path.string());
+    archive.load_from(bytes.data(), bytes.size());
   } catch (const std::exception&) {  // c10::Error, or TorchScript's ErrorReport for garbage
     throw ModelError("the checkpoint cannot be read: it is corrupt or not a tstn checkpoint", {path.string()},
                      "train again or point at the right file");
@@ -85,7 +140,7 @@ torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path
   return archive;
 }
 
-CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, const std::string& file) {
+CheckpointHeader read_checkpoint_header(torch::serialize::InputArchive& archive, const std::string& file) {
   c10::IValue meta;
   try {
     archive.read("meta", meta);
@@ -93,12 +148,14 @@ CheckpointInfo read_checkpoint_info(torch::serialize::InputArchive& archive, con
     throw ModelError("the file has no tstn metadata", {file}, "it is not a tstn checkpoint");
   }
   if (!meta.isString()) throw ModelError("the checkpoint's metadata is not text", {file});
-  CheckpointInfo info = decode_checkpoint_info(meta.toStringRef(), file);
-  if (info.schema != kCheckpointSchema) {
-    throw ModelError("the checkpoint has schema " + std::to_string(info.schema) + ", this tstn reads schema " +
-                     std::to_string(kCheckpointSchema), {file}, "use the tstn version that wrote it, or retrain");
+  CheckpointHeader header{decode_checkpoint_info(meta.toStringRef(), file), without_checksum(meta.toStringRef())};
+  const int schema = header.info.schema;
+  if (schema < kOldestCheckpointSchema || schema > kCheckpointSchema) {
+    throw ModelError("the checkpoint has schema " + std::to_string(schema) + ", this tstn reads schemas " +
+                         std::to_string(kOldestCheckpointSchema) + " to " + std::to_string(kCheckpointSchema),
+                     {file}, "use the tstn version that wrote it, or retrain");
   }
-  return info;
+  return header;
 }
 
 }  // namespace internal
@@ -116,8 +173,8 @@ void save_model(const LoadedModel& model, const std::filesystem::path& path) {
     for (auto& b : copy->named_buffers()) b.value().copy_(buffers[b.key()].to(torch::kCPU));
   }
   CheckpointInfo info = model.info;
-  info.checksum = internal::tensors_checksum(internal::generator_tensors(copy));
-  internal::write_checkpoint_header(archive, info, model.faces);
+  info.training_checksum.clear();  // an inference model keeps no training state
+  internal::write_checkpoint_header(archive, info, model.faces, copy);
   copy->save(g);
   archive.write("generator", g);
   geometry::write_file_atomically(path, [&archive](std::ostream& out) { archive.save_to(out); });
@@ -126,14 +183,15 @@ void save_model(const LoadedModel& model, const std::filesystem::path& path) {
 LoadedModel load_model(const std::filesystem::path& path, const std::string& device) {
   const std::string file = path.string();
   auto archive = internal::open_checkpoint(path);
+  const internal::CheckpointHeader header = internal::read_checkpoint_header(archive, file);
   LoadedModel m;
-  m.info = internal::read_checkpoint_info(archive, file);
+  m.info = header.info;
   m.generator = Generator(m.info.network);
+  torch::Tensor faces;
   try {
     torch::serialize::InputArchive g;
     archive.read("generator", g);
     m.generator->load(g);
-    torch::Tensor faces;
     archive.read("faces", faces);
     m.faces = internal::faces_from_tensor(faces, m.info.network.num_vertices, file);
   } catch (const ModelError&) {
@@ -141,7 +199,7 @@ LoadedModel load_model(const std::filesystem::path& path, const std::string& dev
   } catch (const std::exception&) {
     throw ModelError("the checkpoint's generator does not load", {file}, "it is damaged; train again");
   }
-  internal::verify_generator(m.generator, m.info, file);
+  internal::verify_model(header, faces, m.generator, file);
   if (m.info.network.output == OutputKind::kSkinned) {
     try {
       m.generator->rig().validate(m.info.network.num_vertices);

@@ -26,6 +26,8 @@ std::string encode_checkpoint_info(const CheckpointInfo& info) {
     s << "num_joints=" << o.num_joints << "\nresidual_bound=" << o.residual_bound
       << "\npose_estimate=" << (o.pose_estimate ? 1 : 0) << "\n";
   }
+  if (!info.training_checksum.empty()) s << "training_checksum=" << info.training_checksum << "\n";
+  // Last, so that the text the checksum covers is this text without its final line.
   if (!info.checksum.empty()) s << "checksum=" << info.checksum << "\n";
   return s.str();
 }
@@ -48,7 +50,7 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
   try {
     info.schema = std::stoi(get("schema"));
     // A later schema may name its fields differently: say so before reading them.
-    if (info.schema != kCheckpointSchema) return info;
+    if (info.schema < kOldestCheckpointSchema || info.schema > kCheckpointSchema) return info;
     NetworkOptions& o = info.network;
     o.num_vertices = std::stoi(get("num_vertices"));
     o.window = std::stoi(get("window"));
@@ -74,6 +76,7 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
     info.body = kv.count("body") ? kv["body"] : "";
     info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
     info.checksum = kv.count("checksum") ? kv["checksum"] : "";
+    info.training_checksum = kv.count("training_checksum") ? kv["training_checksum"] : "";
     // Issue 29, defect 9: step -9223372036854775807 reached libtorch as an "internal error".
     if (info.step < 0 || info.step > (std::int64_t{1} << 40) || info.epoch < 0 || info.epoch > 10000000) {
       throw ModelError("the checkpoint's training position (step " + std::to_string(info.step) + ", epoch " +

@@ -268,18 +268,40 @@ std::string Trainer::parameter_checksum() const {
   return internal::tensors_checksum(all);
 }
 
+std::string Trainer::training_checksum() const {
+  internal::Fnv1a h;
+  for (const auto& p : discriminator_->parameters()) h.add(p);
+  for (const auto& b : discriminator_->buffers()) h.add(b);
+  for (const auto* optimizer : {g_optimizer_.get(), d_optimizer_.get()}) {
+    for (const auto& group : optimizer->param_groups()) {
+      for (const auto& p : group.params()) {
+        const auto it = optimizer->state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));  // as Adam keys it
+        if (it == optimizer->state().end()) {
+          h.add(std::string("no state;"));
+          continue;
+        }
+        const auto& state = static_cast<const torch::optim::AdamParamState&>(*it->second);
+        h.add("step " + std::to_string(state.step()) + ";");
+        h.add(state.exp_avg());
+        h.add(state.exp_avg_sq());
+        if (state.max_exp_avg_sq().defined()) h.add(state.max_exp_avg_sq());
+      }
+    }
+  }
+  return h.hex();
+}
+
 void Trainer::save(const std::filesystem::path& path) const {
   torch::serialize::OutputArchive archive;
   CheckpointInfo info;
-  info.schema = kCheckpointSchema;
   info.network = network_;
   info.step = step_;
   info.epoch = epoch_;
   info.seed = options_.seed;
   info.body = options_.body;
   info.decimate = options_.decimate;
-  info.checksum = internal::tensors_checksum(internal::generator_tensors(generator_));
-  internal::write_checkpoint_header(archive, info, source_->faces());
+  info.training_checksum = training_checksum();
+  internal::write_checkpoint_header(archive, info, source_->faces(), generator_);
   torch::serialize::OutputArchive g, d, go, dopt;
   generator_->save(g);
   discriminator_->save(d);
@@ -295,7 +317,8 @@ void Trainer::save(const std::filesystem::path& path) const {
 void Trainer::resume(const std::filesystem::path& path) {
   const std::string file = path.string();
   auto archive = internal::open_checkpoint(path);
-  const CheckpointInfo info = internal::read_checkpoint_info(archive, file);
+  const internal::CheckpointHeader header = internal::read_checkpoint_header(archive, file);
+  const CheckpointInfo& info = header.info;
   require_same(info.network, network_, file);
   {
     torch::serialize::InputArchive probe;
@@ -306,8 +329,10 @@ void Trainer::resume(const std::filesystem::path& path) {
                        "resume from the training checkpoint instead");
     }
   }
+  torch::Tensor faces;
   try {
     torch::serialize::InputArchive g, d, go, dopt;
+    archive.read("faces", faces);
     archive.read("generator", g);
     archive.read("discriminator", d);
     archive.read("g_optimizer", go);
@@ -319,7 +344,14 @@ void Trainer::resume(const std::filesystem::path& path) {
   } catch (const std::exception&) {
     throw ModelError("the checkpoint's modules or optimiser state do not load", {file}, "it is damaged; train again");
   }
-  internal::verify_generator(generator_, info, file);
+  internal::verify_model(header, faces, generator_, file);
+  if (info.schema >= 2 && training_checksum() != info.training_checksum) {
+    throw ModelError(info.training_checksum.empty()
+                         ? "the checkpoint has optimiser state but no training checksum, which every schema-2 training "
+                           "checkpoint carries"
+                         : "the checkpoint's discriminator or optimiser state do not match its training checksum",
+                     {file}, "the file is damaged; restore it or train again");
+  }
   if (network_.output == OutputKind::kSkinned) {
     try {
       generator_->rig().validate(network_.num_vertices);

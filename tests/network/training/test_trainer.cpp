@@ -287,11 +287,18 @@ TEST(Checkpoints, AFlippedBitInAWeightIsCaughtByTheChecksum) {
   out.write("generator", g);
   out.save_to((dir / "flipped.pt").string());
   expect_error<ModelError>([&] { load_model(dir / "flipped.pt"); }, {"flipped.pt", "checksum"});
-  // An inference-only copy keeps a checksum of its own.
+  // An inference-only copy keeps a checksum of its own, and no training checksum.
   save_model(load_model(dir / "m.pt"), dir / "ship.pt");
-  EXPECT_EQ(load_model(dir / "ship.pt").info.checksum, m.info.checksum);
-  // A checkpoint written before tstn kept a checksum (no such line in its metadata) still loads.
+  const LoadedModel ship = load_model(dir / "ship.pt");
+  EXPECT_FALSE(ship.info.checksum.empty());
+  EXPECT_NE(ship.info.checksum, m.info.checksum);  // its metadata differs: no training checksum
+  EXPECT_TRUE(ship.info.training_checksum.empty());
+  EXPECT_FALSE(m.info.training_checksum.empty());
+  // A schema-1 checkpoint written before tstn kept a checksum (no such line in its metadata) still
+  // loads; in schema 2 the same is damage.
   std::string text = meta.toStringRef();
+  text.replace(text.find("schema=2\n"), 9, "schema=1\n");
+  text.erase(text.find("training_checksum="), text.find('\n', text.find("training_checksum=")) + 1 - text.find("training_checksum="));
   const auto at = text.find("checksum=");
   ASSERT_NE(at, std::string::npos);
   text.erase(at, text.find('\n', at) - at + 1);

@@ -10,20 +10,27 @@
 
 namespace tstn::network {
 
-inline constexpr int kCheckpointSchema = 1;
+// Schema 2's checksum covers the metadata, the faces and, in a training checkpoint, the
+// discriminator and optimiser state; schema 1's covered the generator alone, and is still read.
+inline constexpr int kCheckpointSchema = 2;
+inline constexpr int kOldestCheckpointSchema = 1;
 
 // Metadata stored with a checkpoint.
 struct CheckpointInfo {
-  int schema = 1;
+  int schema = kCheckpointSchema;
   NetworkOptions network;
   std::int64_t step = 0;          // optimiser steps taken
   int epoch = 0;                  // epochs completed
   std::uint64_t seed = 1;
   std::string body;               // as load_body_model takes it; empty when unknown
   int decimate = 0;
-  // FNV-1a over the bytes of the saved module tensors (hex); empty in checkpoints written before
-  // tstn kept one. load_model and Trainer::resume verify it.
+  // FNV-1a (hex) over the metadata without this line, the faces and the generator's tensors
+  // (schema 2); over the generator's tensors alone in schema 1, where it may be missing. load_model
+  // and Trainer::resume verify it.
   std::string checksum;
+  // A training checkpoint's FNV-1a over the discriminator's tensors and both optimisers' state;
+  // empty in an inference model. Trainer::resume verifies it.
+  std::string training_checksum;
 };
 
 std::string encode_checkpoint_info(const CheckpointInfo& info);

@@ -110,6 +110,9 @@ class Trainer {
   std::string parameter_checksum() const;
 
  private:
+  // The training checkpoint's checksum (CheckpointInfo::training_checksum): the discriminator's
+  // parameters and buffers and both optimisers' Adam state.
+  std::string training_checksum() const;
   void require_finite(const char* what, double value) const;
 
   NetworkOptions network_;

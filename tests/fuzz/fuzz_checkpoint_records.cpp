@@ -1,0 +1,10 @@
+// Fuzz target: the check of a checkpoint's zip records and the tensors its pickles declare
+// (tstn/network/model/internal/checkpoint_records.h), which runs before libtorch reads the file and
+// needs no libtorch itself.
+#include "fuzz_target.h"
+#include "tstn/network/model/internal/checkpoint_records.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return tstn::fuzz::expect_only_tstn_errors(
+      [&] { tstn::network::internal::check_checkpoint_records(tstn::fuzz::bytes_of(data, size), "fuzz.pt"); });
+}

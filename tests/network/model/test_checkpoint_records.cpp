@@ -1,0 +1,144 @@
+// The record check runs before libtorch reads a checkpoint (issue 29, defects 6 and 7): hand-built
+// archives of known shape, each hostile one refused with the record or tensor at fault.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "test_support.h"
+#include "torch_pickle.h"
+#include "tstn/geometry/core/error.h"
+#include "tstn/network/model/internal/checkpoint_records.h"
+
+namespace tstn::network {
+namespace {
+
+using internal::check_checkpoint_records;
+using test::checkpoint_zip;
+using test::expect_error;
+using test::PickledTensor;
+using test::tensors_pickle;
+using test::ZipOut;
+
+// A (2, 3) float tensor over a 24-byte record, and a (4, 3) long one over 96 bytes.
+std::vector<PickledTensor> good_tensors() {
+  return {{"FloatStorage", "0", 6, 0, {2, 3}, {3, 1}}, {"LongStorage", "1", 12, 0, {4, 3}, {3, 1}}};
+}
+std::vector<ZipOut> good_records() {
+  return {{"archive/data/0", std::string(24, '\0'), {}, false}, {"archive/data/1", std::string(96, '\0'), {}, false}};
+}
+
+std::string archive_with(const std::vector<PickledTensor>& tensors, const std::vector<ZipOut>& records = good_records()) {
+  return checkpoint_zip(tensors_pickle(tensors), records);
+}
+
+TEST(CheckpointRecords, AWellFormedArchivePassesAndIsCounted) {
+  const auto report = check_checkpoint_records(archive_with(good_tensors()), "m.pt");
+  EXPECT_EQ(report.pickles, 1);
+  EXPECT_EQ(report.storages, 2);
+  EXPECT_EQ(report.tensors, 2);
+  // A transposed view (strides 1, 2 over (3, 2)) and a broadcast (stride 0) stay inside: allowed.
+  auto views = good_tensors();
+  views[0].sizes = {3, 2};
+  views[0].strides = {1, 3};
+  views[1].sizes = {1000, 3};
+  views[1].strides = {0, 1};
+  EXPECT_EQ(check_checkpoint_records(archive_with(views), "m.pt").tensors, 2);
+  // An empty tensor reads nothing, whatever its strides.
+  views[1].sizes = {0, 3};
+  views[1].strides = {1000000, 1};
+  EXPECT_EQ(check_checkpoint_records(archive_with(views), "m.pt").tensors, 2);
+}
+
+// Defect 6: a 16M-element storage on a 46 KB record, shape (5242880, 3) or stride 16M.
+TEST(CheckpointRecords, AStorageLargerThanItsRecordIsRefused) {
+  auto t = good_tensors();
+  t[1].numel = 16 * 1024 * 1024;
+  t[1].sizes = {5242880, 3};
+  const std::vector<ZipOut> records = {{"archive/data/0", std::string(24, '\0'), {}, false},
+                                       {"archive/data/1", std::string(46 * 1024, '\0'), {}, false}};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t, records), "big.pt"); },
+                           {"big.pt", "archive/data.pkl", "declares 16777216 elements of 8 bytes",
+                            "archive/data/1", "holds 47104 bytes"});
+}
+
+TEST(CheckpointRecords, ShapesStridesAndOffsetsOutsideTheStorageAreRefused) {
+  auto t = good_tensors();
+  t[1].sizes = {5242880, 3};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); },
+                           {"m.pt", "tensor 1", "reach element 15728639", "holds 12"});
+  t = good_tensors();
+  t[1].strides = {16 * 1024 * 1024, 1};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"tensor 1", "reach element"});
+  // Defect 7: a storage offset of 4096.
+  t = good_tensors();
+  t[1].offset = 4096;
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"tensor 1", "offset 4096"});
+  t = good_tensors();
+  t[0].offset = -1;
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"storage offset -1"});
+  t = good_tensors();
+  t[0].strides = {-3, 1};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"non-negative"});
+  // Sizes and strides whose reach overflows 64 bits.
+  t = good_tensors();
+  t[0].sizes = {std::int64_t{1} << 40, std::int64_t{1} << 40};
+  t[0].strides = {std::int64_t{1} << 40, std::int64_t{1} << 40};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"more elements than any file"});
+  t = good_tensors();
+  t[0].strides = {3};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"2 sizes and 1 strides"});
+}
+
+// Defect 7: archive/data/0 cut to 96 bytes; a record named but absent; a key that is not a number.
+TEST(CheckpointRecords, ARecordShorterThanItsStorageOrMissingIsRefused) {
+  auto t = good_tensors();
+  t[0].numel = 1000;
+  t[0].sizes = {10, 3};
+  const std::vector<ZipOut> cut = {{"archive/data/0", std::string(96, '\0'), {}, false},
+                                   {"archive/data/1", std::string(96, '\0'), {}, false}};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t, cut), "cut.pt"); },
+                           {"cut.pt", "declares 1000 elements of 4 bytes", "archive/data/0", "holds 96 bytes"});
+  const std::vector<ZipOut> one = {{"archive/data/1", std::string(96, '\0'), {}, false}};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(good_tensors(), one), "m.pt"); },
+                           {"archive/data/0", "which the file lacks"});
+  t = good_tensors();
+  t[0].key = "../data.pkl";
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"storage '../data.pkl'"});
+  t = good_tensors();
+  t[0].storage = "StringStorage";
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(t), "m.pt"); }, {"torch.StringStorage"});
+}
+
+TEST(CheckpointRecords, MalformedPicklesAndArchivesAreRefused) {
+  const std::string pickle = tensors_pickle(good_tensors());
+  // Cut short, without STOP, with an opcode libtorch never writes, and nested past any checkpoint.
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip(pickle.substr(0, 40), good_records()), "m.pt"); },
+                           {"m.pt", "archive/data.pkl"});
+  expect_error<ModelError>(
+      [&] { check_checkpoint_records(checkpoint_zip(pickle.substr(0, pickle.size() - 1), good_records()), "m.pt"); },
+      {"without its STOP"});
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip("\x80\x02\xff.", good_records()), "m.pt"); },
+                           {"opcode 0xff"});
+  std::string deep = "\x80\x02)";
+  for (int k = 0; k < 100000; ++k) deep += '\x85';  // TUPLE1, 100,000 deep
+  deep += '.';
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip(deep, good_records()), "m.pt"); },
+                           {"nests tuples deeper than 100"});
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip("\x80\x02h\x07.", good_records()), "m.pt"); },
+                           {"memo entry 7"});
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip("\x80\x02t.", good_records()), "m.pt"); },
+                           {"no MARK"});
+  // A compressed record (a zip bomb's way in), and bytes that are no zip at all.
+  std::vector<ZipOut> records = good_records();
+  records[0].deflated = true;
+  records[0].body = std::string("\x03\x00", 2);  // an empty deflate stream, claiming 24 bytes
+  expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip(pickle, records), "m.pt"); },
+                           {"archive/data/0", "compressed"});
+  expect_error<ModelError>([&] { check_checkpoint_records("hello", "text.pt"); }, {"text.pt", "corrupt"});
+  const std::string whole = archive_with(good_tensors());
+  expect_error<ModelError>([&] { check_checkpoint_records(whole.substr(0, whole.size() / 2), "half.pt"); },
+                           {"half.pt", "corrupt"});
+}
+
+}  // namespace
+}  // namespace tstn::network
