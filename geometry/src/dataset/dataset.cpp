@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
@@ -77,6 +80,47 @@ void check_plain_name(const std::string& name, const char* what, const std::stri
   }
 }
 
+namespace {
+[[noreturn]] void bad_number(const nlohmann::json& j, const std::string& key, const std::string& expected,
+                             const std::string& file) {
+  std::string shown = j.dump();
+  if (shown.size() > 40) shown = shown.substr(0, 40) + "...";
+  throw InvalidInput("the manifest's '" + key + "' is " + printable(shown) + ", expected " + expected, {file},
+                     "the manifest is damaged or hand-edited; regenerate the dataset with tstn generate");
+}
+}  // namespace
+
+std::int64_t whole_number(const nlohmann::json& j, const std::string& key, std::int64_t lo, std::int64_t hi,
+                          const std::string& file) {
+  const std::string expected = "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(hi) || (lo > 0 && v < static_cast<std::uint64_t>(lo))) bad_number(j, key, expected, file);
+    return static_cast<std::int64_t>(v);
+  }
+  if (!j.is_number_integer()) bad_number(j, key, expected, file);
+  const auto v = j.get<std::int64_t>();
+  if (v < lo || v > hi) bad_number(j, key, expected, file);
+  return v;
+}
+
+std::uint64_t unsigned_number(const nlohmann::json& j, const std::string& key, const std::string& file) {
+  if (j.is_number_unsigned()) return j.get<std::uint64_t>();
+  if (j.is_number_integer() && j.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(j.get<std::int64_t>());
+  bad_number(j, key, "a whole number from 0 to 18446744073709551615", file);
+}
+
+double finite_number(const nlohmann::json& j, const std::string& key, double lo, double hi, const std::string& file) {
+  if (!j.is_number()) bad_number(j, key, "a number", file);
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream range;
+    range << "a finite number from " << lo << " to " << hi;
+    bad_number(j, key, range.str(), file);
+  }
+  return v;
+}
+
 bool is_dataset_file(const std::string& relative) {
   if (relative == "faces.i32") return true;
   for (const char* folder : {"rest/", "seq/"}) {
@@ -141,16 +185,23 @@ Split parse_split(const nlohmann::json& j, const std::string& file, const std::s
 }
 }  // namespace
 
+// Frame counts, offsets and decimations: what the Biovision reader allows (10^7 frames).
+constexpr std::int64_t kMaxCount = 10000000;
+// Shape parameters: every body's sliders and coefficients live within a few units.
+constexpr double kMaxBeta = 100;
+
 DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
   DatasetSpec spec;
   std::string key;
   try {
     key = "body"; spec.body = j.at("body").get<std::string>();
-    key = "decimate"; spec.decimate = j.at("decimate").get<int>();
-    key = "fps"; spec.fps = j.at("fps").get<double>();
-    key = "frames_per_motion"; spec.frames_per_motion = j.at("frames_per_motion").get<int>();
+    // Issue 29, defect 20: integers where integers are meant, finite numbers in range.
+    key = "decimate"; spec.decimate = static_cast<int>(whole_number(j.at(key), key, 0, kMaxCount, file));
+    key = "fps"; spec.fps = finite_number(j.at(key), key, 1e-3, 1e4, file);
+    key = "frames_per_motion";
+    spec.frames_per_motion = static_cast<int>(whole_number(j.at(key), key, 0, kMaxCount, file));
     key = "dynamics"; spec.dynamics = j.at("dynamics").get<bool>();
-    key = "seed"; spec.seed = j.at("seed").get<std::uint64_t>();
+    key = "seed"; spec.seed = unsigned_number(j.at(key), key, file);
     key = "identities";
     for (std::size_t k = 0; k < j.at("identities").size(); ++k) {
       key = "identities[" + std::to_string(k) + "]";
@@ -158,7 +209,11 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
       IdentitySpec i;
       i.name = e.at("name").get<std::string>();
       i.split = parse_split(e.at("split"), file, key);
-      i.beta = e.at("beta").get<std::vector<double>>();
+      const auto& beta = e.at("beta");
+      if (!beta.is_array() || beta.size() > 1000) throw InvalidInput(key + ".beta is not a list of numbers", {file});
+      for (std::size_t b = 0; b < beta.size(); ++b) {
+        i.beta.push_back(finite_number(beta[b], key + ".beta[" + std::to_string(b) + "]", -kMaxBeta, kMaxBeta, file));
+      }
       spec.identities.push_back(std::move(i));
     }
     key = "motions";
@@ -169,8 +224,8 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
       m.name = e.at("name").get<std::string>();
       m.split = parse_split(e.at("split"), file, key);
       m.source = e.at("source").get<std::string>();
-      m.speed = e.at("speed").get<double>();
-      m.first_frame = e.at("first_frame").get<int>();
+      m.speed = finite_number(e.at("speed"), key + ".speed", 1e-3, 1e3, file);
+      m.first_frame = static_cast<int>(whole_number(e.at("first_frame"), key + ".first_frame", 0, kMaxCount, file));
       if (e.contains("performers")) m.performers = e.at("performers").get<std::vector<std::string>>();
       spec.motions.push_back(std::move(m));
     }

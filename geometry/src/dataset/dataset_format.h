@@ -28,6 +28,16 @@ void check_plain_name(const std::string& name, const char* what, const std::stri
 // seq/NAME.f32 with a plain NAME.
 bool is_dataset_file(const std::string& relative);
 
+// A manifest number where a whole number in [lo, hi] is meant: nlohmann's get<int> truncates 501.9,
+// wraps 4294967304 to 8 and -1 to 2^64 - 1, and casts 1e300 with undefined behaviour. Throws
+// tstn::InvalidInput naming `file` and `key` for a non-number, a fraction or a value out of range.
+std::int64_t whole_number(const nlohmann::json& j, const std::string& key, std::int64_t lo, std::int64_t hi,
+                          const std::string& file);
+// The same for the unsigned 64-bit seed, 0 to 2^64 - 1.
+std::uint64_t unsigned_number(const nlohmann::json& j, const std::string& key, const std::string& file);
+// A finite number in [lo, hi] (1e308 made non-finite frames).
+double finite_number(const nlohmann::json& j, const std::string& key, double lo, double hi, const std::string& file);
+
 std::string rest_file(const IdentitySpec& identity);
 std::string sequence_file(const IdentitySpec& identity, const MotionSpec& motion);
 

@@ -105,18 +105,22 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   }
   std::map<std::string, std::size_t> sizes;
   try {
-    d.vertices = manifest.at("vertices").get<Eigen::Index>();
+    d.vertices = static_cast<Eigen::Index>(
+        internal::whole_number(manifest.at("vertices"), "vertices", 3, std::numeric_limits<int32_t>::max(), mfile));
     for (auto it = manifest.at("files").begin(); it != manifest.at("files").end(); ++it) {
       if (!internal::is_dataset_file(it.key())) {
         throw ModelError("the manifest lists the file \"" + internal::printable(it.key().substr(0, 120)) +
                              "\", which is not a dataset file name (faces.i32, rest/NAME.f32, seq/NAME.f32)",
                          {mfile}, "the manifest is damaged or hostile; regenerate the dataset with tstn generate");
       }
-      sizes[it.key()] = it.value().at("bytes").get<std::size_t>();
+      sizes[it.key()] = static_cast<std::size_t>(internal::whole_number(
+          it.value().at("bytes"), "files." + it.key() + ".bytes", 0, std::numeric_limits<std::int64_t>::max(), mfile));
       d.checksums[it.key()] = it.value().at("fnv1a64").get<std::string>();
     }
   } catch (const nlohmann::json::exception& e) {
     throw ModelError(std::string("the manifest's vertices or files entry is malformed: ") + e.what(), {mfile});
+  } catch (const InvalidInput& e) {  // a number out of range: the dataset is damaged
+    throw ModelError(e.reason(), e.where(), e.hint());
   }
   // Every size below divides by a frame's bytes: a template of no vertices is refused here.
   if (d.vertices < 3 || d.vertices > std::numeric_limits<int32_t>::max()) {

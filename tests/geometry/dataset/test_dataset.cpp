@@ -3,8 +3,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/dataset/dataset.h"
@@ -265,7 +268,8 @@ TEST(Dataset, AManifestOfNoVerticesIsRefusedNotADivisionByZero) {
     std::string edited = manifest;
     edited.replace(at + key.size(), end - at - key.size(), count);
     test::write_text(dir / "ds" / "manifest.json", edited);
-    expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"manifest.json", std::string("has ") + count + " vertices"});
+    expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); },
+                             {"manifest.json", std::string("'vertices' is ") + count, "from 3"});
   }
 }
 
@@ -315,6 +319,46 @@ TEST(Dataset, NamesThatWouldLeaveTheFolderAreRefusedBeforeAnyWrite) {
   ASSERT_NE(at, std::string::npos);
   manifest.replace(at, 9, "\"../../../victim/PWNED\"");
   expect_error<InvalidInput>([&] { parse_dataset_spec(manifest, "m.json"); }, {"m.json", "not a plain name"});
+}
+
+// Issue 29, defect 20: numbers in a manifest were cast, truncated and wrapped: beta and fps 1e308
+// made non-finite frames, vertices 501.9 read as 501, frames_per_motion 4294967304 as 8, seed -1 as
+// 2^64 - 1, and vertices 1e300 was an undefined cast; first_frame 1e10 blamed the clip's length.
+TEST(Dataset, ManifestNumbersMustBeInRangeAndWholeWhereCountsAreMeant) {
+  const nlohmann::json manifest = nlohmann::json::parse(test::read_text(tiny_dataset() / "manifest.json"));
+  auto refused = [&](const std::function<void(nlohmann::json&)>& edit, std::vector<std::string> needles) {
+    nlohmann::json j = manifest;
+    edit(j);
+    needles.insert(needles.begin(), "m.json");
+    expect_error<InvalidInput>([&] { parse_dataset_spec(j.dump(), "m.json"); }, needles);
+  };
+  refused([](nlohmann::json& j) { j["spec"]["fps"] = 1e308; }, {"'fps' is 1e+308", "finite number"});
+  refused([](nlohmann::json& j) { j["spec"]["identities"][0]["beta"][1] = 1e308; }, {"identities[0].beta[1]"});
+  refused([](nlohmann::json& j) { j["spec"]["frames_per_motion"] = 4294967304ull; }, {"'frames_per_motion' is 4294967304"});
+  refused([](nlohmann::json& j) { j["spec"]["frames_per_motion"] = 8.5; }, {"'frames_per_motion' is 8.5", "whole number"});
+  refused([](nlohmann::json& j) { j["spec"]["decimate"] = 1e300; }, {"'decimate'", "whole number"});
+  refused([](nlohmann::json& j) { j["spec"]["seed"] = -1; }, {"'seed' is -1"});
+  refused([](nlohmann::json& j) { j["spec"]["seed"] = 1.5; }, {"'seed' is 1.5"});
+  refused([](nlohmann::json& j) { j["spec"]["motions"][0]["first_frame"] = 1e10; }, {"motions[0].first_frame"});
+  refused([](nlohmann::json& j) { j["spec"]["motions"][0]["speed"] = -1; }, {"motions[0].speed"});
+  refused([](nlohmann::json& j) { j["spec"]["motions"][0]["speed"] = "fast"; }, {"motions[0].speed", "a number"});
+  // The full range of the seed is valid.
+  nlohmann::json j = manifest;
+  j["spec"]["seed"] = 18446744073709551615ull;
+  EXPECT_EQ(parse_dataset_spec(j.dump(), "m.json").seed, 18446744073709551615ull);
+  // The reader's own numbers: the template's vertex count and each file's size.
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  for (const char* vertices : {"501.9", "1e300", "-3"}) {
+    nlohmann::json edited = manifest;
+    edited["vertices"] = nlohmann::json::parse(vertices);
+    test::write_text(dir / "ds" / "manifest.json", edited.dump());
+    expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"manifest.json", "'vertices'", "whole number"});
+  }
+  nlohmann::json edited = manifest;
+  edited["files"]["faces.i32"]["bytes"] = 12.5;
+  test::write_text(dir / "ds" / "manifest.json", edited.dump());
+  expect_error<ModelError>([&] { DatasetReader r(dir / "ds"); }, {"files.faces.i32.bytes"});
 }
 
 // Issue 29, defect 1: a manifest `files` entry of /etc/hostname was read by verify(); a linked
