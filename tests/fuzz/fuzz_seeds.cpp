@@ -57,6 +57,14 @@ int main(int argc, char** argv) {
   const std::uint32_t sizes[2] = {static_cast<std::uint32_t>(lzf.size()), 48u};
   test::write_text(out / "pcd" / "compressed.pcd",
                    pcd_header + "DATA binary_compressed\n" + std::string(reinterpret_cast<const char*>(sizes), 8) + lzf);
+  // The shapes of issue 29's defect 13, which the target had not found: a wide field (COUNT 4096,
+  // SIZE 8) over many points, compressed, and an ascii count far beyond its lines.
+  const std::string wide = "VERSION 0.7\nFIELDS x y z pad\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 4096\nPOINTS 30\n";
+  const std::uint32_t wide_sizes[2] = {static_cast<std::uint32_t>(lzf.size()), 30u * (12u + 4096u * 8u)};
+  test::write_text(out / "pcd" / "wide_compressed.pcd",
+                   wide + "DATA binary_compressed\n" + std::string(reinterpret_cast<const char*>(wide_sizes), 8) + lzf);
+  test::write_text(out / "pcd" / "many_ascii.pcd",
+                   "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 3000\nDATA ascii\n1 2 3\n4 5 6\n");
   const std::string hierarchy =
       "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
       "  JOINT LeftUpLeg\n  {\n    OFFSET 1 -1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"

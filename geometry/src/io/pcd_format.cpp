@@ -3,6 +3,7 @@
 // (binary_compressed: two uint32 sizes, then the compressed bytes of every field's column in turn).
 #include "tstn/geometry/io/point_cloud_io.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -32,6 +33,9 @@ struct Field {
 };
 
 enum class Data { kAscii, kBinary, kCompressed };
+
+// LZF's largest expansion: a 3-byte back reference copies 264 bytes.
+constexpr std::size_t kLzfMaxRatio = 88;
 
 struct Header {
   std::vector<Field> fields;
@@ -96,7 +100,11 @@ class PcdParser {
     if (x < 0 || y < 0 || z < 0) fail(header_.data_line, "the cloud has no x, y and z fields", "PCD scans need XYZ points");
     columns_ = {x, y, z, find("normal_x"), find("normal_y"), find("normal_z")};
     normals_ = columns_[3] >= 0 && columns_[4] >= 0 && columns_[5] >= 0;
-    values_.assign(6 * header_.points, 0.0);
+    check_points_fit();
+    // Straight into the result, 24 bytes a point (48 with normals): a 6-byte "0 0 0" line is the
+    // smallest point a file can hold, so memory stays within 4 x the file's size.
+    out_.points.resize(static_cast<Eigen::Index>(header_.points), 3);
+    if (normals_) out_.normals.resize(static_cast<Eigen::Index>(header_.points), 3);
     switch (header_.data) {
       case Data::kAscii: read_ascii(); break;
       case Data::kBinary: read_binary_records(); break;
@@ -168,15 +176,30 @@ class PcdParser {
     if (header_.data_line == 0) fail(reader_.line_number(), "the header has no DATA line", "is this a PCD file?");
     if (!have_fields) fail(header_.data_line, "the header has no FIELDS line");
     if (!have_points) header_.points = width * height;
-    // Every point takes at least one byte or character, so a count beyond the file is a lie that
-    // must not size the buffers.
-    if (header_.points > bytes_.size()) {
-      fail(header_.data_line, "the header declares " + std::to_string(header_.points) +
-                                  " points, more than the file can hold", "the file is truncated or its header is wrong");
-    }
     for (Field& f : header_.fields) {
       f.offset = header_.record;
       header_.record += f.size * f.count;
+    }
+  }
+
+  // The smallest bytes a point can take: a value and a separator per value in text, a record in
+  // binary, and a record over LZF's largest expansion (a 3-byte back reference makes 264 bytes)
+  // compressed. A count beyond what the file can hold is refused before it sizes anything (a 30 KB
+  // compressed file declaring 30,000 points of 32 KB took 1,028 MB; issue 29, defect 13).
+  void check_points_fit() const {
+    const std::size_t data = bytes_.size() - std::min(bytes_.size(), reader_.position());
+    std::size_t values = 0;
+    for (const Field& f : header_.fields) values += f.count;
+    std::size_t most = 0;
+    switch (header_.data) {
+      case Data::kAscii: most = data / (2 * values) + 1; break;  // the last line may lack its newline
+      case Data::kBinary: most = header_.record ? data / header_.record : 0; break;
+      case Data::kCompressed: most = header_.record ? (kLzfMaxRatio * data) / header_.record : 0; break;
+    }
+    if (header_.points > most) {
+      fail(header_.data_line, "the header declares " + std::to_string(header_.points) +
+                                  " points, more than the file can hold (" + std::to_string(data) + " bytes of data)",
+           "the file is truncated or its header is wrong");
     }
   }
 
@@ -219,17 +242,30 @@ class PcdParser {
       if (tokens.size() != width) {
         fail(no, "point " + std::to_string(i) + " has " + std::to_string(tokens.size()) + " values, expected " + std::to_string(width));
       }
-      for (int c = 0; c < 6; ++c) {
-        if (columns_[c] < 0) continue;
+      for (int c = 0; c < (normals_ ? 6 : 3); ++c) {
         std::size_t at = 0;
         for (int k = 0; k < columns_[c]; ++k) at += header_.fields[static_cast<std::size_t>(k)].count;
         double v = 0.0;  // PCL writes invalid points as "nan", which parses as NaN
         if (!parse_double(tokens[at], v)) {
           fail(no, "point " + std::to_string(i) + ": '" + printable(tokens[at]) + "' is not a number");
         }
-        values_[6 * i + static_cast<std::size_t>(c)] = v;
+        set(i, c, v);
       }
     }
+    // Points beyond the declared count were once dropped in silence (issue 29, defect 23).
+    while (reader_.next(line)) {
+      split_tokens(line, tokens);
+      if (!tokens.empty()) {
+        fail(reader_.line_number(), "the data holds more than the " + std::to_string(header_.points) +
+                                        " points the header declares", "correct POINTS (and WIDTH, HEIGHT) in the header");
+      }
+    }
+  }
+
+  void set(std::size_t i, int c, double v) {
+    const auto row = static_cast<Eigen::Index>(i);
+    if (c < 3) out_.points(row, c) = v;
+    else out_.normals(row, c - 3) = v;
   }
 
   void read_binary_records() {
@@ -241,10 +277,9 @@ class PcdParser {
     }
     const auto* base = reinterpret_cast<const unsigned char*>(bytes_.data()) + start;
     for (std::size_t i = 0; i < header_.points; ++i) {
-      for (int c = 0; c < 6; ++c) {
-        if (columns_[c] < 0) continue;
+      for (int c = 0; c < (normals_ ? 6 : 3); ++c) {
         const Field& f = header_.fields[static_cast<std::size_t>(columns_[c])];
-        values_[6 * i + static_cast<std::size_t>(c)] = read_binary(base + i * header_.record + f.offset, f);
+        set(i, c, read_binary(base + i * header_.record + f.offset, f));
       }
     }
   }
@@ -258,6 +293,10 @@ class PcdParser {
     std::memcpy(&unpacked, bytes_.data() + pos + 4, 4);
     pos += 8;
     if (packed > bytes_.size() - pos) fail(header_.data_line, "the compressed data is shorter than its declared size", "the file is truncated");
+    if (unpacked > kLzfMaxRatio * std::size_t{packed} + 8) {
+      fail(header_.data_line, "the compressed data claims " + std::to_string(unpacked) + " bytes from " +
+                                  std::to_string(packed) + ", more than LZF can expand to", "the file is damaged");
+    }
     if (unpacked != header_.points * header_.record) {
       fail(header_.data_line, "the compressed data unpacks to " + std::to_string(unpacked) + " bytes, not the " +
                                   std::to_string(header_.points * header_.record) + " that the header's points take");
@@ -268,40 +307,36 @@ class PcdParser {
     }
     // Columns: field k's values for all points start at points * (its record offset).
     for (std::size_t i = 0; i < header_.points; ++i) {
-      for (int c = 0; c < 6; ++c) {
-        if (columns_[c] < 0) continue;
+      for (int c = 0; c < (normals_ ? 6 : 3); ++c) {
         const Field& f = header_.fields[static_cast<std::size_t>(columns_[c])];
         const std::size_t at = header_.points * f.offset + i * f.size * f.count;
-        values_[6 * i + static_cast<std::size_t>(c)] = read_binary(raw.data() + at, f);
+        set(i, c, read_binary(raw.data() + at, f));
       }
     }
   }
 
+  // The points with finite coordinates, moved up in place; a normal that is not finite is zero
+  // (estimated later).
   PointCloudFile collect() {
-    PointCloudFile out;
-    std::vector<std::size_t> kept;
-    kept.reserve(header_.points);
-    for (std::size_t i = 0; i < header_.points; ++i) {
-      const double* v = &values_[6 * i];
-      if (std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])) kept.push_back(i);
+    Eigen::Index kept = 0;
+    const auto n = static_cast<Eigen::Index>(header_.points);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      if (!out_.points.row(r).allFinite()) continue;
+      out_.points.row(kept) = out_.points.row(r);
+      if (normals_) {
+        out_.normals.row(kept) = out_.normals.row(r);
+        if (!out_.normals.row(kept).allFinite()) out_.normals.row(kept).setZero();
+      }
+      ++kept;
     }
-    out.dropped_points = static_cast<Eigen::Index>(header_.points - kept.size());
-    if (kept.empty()) {
+    out_.dropped_points = n - kept;
+    if (kept == 0) {
       fail(header_.data_line, "the cloud has no point with finite coordinates (" + std::to_string(header_.points) + " declared)",
            "check that the file holds a scan");
     }
-    const auto n = static_cast<Eigen::Index>(kept.size());
-    out.points.resize(n, 3);
-    if (normals_) out.normals.resize(n, 3);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const double* v = &values_[6 * kept[static_cast<std::size_t>(r)]];
-      out.points.row(r) << v[0], v[1], v[2];
-      if (normals_) {
-        out.normals.row(r) << v[3], v[4], v[5];
-        if (!out.normals.row(r).allFinite()) out.normals.row(r).setZero();  // no normal: estimated later
-      }
-    }
-    return out;
+    out_.points.conservativeResize(kept, 3);
+    if (normals_) out_.normals.conservativeResize(kept, 3);
+    return std::move(out_);
   }
 
   std::string_view bytes_;
@@ -310,7 +345,7 @@ class PcdParser {
   Header header_;
   std::array<int, 6> columns_{};
   bool normals_ = false;
-  std::vector<double> values_;  // 6 per point: x, y, z, nx, ny, nz
+  PointCloudFile out_;
 };
 
 }  // namespace

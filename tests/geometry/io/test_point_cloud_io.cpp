@@ -132,6 +132,32 @@ TEST(PointCloudIo, MalformedPcdNamesTheFileAndLine) {
                              {"corrupt"});
 }
 
+// Issue 29, defect 13: a 30 KB binary_compressed file (a field of COUNT 4096 and SIZE 8, POINTS
+// 30000) took 1,028 MB before its LZF was found corrupt; an ascii file declaring 3 million points in
+// 3 MB took 1.85 times the memory bound. Both are refused from the header.
+TEST(PointCloudIo, ADeclaredCountBeyondWhatTheDataCanHoldIsRefusedBeforeAllocating) {
+  std::string packed = "FIELDS x y z pad\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 4096\nPOINTS 30000\nDATA binary_compressed\n";
+  const std::uint32_t sizes[2] = {30000u, 30000u * (12u + 4096u * 8u)};
+  packed += std::string(reinterpret_cast<const char*>(sizes), 8) + std::string(30000, '\x1f');
+  expect_error<InvalidInput>([&] { parse_pcd(packed, "bomb.pcd"); }, {"bomb.pcd:6", "30000 points", "more than the file can hold"});
+  std::string ascii = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 3000000\nDATA ascii\n";
+  for (int i = 0; i < 100000; ++i) ascii += "1 2 3 4 5 6\n";  // 1.2 MB: at most 200,001 points
+  expect_error<InvalidInput>([&] { parse_pcd(ascii, "many.pcd"); }, {"many.pcd:6", "3000000 points"});
+  // A compressed size no LZF stream can expand to.
+  std::string claim = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 1000\nDATA binary_compressed\n";
+  const std::uint32_t claimed[2] = {100u, 12000u};
+  claim += std::string(reinterpret_cast<const char*>(claimed), 8) + std::string(100, '\x1f') + std::string(100, ' ');
+  expect_error<InvalidInput>([&] { parse_pcd(claim, "claim.pcd"); }, {"claims 12000 bytes from 100"});
+}
+
+// Issue 29, defect 23: POINTS 100 over 1993 lines of data dropped the other points in silence.
+TEST(PointCloudIo, MorePointsThanDeclaredAreAnError) {
+  std::string ascii = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n\n";
+  EXPECT_EQ(parse_pcd(ascii, "two.pcd").points.rows(), 2);  // trailing blank lines are fine
+  expect_error<InvalidInput>([&] { parse_pcd(ascii + "7 8 9\n", "three.pcd"); },
+                             {"three.pcd:10", "more than the 2 points the header declares"});
+}
+
 TEST(PointCloudIo, PlyAndObjCloudsReadWithAllowPointCloud) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
