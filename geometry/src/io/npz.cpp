@@ -322,6 +322,16 @@ NpyArray NpzFile::leading_rows(const std::string& key, std::int64_t max_rows) co
                     : header.data + row * rows;
       }
     }
+    // What an entry may inflate to: 64 MB, and beyond that 100 times its compressed bytes. Numeric
+    // arrays of real data compress a few times; a 364 KB entry that inflated to 374 MB of zeros
+    // took 798 MB (issue 29, defect 14).
+    const std::uint64_t needed = std::min(e.uncompressed, limit);
+    const std::uint64_t cap = (std::uint64_t{64} << 20) + 100 * std::uint64_t{size};
+    if (needed > cap) {
+      throw InvalidInput(what + " inflates to " + std::to_string(needed) + " bytes from " + std::to_string(size) +
+                             " compressed, more than the 64 MB + 100:1 tstn allows an entry",
+                         {file}, "a decompression bomb, or an array of mostly zeros: save it uncompressed (numpy.savez)");
+    }
     raw = inflate_entry(in, size, e.uncompressed, what, file, limit);
   } else {
     throw InvalidInput("the entry '" + key + "' uses zip compression method " + std::to_string(e.method), {file},

@@ -89,17 +89,36 @@ TEST(Npz, ADeclaredSizeIsNotAllocatedBeforeTheDataBearsItOut) {
   TempDir dir;
   test::write_npz(dir / "ok.npz", {{"a", {64}, std::vector<double>(64, 1.0)}}, true);
   std::string zip = test::read_text(dir / "ok.npz");
-  const std::uint32_t huge = 1536u * 1024u * 1024u;  // 1.5 GiB, from a file of a few hundred bytes
+  // 60 MB, from a file of a few hundred bytes: under the cap below, so the inflation itself must
+  // not trust it (a 10 KB file once declared 1.5 GiB and got it up front).
+  const std::uint32_t huge = 60u * 1024u * 1024u;
   put_u32(zip, 22, huge);                       // the local header's uncompressed size
   put_u32(zip, central_entry(zip) + 24, huge);  // and the directory's
   test::write_text(dir / "bomb.npz", zip);
   struct rusage before {};
   getrusage(RUSAGE_SELF, &before);
   const NpzFile npz(dir / "bomb.npz");
-  expect_error<InvalidInput>([&] { npz.array("a"); }, {"bomb.npz", "declared 1610612736 bytes"});
+  expect_error<InvalidInput>([&] { npz.array("a"); }, {"bomb.npz", "declared 62914560 bytes"});
   struct rusage after {};
   getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 * 1024) << "KiB";  // not the 1.5 GiB declared
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 32 * 1024) << "KiB";  // not the 60 MB declared
+  // Beyond 64 MB, an entry may not claim more than 100 times its compressed bytes.
+  put_u32(zip, 22, 1536u * 1024u * 1024u);
+  put_u32(zip, central_entry(zip) + 24, 1536u * 1024u * 1024u);
+  test::write_text(dir / "bomb.npz", zip);
+  expect_error<InvalidInput>([&] { NpzFile(dir / "bomb.npz").array("a"); }, {"bomb.npz", "inflates to 1610612736 bytes"});
+}
+
+// Issue 29, defect 14: a 364 KB entry that really inflated to 374 MB (zeros) took 798 MB.
+TEST(Npz, AnEntryThatReallyInflatesPastTheCapIsRefusedBeforeInflating) {
+  TempDir dir;
+  test::write_npz(dir / "zeros.npz", {{"poses", {80000, 128}, std::vector<double>(80000 * 128, 0.0)}}, true);  // 82 MB
+  EXPECT_LT(std::filesystem::file_size(dir / "zeros.npz"), 1u << 20);
+  const NpzFile npz(dir / "zeros.npz");
+  expect_error<InvalidInput>([&] { npz.array("poses"); }, {"zeros.npz", "'poses'", "64 MB + 100:1", "numpy.savez"});
+  EXPECT_EQ(npz.leading_rows("poses", 10).shape, (std::vector<std::int64_t>{10, 128}));  // a few rows need little
+  test::write_npz(dir / "stored.npz", {{"poses", {80000, 128}, std::vector<double>(80000 * 128, 0.0)}}, false);
+  EXPECT_EQ(NpzFile(dir / "stored.npz").array("poses").shape[0], 80000);  // stored: its size is the file's
 }
 
 TEST(Npz, LeadingRowsInflateOnlyThoseRows) {
