@@ -21,31 +21,31 @@ struct BvhJoint {
   std::vector<Channel> channels;
 };
 
-// Tokens of the whole file with their line numbers; braces are tokens of their own.
+// The file's tokens, a line at a time, with their line numbers; braces are tokens of their own.
+// Only the current line's tokens are held: a list of the whole file's took 24 bytes a token, more
+// than the text (issue 29, defect 15).
 class Tokens {
  public:
-  Tokens(std::string_view text, std::string file) : file_(std::move(file)) {
-    internal::LineReader reader(text);
-    std::string_view line;
-    std::vector<std::string_view> parts;
-    while (reader.next(line)) {
-      internal::split_tokens(line, parts);
-      for (auto p : parts) items_.push_back({p, reader.line_number()});
-    }
+  Tokens(std::string_view text, std::string file) : reader_(text), file_(std::move(file)) {}
+  bool done() {
+    fill();
+    return pos_ >= parts_.size();
   }
-  bool done() const { return pos_ >= items_.size(); }
-  long line() const {
-    return done() ? (items_.empty() ? 1 : items_.back().line) : items_[pos_].line;
+  long line() {
+    fill();
+    return line_;
   }
-  std::string_view peek() const { return done() ? std::string_view() : items_[pos_].text; }
+  std::string_view peek() { return done() ? std::string_view() : parts_[pos_]; }
   std::string_view next(const char* what) {
     if (done()) fail(std::string("the file ends where ") + what + " was expected", "the file is truncated");
-    return items_[pos_++].text;
+    return parts_[pos_++];
   }
+  // Steps back over the token just read, for an error that points at it.
+  void back() { --pos_; }
   void expect(std::string_view token) {
     const std::string_view got = next(std::string(token).c_str());
     if (got != token) {
-      --pos_;
+      back();
       fail("expected '" + std::string(token) + "', found '" + internal::printable(got) + "'");
     }
   }
@@ -53,34 +53,36 @@ class Tokens {
     const std::string_view t = next(what);
     double v;
     if (!internal::parse_double(t, v)) {
-      --pos_;
+      back();
       fail(std::string("expected ") + what + ", found '" + internal::printable(t) + "'");
     }
     if (!std::isfinite(v)) {
-      --pos_;
+      back();
       fail(std::string(what) + " is NaN or infinite");
     }
     return v;
   }
   // The remaining tokens of the current token's line.
-  std::size_t tokens_left_on_line() const {
-    if (done()) return 0;
-    const long l = items_[pos_].line;
-    std::size_t n = 0;
-    for (std::size_t i = pos_; i < items_.size() && items_[i].line == l; ++i) ++n;
-    return n;
-  }
-  [[noreturn]] void fail(const std::string& what, const std::string& hint = "") const {
+  std::size_t tokens_left_on_line() { return done() ? 0 : parts_.size() - pos_; }
+  [[noreturn]] void fail(const std::string& what, const std::string& hint = "") {
     throw InvalidInput(what, {file_, line()}, hint);
   }
 
  private:
-  struct Item {
+  // Moves to the next line that has tokens once the current one is used up.
+  void fill() {
     std::string_view text;
-    long line;
-  };
-  std::vector<Item> items_;
+    while (pos_ >= parts_.size() && reader_.next(text)) {
+      internal::split_tokens(text, parts_);
+      pos_ = 0;
+      if (!parts_.empty()) line_ = reader_.line_number();
+    }
+  }
+
+  internal::LineReader reader_;
+  std::vector<std::string_view> parts_;
   std::size_t pos_ = 0;
+  long line_ = 1;
   std::string file_;
 };
 
@@ -98,14 +100,22 @@ Channel parse_channel(Tokens& tokens) {
 // Deeper than any skeleton (CMU's is 10 joints deep, Character Creator's about 20); the parser
 // recurses once per level, so the bound keeps a hostile file from exhausting the stack.
 constexpr int kMaxDepth = 256;
+// More than any skeleton: CMU's has 31 joints, Character Creator's with fingers and face about 150.
+constexpr int kMaxJoints = 1000;
 
 void parse_joint(Tokens& tokens, int parent, double scale, Motion& m, std::vector<BvhJoint>& joints, int depth) {
   if (depth >= kMaxDepth) {
     tokens.fail("the hierarchy nests deeper than " + std::to_string(kMaxDepth) + " joints",
                 "a body's skeleton is a few tens of joints deep; the file is damaged or not motion capture");
   }
+  // Issue 29, defect 18: 10^5 joints under the root took 13.6 s (the check for a repeated name is
+  // linear) and gave a 789 KB message.
+  if (m.skeleton.size() >= kMaxJoints) {
+    tokens.fail("the hierarchy has more than " + std::to_string(kMaxJoints) + " joints",
+                "a body's skeleton has tens to a few hundred joints; the file is damaged or not motion capture");
+  }
   const std::string name(tokens.next("a joint name"));
-  if (m.skeleton.find(name) >= 0) tokens.fail("joint name '" + name + "' repeats");
+  if (m.skeleton.find(name) >= 0) tokens.fail("joint name '" + internal::printable(name) + "' repeats");
   const int id = m.skeleton.size();
   m.skeleton.names.push_back(name);
   m.skeleton.parents.push_back(parent);

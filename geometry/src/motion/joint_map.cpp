@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/core/internal/read_file.h"
 
 namespace tstn::geometry {
@@ -300,7 +301,15 @@ JointMap parse_joint_map(std::string_view text, const std::string& name) {
       throw InvalidInput("expected a body joint and a source joint, found " + std::to_string(w.size()) + " words", where,
                          kJointMapFormat);
     }
-    if (map.count(w[0])) throw InvalidInput("the body joint " + w[0] + " is mapped twice", where, kJointMapFormat);
+    for (const auto& word : w) {
+      if (std::any_of(word.begin(), word.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+        throw InvalidInput("the joint name '" + internal::printable(word) + "' holds control characters", where,
+                           "joint names are the hierarchy's, as text");
+      }
+    }
+    if (map.count(w[0])) {
+      throw InvalidInput("the body joint " + internal::printable(w[0]) + " is mapped twice", where, kJointMapFormat);
+    }
     map[w[0]] = w[1] == "-" ? std::string() : w[1];
   }
   return map;

@@ -54,9 +54,14 @@ Motion resample(const Motion& motion, double fps, long max_frames) {
                        {motion.source});
   }
   if (motion.frames.empty()) throw InvalidInput("cannot resample an empty motion", {motion.source});
-  Motion out = motion;
+  // Everything but the frames: a copy of those cost as much as the motion (320 MB for a 20 MB BVH
+  // of 10^5 frames of 100 joints; issue 29, defect 15).
+  Motion out;
+  out.skeleton = motion.skeleton;
+  out.offsets = motion.offsets;
+  out.end_sites = motion.end_sites;
+  out.source = motion.source;
   out.fps = fps;
-  out.frames.clear();
   const double duration = motion.duration();
   double samples = std::floor(duration * fps + 1e-9) + 1;
   if (max_frames > 0) samples = std::min(samples, static_cast<double>(max_frames));
@@ -67,6 +72,7 @@ Motion resample(const Motion& motion, double fps, long max_frames) {
   }
   const int count = static_cast<int>(samples);
   const int last = motion.num_frames() - 1;
+  out.frames.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     const double position = k * motion.fps / fps;  // in source frames
     const int i = std::min(static_cast<int>(std::floor(position)), last);

@@ -10,6 +10,7 @@
 
 #include "tstn/geometry/bodies/linear_blend_skinning.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/motion/biovision.h"
 
 namespace tstn::geometry {
@@ -26,9 +27,13 @@ Eigen::Matrix3d frame(const Eigen::Vector3d& up, const Eigen::Vector3d& lateral)
   return F;
 }
 
+// At most 40 names, each escaped and cut (internal::printable): names come from the files, and 10^5
+// of them once made a 789 KB message (issue 29, defects 18 and 27).
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  const std::size_t shown = std::min<std::size_t>(names.size(), 40);
+  for (std::size_t k = 0; k < shown; ++k) out += (k ? ", " : "") + internal::printable(names[k]);
+  if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
   return out;
 }
 
@@ -39,11 +44,13 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
   JointMapGuess guess = guess_joint_map(body, source);
   for (const auto& [b, m] : options.joint_map) {
     if (body.find(b) < 0) {
-      throw InvalidInput("the joint map names the body joint " + b + ", which the " + options.body_name + " skeleton lacks",
+      throw InvalidInput("the joint map names the body joint " + internal::printable(b) + ", which the " +
+                             options.body_name + " skeleton lacks",
                          {}, "its joints are: " + joined(body.names));
     }
     if (!m.empty() && source.find(m) < 0) {
-      throw InvalidInput("the joint map names the motion's joint " + m + " (for " + b + "), which the motion lacks",
+      throw InvalidInput("the joint map names the motion's joint " + internal::printable(m) + " (for " +
+                             internal::printable(b) + "), which the motion lacks",
                          {motion.source}, "its joints are: " + joined(source.names));
     }
     guess.map[b] = m;

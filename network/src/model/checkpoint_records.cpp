@@ -10,10 +10,13 @@
 #include <vector>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/core/internal/zip_directory.h"
 
 namespace tstn::network::internal {
 namespace {
+
+using geometry::internal::printable;
 
 constexpr int kMaxDepth = 100;
 constexpr const char* kDamaged = "the file is damaged or was not written by tstn; train again or restore it";
@@ -53,22 +56,6 @@ std::int64_t storage_itemsize(const std::string& global) {
       {"torch.BoolStorage", 1},   {"torch.ComplexFloatStorage", 8}, {"torch.ComplexDoubleStorage", 16}};
   const auto it = sizes.find(global);
   return it == sizes.end() ? 0 : it->second;
-}
-
-// Printable and short: a name from a hostile file goes into a message.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s.substr(0, 64)) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return s.size() > 64 ? out + "..." : out;
 }
 
 class PickleScan {

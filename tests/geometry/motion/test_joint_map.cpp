@@ -162,6 +162,9 @@ TEST(JointMap, FileFormatAndItsErrors) {
                              {"m.txt:2", "found 1 words", "BODY_JOINT SOURCE_JOINT"});
   expect_error<InvalidInput>([] { parse_joint_map("l_hip a\nl_hip b\n", "m.txt"); }, {"m.txt:2", "l_hip is mapped twice"});
   expect_error<IoError>([] { read_joint_map("/nonexistent/map.txt"); }, {"/nonexistent/map.txt"});
+  // Issue 29, defect 27: names with control bytes were echoed raw.
+  expect_error<InvalidInput>([] { parse_joint_map("l_hip a\nr_hip \x01\xff\n", "m.txt"); },
+                             {"m.txt:2", "'\\x01\\xff'", "control characters"});
 }
 
 // A map file places what names cannot: a skeleton in a language of its own.

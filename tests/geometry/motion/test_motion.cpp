@@ -155,6 +155,18 @@ TEST(Bvh, DeepNestingIsRefusedNotAStackOverflow) {
   EXPECT_EQ(read_biovision(dir / "ok.bvh").skeleton.size(), 201);
 }
 
+// Issue 29, defect 18: 10^5 joints under the root took 13.6 s and gave a 789 KB message.
+TEST(Bvh, ASkeletonOfMoreThanAThousandJointsIsRefused) {
+  TempDir dir;
+  std::string wide = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 0\n";
+  for (int k = 0; k < 100000; ++k) wide += "JOINT j" + std::to_string(k) + "\n{\n OFFSET 0 1 0\n CHANNELS 0\n}\n";
+  wide += "}\nMOTION\nFrames: 1\nFrame Time: 0.01\n\n";
+  write_text(dir / "wide.bvh", wide);
+  const std::string message = expect_error<InvalidInput>([&] { read_biovision(dir / "wide.bvh"); },
+                                                         {"wide.bvh:", "more than 1000 joints"});
+  EXPECT_LT(message.size(), 400u);
+}
+
 TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
   TSTN_REQUIRE_SHARED_DATA(data);
   for (const char* name : {"01_01.bvh", "131_03.bvh"}) {
@@ -219,6 +231,24 @@ TEST(Retarget, UnmappableMotionNamesTheJointsItCouldNotPlaceAndTheMapFormat) {
   options.joint_map = {{"no_such_joint", "root"}};
   expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
                              {"no_such_joint", "its joints are: pelvis"});
+  // Names from files are escaped and cut, and a long list is cut (issue 29, defect 27).
+  options.joint_map = {{"l_hip", "\x01\xff" + std::string(200, 'x')}};
+  const std::string message = expect_error<InvalidInput>(
+      [&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); }, {"\\x01\\xffxxx"});
+  EXPECT_EQ(message.find(std::string(100, 'x')), std::string::npos);
+  Motion many = m;
+  for (int k = 0; k < 500; ++k) {
+    many.skeleton.names.push_back("extra" + std::to_string(k));
+    many.skeleton.parents.push_back(0);
+  }
+  const auto joints = static_cast<Eigen::Index>(many.skeleton.size());
+  many.offsets.conservativeResize(joints, 3);
+  many.offsets.bottomRows(500).setConstant(0.1);
+  many.end_sites.resize(static_cast<std::size_t>(joints));
+  for (auto& f : many.frames) f.rotations.resize(static_cast<std::size_t>(joints), Eigen::Quaterniond::Identity());
+  options.joint_map = {{"l_hip", "missing"}};
+  expect_error<InvalidInput>([&] { retarget(many, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
+                             {"and 463 more"});
   options.joint_map = {{"l_hip", "missing"}};
   expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
                              {"missing (for l_hip)", "its joints are: root, knee, foot"});
