@@ -1,5 +1,7 @@
 // tstn plot: training curves from tstn train's JSONL logs, one series per log, as a PNG.
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -7,6 +9,7 @@
 #include "command.h"
 #include "tstn/evaluation/report/plot.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/read_file.h"
 
 namespace tstn::cli {
 namespace {
@@ -33,8 +36,8 @@ int run(const po::variables_map& vm, CommandContext& context) {
     const std::string path = eq == std::string::npos ? item : item.substr(eq + 1);
     eval::Series s;
     s.name = eq == std::string::npos ? std::filesystem::path(path).stem().stem().string() : item.substr(0, eq);
-    std::ifstream in(path);
-    if (!in) throw IoError("cannot open the training log", {path}, "pass the .jsonl that tstn train wrote");
+    // A regular file only (a FIFO hung, a folder gave "nothing to plot": issue 29, defects 10, 26).
+    std::istringstream in(geometry::internal::read_file(path));
     std::string line;
     long lineno = 0;
     while (std::getline(in, line)) {
@@ -46,9 +49,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
       } catch (const nlohmann::json::exception& e) {
         throw InvalidInput(std::string("not a JSON line: ") + e.what(), {path, lineno});
       }
-      if (!j.contains(metric) || !j[metric].is_number() || !j.contains("epoch")) {
+      if (!j.is_object() || !j.contains(metric) || !j[metric].is_number() || !j.contains("epoch") ||
+          !j["epoch"].is_number()) {
         throw InvalidInput("the line has no number \"" + metric + "\" and \"epoch\"", {path, lineno},
                            "--metric takes a field of tstn train's log");
+      }
+      // An epoch of 1.7e308 made a NaN axis (issue 29, defect 21).
+      if (const double e = j["epoch"].get<double>(); !std::isfinite(e) || std::abs(e) > 1e9) {
+        throw InvalidInput("the line's epoch " + j["epoch"].dump() + " is out of range", {path, lineno},
+                           "pass the .jsonl that tstn train wrote");
       }
       s.x.push_back(j["epoch"].get<double>());
       const double v = j[metric].get<double>();

@@ -34,6 +34,12 @@ struct Conversion {
 
 // Finds the single integer conversion of a frame pattern; throws for none, several or others.
 Conversion find_conversion(const std::string& pattern) {
+  // A frame's name goes on a line of a list file: a newline in it wrote a list that did not read
+  // back (issue 29, defect 24).
+  if (std::any_of(pattern.begin(), pattern.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    throw InvalidInput("frame pattern '" + internal::printable(pattern) + "' holds control characters", {},
+                       "use a plain file name such as frame_%04d.obj");
+  }
   Conversion found;
   int count = 0;
   for (std::size_t i = 0; i < pattern.size(); ++i) {
@@ -54,7 +60,7 @@ Conversion find_conversion(const std::string& pattern) {
       ++j;
     }
     if (j >= pattern.size() || pattern[j] != 'd' || c.width > 32) {
-      throw InvalidInput("frame pattern '" + pattern + "' has an unsupported conversion", {},
+      throw InvalidInput("frame pattern '" + internal::printable(pattern) + "' has an unsupported conversion", {},
                          "use one integer conversion such as %d or %04d");
     }
     c.end = j + 1;
@@ -63,7 +69,7 @@ Conversion find_conversion(const std::string& pattern) {
     i = j;
   }
   if (count != 1) {
-    throw InvalidInput("frame pattern '" + pattern + "' must hold exactly one integer conversion, " +
+    throw InvalidInput("frame pattern '" + internal::printable(pattern) + "' must hold exactly one integer conversion, " +
                            "it holds " + std::to_string(count),
                        {}, "for example frame_%04d.obj");
   }

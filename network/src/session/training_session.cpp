@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/read_file.h"
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/core/timing.h"
 
@@ -87,7 +89,11 @@ TrainingSessionResult TrainingSession::run(const std::function<void(const StepLo
   if (options_.resume) {
     trainer_.resume(options_.checkpoint);
     // Keep the log of the epochs the checkpoint contains, and no more.
-    std::ifstream in(options_.log);
+    // A log that is there must be a regular file: a FIFO hung the resume (issue 29, defect 10).
+    std::error_code ec;
+    std::istringstream in(std::filesystem::exists(std::filesystem::symlink_status(options_.log, ec))
+                              ? geometry::internal::read_file(options_.log)
+                              : std::string());
     std::string line;
     while (static_cast<int>(log_lines_.size()) < trainer_.epochs_done() && std::getline(in, line)) {
       log_lines_.push_back(line);

@@ -1,9 +1,12 @@
 // The tstn command line, driven in-process: exit codes, help, info, convert and demo.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <regex>
@@ -149,6 +152,44 @@ TEST(Cli, UnwritableOutputFoldersAreNamed) {
     EXPECT_TRUE(contains(r.err, "/proc/tstn-")) << r.err;
     EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
   }
+}
+
+// Issue 29, defect 25: no message a user can cause is an "internal error"; with defects 10, 21, 24
+// and 26: a FIFO or a folder as plot's log, a non-number or huge epoch, a frame pattern holding a
+// newline, a control byte in a joint map, a damaged checkpoint.
+TEST(Cli, NoMessageAUserCanCauseIsAnInternalError) {
+  TempDir dir;
+  test::write_text(dir / "type.jsonl", "{\"epoch\": \"x\", \"val_rmsd\": 1}\n");
+  test::write_text(dir / "huge.jsonl", "{\"epoch\": 1.7e308, \"val_rmsd\": 1}\n{\"epoch\": -1.7e308, \"val_rmsd\": 2}\n");
+  ASSERT_EQ(::mkfifo((dir / "fifo.jsonl").c_str(), 0600), 0);
+  test::write_text(dir / "map.txt", "pelvis Hips\nl_hip \x01\xff\n");
+  const std::string model = test::read_text(std::filesystem::path(TSTN_SOURCE_DIR) / "data" / "models" / "tstn-procedural.pt");
+  test::write_text(dir / "cut.pt", model.substr(0, model.size() - 1000));
+  const std::string png = (dir / "p.png").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"plot", (dir / "type.jsonl").string(), "--out", png}, "type.jsonl:1"},
+      {{"plot", (dir / "huge.jsonl").string(), "--out", png}, "epoch 1.7e+308 is out of range"},
+      {{"plot", (dir / "fifo.jsonl").string(), "--out", png}, "not a regular file"},
+      {{"plot", dir.path().string(), "--out", png}, "is a folder"},
+      {{"animate", "--seconds", "0.2", "--frame-pattern", "a\n%04d.ply", "--out", (dir / "o.txt").string()},
+       "holds control characters"},
+      {{"animate", "--seconds", "0.2", "--joint-map", (dir / "map.txt").string(), "--out", (dir / "o").string() + "/"},
+       "map.txt:2"},
+      {{"transfer", "--body", "procedural:1000", "--identity-beta", "0,1", "--motion", "walk", "--seconds", "0.2",
+        "--model", (dir / "cut.pt").string(), "--out", (dir / "t").string() + "/"},
+       "cut.pt"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args[0] + " " + message);
+    const Result r = tstn(args);
+    EXPECT_EQ(r.code, kFailure);
+    EXPECT_TRUE(contains(r.err, message)) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  }
+  // Nothing was written but the inputs.
+  std::vector<std::string> left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"cut.pt", "fifo.jsonl", "huge.jsonl", "map.txt", "type.jsonl"}));
 }
 
 TEST(Cli, FailuresExitWith1AndNameTheFile) {
