@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <cctype>
+#include <map>
 #include <set>
 #include <string>
 #include <system_error>
@@ -170,6 +171,7 @@ std::vector<fs::path> list_frames(const fs::path& list, double& fps) {
   std::string_view line;
   std::vector<std::string_view> tokens;
   std::vector<fs::path> frames;
+  std::map<std::string, long> lines;  // each frame's file, and the line that named it
   const fs::path base = list.parent_path();
   while (reader.next(line)) {
     internal::split_tokens(line, tokens);
@@ -201,6 +203,15 @@ std::vector<fs::path> list_frames(const fs::path& list, double& fps) {
                           static_cast<long>(frames.size())};
       throw IoError("the listed file '" + p.string() + "' does not exist", where,
                     "paths in a list are relative to the list's folder");
+    }
+    // A file named twice is read twice: one 100 KB frame listed 10,000 times took 475 MB (issue 29,
+    // defect 16). A sequence's frames are distinct files.
+    const auto [first, fresh] = lines.emplace(fs::weakly_canonical(p).string(), reader.line_number());
+    if (!fresh) {
+      throw InvalidInput("the list names '" + internal::printable(p.string()) + "' again (first on line " +
+                             std::to_string(first->second) + ")",
+                         {list.string(), reader.line_number(), static_cast<long>(frames.size())},
+                         "a sequence's frames are distinct files; copy a frame that should repeat");
     }
     frames.push_back(p);
   }

@@ -111,6 +111,15 @@ TEST(SequenceIo, HandWrittenListWithCommentsAndBlankLines) {
   EXPECT_EQ(back.fps, 50.0);
 }
 
+// Issue 29, defect 16: a 60 KB list naming one frame 10,000 times took 475 MB to read.
+TEST(SequenceIo, AListThatNamesAFileTwiceIsRefused) {
+  TempDir dir;
+  write_sequence((dir / "frames").string(), moving_cube(2));
+  write_text(dir / "l.lst", "frames/frame_0000.ply\nframes/frame_0001.ply\n./frames/../frames/frame_0000.ply\n");
+  expect_error<InvalidInput>([&] { read_sequence((dir / "l.lst").string()); },
+                             {"l.lst:3", "frame 2", "again (first on line 1)"});
+}
+
 TEST(SequenceIo, FramesWithDifferentVertexCountsNameTheFrame) {
   TempDir dir;
   write_sequence((dir / "s").string(), moving_cube(3));
