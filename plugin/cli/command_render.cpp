@@ -51,6 +51,8 @@ Eigen::VectorXd read_values(const std::string& path) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+constexpr double kMaxPixels = 64e6;
+
 int run(const po::variables_map& vm, CommandContext& context) {
   eval::RenderOptions options;
   options.width = vm["width"].as<int>();
@@ -75,6 +77,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
       frames.push_back(value);
     }
     if (frames.empty() || frames.size() > 64) throw po::invalid_option_value("--frames (1 to 64 frames)");
+  }
+  // The whole sheet, a row per frame and a column per input: 16 frames at 4096 x 4096 took 924 MB
+  // and 43 s (issue 29, defect 17). 64 megapixels is a 8192 x 8192 image, about 220 MB.
+  const double pixels = static_cast<double>(options.width) * options.height * static_cast<double>(frames.size()) *
+                        static_cast<double>(vm["inputs"].as<std::vector<std::string>>().size());
+  if (pixels > kMaxPixels) {
+    throw po::invalid_option_value("--width, --height and --frames: the image would have " +
+                                   std::to_string(static_cast<long long>(pixels / 1e6)) +
+                                   " megapixels, more than 64; draw fewer or smaller frames");
   }
 
   std::vector<LoadedInput> inputs;
