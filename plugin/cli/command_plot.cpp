@@ -29,6 +29,12 @@ void describe(po::options_description& options, po::positional_options_descripti
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
+  // A size no plot can have is a bad argument (exit 2), before any log is read (issue 29, defect 29).
+  const int width = vm["width"].as<int>(), height = vm["height"].as<int>();
+  if (width < 200 || width > 4096 || height < 200 || height > 4096) {
+    throw po::invalid_option_value("--width " + std::to_string(width) + " --height " + std::to_string(height) +
+                                   " (each 200 to 4096 pixels)");
+  }
   const std::string metric = vm["metric"].as<std::string>();
   std::vector<eval::Series> series;
   for (const std::string& item : vm["logs"].as<std::vector<std::string>>()) {

@@ -24,12 +24,20 @@ void check_scale(const Scan& scan, const Vertices& rest) {
   const double body_size = bounding_box(rest).extent().norm();
   const double ratio = scan_size / body_size;
   if (ratio > 1.0 / 3.0 && ratio < 3.0) return;
-  const double suggestion = std::pow(10.0, std::round(-std::log10(ratio)));
   std::ostringstream what, hint;
   what << "the scan is " << scan_size << " m across its bounding box and the body " << body_size
        << " m: it is not a body in metres";
-  hint << "give the scale that brings it to metres (--scan-scale " << suggestion << ", ScanReadOptions::scale)";
-  if (ratio > 3.0) hint << "; a scan in millimetres takes 0.001";
+  // All points at one place, or coordinates near 1e300, have no scale that helps: the hint once
+  // said --scan-scale inf or 0, which are refused (issue 29, defect 28).
+  const double suggestion = std::pow(10.0, std::round(-std::log10(ratio)));
+  if (!(scan_size > 0) || !std::isfinite(scan_size) || !std::isfinite(suggestion) || !(suggestion > 0) ||
+      suggestion < 1e-6 || suggestion > 1e6) {
+    hint << "its points span no size a scale can fix (all at one place, or beyond any unit); check that the file "
+            "holds a scan";
+  } else {
+    hint << "give the scale that brings it to metres (--scan-scale " << suggestion << ")";
+    if (ratio > 3.0) hint << "; a scan in millimetres takes 0.001";
+  }
   throw InvalidInput(what.str(), {scan.name}, hint.str());
 }
 

@@ -165,6 +165,16 @@ TEST(FitTemplate, BadScansGetClearErrors) {
   t.mesh.V /= 1e5;  // a centimetre tall
   scan = make_scan(t.mesh, "tiny.ply");
   expect_error<InvalidInput>([&] { fit_template(body(), scan); }, {"tiny.ply", "--scan-scale 100"});
+  // Issue 29, defect 28: all points at one place, or near 1e300, once got --scan-scale inf or 0.
+  for (const double value : {0.5, 1e300}) {
+    Mesh same = t.mesh;
+    same.V.setConstant(value);
+    if (value > 1) same.V.col(0).setLinSpaced(same.V.rows(), 1e299, 1e300);
+    const std::string message = expect_error<InvalidInput>([&] { fit_template(body(), make_scan(same, "odd.ply")); },
+                                                           {"odd.ply", "no size a scale can fix"});
+    EXPECT_EQ(message.find("--scan-scale"), std::string::npos) << message;
+    EXPECT_EQ(message.find("ScanReadOptions"), std::string::npos) << message;
+  }
 }
 
 TEST(SurfaceSearch, HitsOnAHolesRimAreMarked) {

@@ -105,6 +105,8 @@ TEST(Cli, SemanticallyBadOptionsExitWith2BeforeAnyWork) {
       {{"render", (dir / "none.obj").string(), "--yaw", "nan", "--out", (dir / "x.png").string()}, "--yaw nan"},
       {{"render", (dir / "none.obj").string(), "--max-value", "nan", "--out", (dir / "x.png").string()}, "--max-value nan"},
       {{"evaluate", "--data", (dir / "no-data").string(), "--heat-max", "nan"}, "--heat-max nan"},
+      // Defect 29: a plot size out of range exited 1 after reading the logs.
+      {{"plot", (dir / "none.jsonl").string(), "--width", "10000", "--out", (dir / "x.png").string()}, "--width 10000"},
       // Defect 17: 16 frames at 4096 x 4096 took 924 MB and 43 s.
       {{"render", (dir / "none.obj").string(), "--frames", "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15", "--width", "4096",
         "--height", "4096", "--out", (dir / "x.png").string()},
