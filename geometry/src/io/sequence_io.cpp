@@ -37,7 +37,7 @@ struct Conversion {
 Conversion find_conversion(const std::string& pattern) {
   // A frame's name goes on a line of a list file: a newline in it wrote a list that did not read
   // back (issue 29, defect 24).
-  if (std::any_of(pattern.begin(), pattern.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+  if (internal::has_control_characters(pattern)) {
     throw InvalidInput("frame pattern '" + internal::printable(pattern) + "' holds control characters", {},
                        "use a plain file name such as frame_%04d.obj");
   }

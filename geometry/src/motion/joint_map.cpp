@@ -302,7 +302,7 @@ JointMap parse_joint_map(std::string_view text, const std::string& name) {
                          kJointMapFormat);
     }
     for (const auto& word : w) {
-      if (std::any_of(word.begin(), word.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+      if (internal::has_control_characters(word)) {
         throw InvalidInput("the joint name '" + internal::printable(word) + "' holds control characters", where,
                            "joint names are the hierarchy's, as text");
       }

@@ -17,14 +17,15 @@
 
 namespace tstn::network {
 namespace internal {
-void Fnv1a::add(const std::string& text) {
-  for (unsigned char c : text) h_ = (h_ ^ c) * 1099511628211ull;
+void Fnv1a::add(const unsigned char* bytes, std::size_t size) {
+  for (std::size_t i = 0; i < size; ++i) h_ = (h_ ^ bytes[i]) * 1099511628211ull;
 }
+
+void Fnv1a::add(const std::string& text) { add(reinterpret_cast<const unsigned char*>(text.data()), text.size()); }
 
 void Fnv1a::add(const torch::Tensor& tensor) {
   const auto c = tensor.detach().to(torch::kCPU).contiguous();
-  const auto* bytes = static_cast<const unsigned char*>(c.data_ptr());
-  for (std::size_t i = 0; i < c.nbytes(); ++i) h_ = (h_ ^ bytes[i]) * 1099511628211ull;
+  add(static_cast<const unsigned char*>(c.data_ptr()), c.nbytes());
 }
 
 std::string Fnv1a::hex() const {

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -60,7 +61,7 @@ std::int64_t storage_itemsize(const std::string& global) {
 
 class PickleScan {
  public:
-  PickleScan(const std::string& pickle, std::string record, std::string folder,
+  PickleScan(std::string_view pickle, std::string record, std::string folder,
              const std::map<std::string, std::uint64_t>& sizes, const std::string& file, CheckpointRecordsReport& report)
       : p_(pickle), record_(std::move(record)), folder_(std::move(folder)), sizes_(sizes), file_(file), report_(report) {}
 
@@ -83,22 +84,23 @@ class PickleScan {
                      {file_}, kDamaged);
   }
 
-  std::string take(std::size_t n) {
+  // The next n bytes, inside the pickle.
+  std::string_view take(std::size_t n) {
     if (p_.size() - at_ < n) fail("is cut short");
-    std::string s = p_.substr(at_, n);
+    const std::string_view s = p_.substr(at_, n);
     at_ += n;
     return s;
   }
   std::uint64_t uint_le(std::size_t n) {
-    const std::string s = take(n);
+    const std::string_view s = take(n);
     std::uint64_t v = 0;
     for (std::size_t k = n; k-- > 0;) v = (v << 8) | static_cast<unsigned char>(s[k]);
     return v;
   }
-  std::string line() {
+  std::string_view line() {
     const std::size_t end = p_.find('\n', at_);
-    if (end == std::string::npos) fail("has a GLOBAL without its end of line");
-    std::string s = p_.substr(at_, end - at_);
+    if (end == std::string_view::npos) fail("has a GLOBAL without its end of line");
+    const std::string_view s = p_.substr(at_, end - at_);
     at_ = end + 1;
     return s;
   }
@@ -171,8 +173,8 @@ class PickleScan {
         break;
       }
       case 'G': take(8); push(opaque()); break;  // BINFLOAT
-      case 'X': push(make(Node::Kind::kText, 0, take(static_cast<std::size_t>(uint_le(4))))); break;  // BINUNICODE
-      case 0x8c: push(make(Node::Kind::kText, 0, take(static_cast<std::size_t>(uint_le(1))))); break;  // SHORT_BINUNICODE
+      case 'X': push(make(Node::Kind::kText, 0, std::string(take(static_cast<std::size_t>(uint_le(4)))))); break;  // BINUNICODE
+      case 0x8c: push(make(Node::Kind::kText, 0, std::string(take(static_cast<std::size_t>(uint_le(1)))))); break;  // SHORT_BINUNICODE
       case 'U': case 'C': take(static_cast<std::size_t>(uint_le(1))); push(opaque()); break;  // SHORT_BINSTRING, SHORT_BINBYTES
       case 'T': case 'B': take(static_cast<std::size_t>(uint_le(4))); push(opaque()); break;  // BINSTRING, BINBYTES
       case ')': push_tuple({}); break;  // EMPTY_TUPLE
@@ -193,8 +195,8 @@ class PickleScan {
       case 'h': get(uint_le(1)); break;  // BINGET
       case 'j': get(uint_le(4)); break;  // LONG_BINGET
       case 'c': {  // GLOBAL
-        const std::string module = line();
-        push(make(Node::Kind::kGlobal, 0, module + "." + line()));
+        const std::string module(line());
+        push(make(Node::Kind::kGlobal, 0, module + "." + std::string(line())));
         break;
       }
       case 0x81: pop(); pop(); push(opaque()); break;  // NEWOBJ: class, args
@@ -295,7 +297,7 @@ class PickleScan {
     }
   }
 
-  const std::string& p_;
+  std::string_view p_;
   std::size_t at_ = 0, op_at_ = 0;
   std::string record_, folder_;
   const std::map<std::string, std::uint64_t>& sizes_;
@@ -359,7 +361,7 @@ CheckpointRecordsReport check_checkpoint_records(const std::string& bytes, const
     // .debug_pkl records are pickles too, without tensors, and are read as well when stored.
     if (!ends_with(name, "pkl") || starts.count(name) == 0) continue;
     const std::string folder = ends_with(name, ".pkl") ? name.substr(0, name.size() - 4) + "/" : name + "/";
-    const std::string pickle = bytes.substr(starts.at(name), static_cast<std::size_t>(size));
+    const std::string_view pickle = std::string_view(bytes).substr(starts.at(name), static_cast<std::size_t>(size));
     PickleScan(pickle, printable(name), folder, sizes, file, report).run();
     ++report.pickles;
   }

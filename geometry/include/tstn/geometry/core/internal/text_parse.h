@@ -41,6 +41,15 @@ bool parse_int(std::string_view token, Int& value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
+// Whether `text` holds an ASCII control character (below 0x20, or DEL): a name with one cannot go
+// on a line of a text file, or be shown as it is.
+inline bool has_control_characters(std::string_view text) {
+  for (char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
+  }
+  return false;
+}
+
 // A token as an error message may quote it: at most 64 characters, and bytes that are not
 // printable ASCII (a NUL cut messages short, raw non-UTF-8 bytes garbled terminals) as \xNN.
 inline std::string printable(std::string_view token) {

@@ -23,6 +23,7 @@ class Fnv1a {
   std::string hex() const;
 
  private:
+  void add(const unsigned char* bytes, std::size_t size);
   std::uint64_t h_ = 1469598103934665603ull;
 };
 
