@@ -27,7 +27,7 @@ target_link_libraries(tstn_geometry_io PUBLIC tstn::geometry_mesh PRIVATE ZLIB::
 # translation units (cgal_mesh_ops.cpp, contacts.cpp) and out of the public headers.
 tstn_module(tstn_geometry_bodies ALIAS tstn::geometry_bodies SUBJECT bodies SOURCES
   body_model.cpp cgal_mesh_ops.cpp contacts.cpp linear_blend_skinning.cpp load_body_model.cpp
-  joint_regressor.cpp makehuman_body.cpp marching_tetrahedra.cpp procedural_body.cpp skeleton.cpp smpl_body.cpp
+  joint_regressor.cpp makehuman_body.cpp marching_tetrahedra.cpp procedural_body.cpp shape_basis.cpp skeleton.cpp smpl_body.cpp
   soft_tissue.cpp
   template_decimation.cpp)
 target_link_libraries(tstn_geometry_bodies PUBLIC tstn::geometry_io

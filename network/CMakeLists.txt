@@ -6,7 +6,7 @@
 # and checkpoints.
 tstn_module(tstn_network_model ALIAS tstn::network_model SUBJECT model SOURCES
   checkpoint.cpp checkpoint_info.cpp checkpoint_records.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp skinning.cpp
-  skinning_rig.cpp tensor_convert.cpp)
+  skinning_rig.cpp source_rest.cpp tensor_convert.cpp)
 target_link_libraries(tstn_network_model PUBLIC tstn::geometry_mesh torch PRIVATE ${CMAKE_DL_LIBS})
 
 # Inference over sequences of any length, with blended windows.

@@ -41,6 +41,7 @@ void describe(po::options_description& options, po::positional_options_descripti
        "predicted joint rotations through the body's skinning, plus a bounded residual; needs --rest-identity)")
       ("residual-bound", po::value<double>()->default_value(0.03, "0.03"), "skinned: the largest residual per coordinate, metres")
       ("no-pose-estimate", "skinned: start from the identity rotation instead of the per-part Kabsch estimate")
+      ("carry-source", "skinned: carry the source's own motion (its soft tissue, its timing); the rotations pose only the difference between the identity and the source's estimated rest")
       ("global-hidden", po::value<int>()->default_value(1024), "E_t global: first layer size")
       ("lstm-hidden", po::value<int>()->default_value(256), "E_t global: LSTM size")
       ("lstm-layers", po::value<int>()->default_value(3), "E_t global: LSTM layers")
@@ -110,6 +111,7 @@ network::NetworkOptions network_options(const po::variables_map& vm, int num_ver
     net.num_joints = num_joints;
     net.residual_bound = vm["residual-bound"].as<double>();
     net.pose_estimate = vm.count("no-pose-estimate") == 0;
+    net.carry_source = vm.count("carry-source") > 0;
   }
   return net;
 }
@@ -178,7 +180,10 @@ std::string rank_figures(const network::TrainingSessionResult& result, int rank,
 // is a bad argument.
 void check_architecture(const po::variables_map& vm) {
   try {
-    network_options(vm, 1000, 31).validate();  // any template and rig size: the bounds do not depend on them
+    // Any template, rig and shape basis size: the bounds do not depend on them.
+    network::NetworkOptions net = network_options(vm, 1000, 31);
+    if (net.carry_source) net.shape_components = 27;
+    net.validate();
   } catch (const InvalidInput& e) {
     throw po::error(e.reason() + (e.hint().empty() ? "" : ". " + e.hint()));
   }
@@ -219,6 +224,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (net.output == network::OutputKind::kSkinned) {
     rig = network::dataset_rig(examples->reader());
     net.num_joints = rig.num_joints();
+    if (net.carry_source) net.shape_components = static_cast<int>(rig.shape_basis.cols());
   }
   network::Trainer trainer(net, train, examples);
   if (net.output == network::OutputKind::kSkinned) trainer.generator()->set_rig(rig);

@@ -2,6 +2,7 @@
 
 #include "tstn/geometry/bodies/joint_regressor.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/bodies/shape_basis.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
 
@@ -18,6 +19,10 @@ SkinningRig body_rig(const geometry::BodyModel& body) {
              " mm at most on held-out shapes");
   rig.joint_regressor = regressor.R;
   rig.template_rest = body.rest_vertices(Eigen::VectorXd::Zero(body.num_shape_parameters()));
+  const geometry::ShapeBasis basis = geometry::fit_shape_basis(body);
+  log::debug("shape basis: ", basis.basis.cols(), " directions, ", basis.rms_error * 1000, " mm rms, ",
+             basis.max_error * 1000, " mm at most on held-out shapes");
+  rig.shape_basis = basis.basis;
   rig.validate(body.num_vertices());
   return rig;
 }

@@ -25,6 +25,7 @@ std::string encode_checkpoint_info(const CheckpointInfo& info) {
     s.precision(17);
     s << "num_joints=" << o.num_joints << "\nresidual_bound=" << o.residual_bound
       << "\npose_estimate=" << (o.pose_estimate ? 1 : 0) << "\n";
+    if (o.carry_source) s << "carry_source=1\nshape_components=" << o.shape_components << "\n";
   }
   if (!info.training_checksum.empty()) s << "training_checksum=" << info.training_checksum << "\n";
   // Last, so that the text the checksum covers is this text without its final line.
@@ -69,6 +70,8 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
       o.num_joints = std::stoi(get("num_joints"));
       o.residual_bound = std::stod(get("residual_bound"));
       o.pose_estimate = get("pose_estimate") == "1";
+      o.carry_source = kv.count("carry_source") && kv["carry_source"] == "1";
+      if (o.carry_source) o.shape_components = std::stoi(get("shape_components"));
     }
     info.step = std::stoll(get("step"));
     info.epoch = std::stoi(get("epoch"));

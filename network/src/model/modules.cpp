@@ -7,6 +7,7 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/skinning.h"
 #include "tstn/network/model/skinning_rig.h"
+#include "tstn/network/model/source_rest.h"
 #include "tstn/network/model/tensor_convert.h"
 #include "shape_string.h"
 
@@ -172,6 +173,11 @@ GeneratorImpl::GeneratorImpl(const NetworkOptions& options) : options_(options) 
     rig_regressor_ = register_buffer("rig_regressor", torch::zeros({J, N}));
     rig_rest_ = register_buffer("rig_rest", torch::zeros({N, 3}));
     rig_parents_ = register_buffer("rig_parents", torch::full({J}, -1, torch::kInt64));
+    if (options.carry_source) {
+      rig_shape_basis_ = register_buffer("rig_shape_basis", torch::zeros({3 * N, options.shape_components}));
+      rig_pair_index_ = register_buffer("rig_pair_index", torch::zeros({N, kRigidNeighbours}, torch::kInt64));
+      rig_pair_weight_ = register_buffer("rig_pair_weight", torch::zeros({N, kRigidNeighbours}));
+    }
   }
 }
 
@@ -187,6 +193,16 @@ void GeneratorImpl::set_rig(const SkinningRig& rig) {
   rig_weights_.copy_(matrix_to_tensor(rig.weights, torch::kFloat32, device));
   rig_regressor_.copy_(matrix_to_tensor(rig.joint_regressor, torch::kFloat32, device));
   rig_rest_.copy_(to_tensor(rig.template_rest, torch::kFloat32, device));
+  if (options_.carry_source) {
+    if (rig.shape_basis.cols() != options_.shape_components) {
+      throw InvalidInput("the rig's shape basis has " + std::to_string(rig.shape_basis.cols()) +
+                         " columns, the generator was built for " + std::to_string(options_.shape_components));
+    }
+    rig_shape_basis_.copy_(matrix_to_tensor(rig.shape_basis, torch::kFloat32, device));
+    const RigidPairs pairs = rigid_pairs(rig_rest_, rig_weights_, kRigidNeighbours);
+    rig_pair_index_.copy_(pairs.index);
+    rig_pair_weight_.copy_(pairs.weight);
+  }
   std::vector<std::int64_t> parents(rig.parents.begin(), rig.parents.end());
   rig_parents_.copy_(torch::tensor(parents, torch::kInt64));
 }
@@ -199,6 +215,7 @@ SkinningRig GeneratorImpl::rig() const {
   rig.weights = tensor_to_matrix(rig_weights_);
   rig.joint_regressor = tensor_to_matrix(rig_regressor_);
   rig.template_rest = to_vertices(rig_rest_);
+  if (options_.carry_source) rig.shape_basis = tensor_to_matrix(rig_shape_basis_);
   return rig;
 }
 
@@ -259,8 +276,13 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
     throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
   }
   const int64_t J = options_.num_joints;
-  torch::Tensor start;
-  if (options_.pose_estimate) {
+  torch::Tensor start, source_rest;
+  if (options_.carry_source) {
+    // The source's own rest, then its parts' rotations against it (not the template's).
+    source_rest = fit_rest_shape(pose_in.reshape({B * T, N, 3}), rig_rest_, rig_shape_basis_,
+                                 {rig_pair_index_, rig_pair_weight_});
+    start = local_rotations(part_rotations(source_rest, pose_in.reshape({B * T, N, 3}), rig_weights_, parents), parents);
+  } else if (options_.pose_estimate) {
     start = local_rotations(part_rotations(rig_rest_, pose_in.reshape({B * T, N, 3}), rig_weights_, parents), parents);
   } else {
     start = torch::eye(3, pose_in.options()).expand({B * T, J, 3, 3});
@@ -273,6 +295,18 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
                                 joints.unsqueeze(1).expand({B, T, J, 3}).reshape({B * T, J, 3}),
                                 result.rotations.reshape({B * T, J, 3, 3}), rig_weights_, parents)
                       .reshape({B, T, N, 3});
+  if (options_.carry_source) {
+    const auto source_joints = torch::matmul(rig_regressor_, source_rest);  // [B T, J, 3]
+    const auto source_posed = skin_vertices(source_rest, source_joints, result.rotations.reshape({B * T, J, 3, 3}),
+                                            rig_weights_, parents);
+    // Both poses leave the root joint in place; the frame is centred: the difference is taken with
+    // the frame moved onto the posed estimate, so that `carried` holds motion, not an offset.
+    const auto frames = pose_in.reshape({B * T, N, 3});
+    result.carried = (frames - frames.mean(1, true) + source_posed.mean(1, true).detach() - source_posed)
+                         .reshape({B, T, N, 3});
+    result.source_rest = source_rest.reshape({B, T, N, 3});
+    result.skinned = result.skinned + result.carried;
+  }
   result.residual = (0.5 * options_.residual_bound) * out;  // the decoder's 2 tanh spans the bound
   result.vertices = centre_frames(result.skinned + result.residual);
   return result;

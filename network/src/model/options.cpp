@@ -39,8 +39,17 @@ void NetworkOptions::validate() const {
       throw InvalidInput("the residual bound must lie in [0, 0.5] m (well below a limb's length), got " +
                          std::to_string(residual_bound));
     }
-  } else if (num_joints != 0) {
-    throw InvalidInput("num_joints is for output=skinned only");
+    if (carry_source && !pose_estimate) {
+      throw InvalidInput("carry_source estimates the source's rest from its parts' rotations, which needs the pose "
+                         "estimate", {}, "leave the pose estimate on");
+    }
+    if (carry_source && (shape_components < 1 || shape_components > 1024)) {
+      throw InvalidInput("carry_source needs the rig's shape basis, 1 to 1024 columns, got " +
+                         std::to_string(shape_components));
+    }
+    if (!carry_source && shape_components != 0) throw InvalidInput("shape_components is for carry_source only");
+  } else if (num_joints != 0 || carry_source || shape_components != 0) {
+    throw InvalidInput("num_joints, carry_source and shape_components are for output=skinned only");
   }
   if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
     throw InvalidInput("hidden sizes and layer counts must be positive");

@@ -90,21 +90,23 @@ torch::Tensor part_rotations(const torch::Tensor& reference_in, const torch::Ten
                              double parent_share) {
   torch::NoGradGuard no_grad;
   const auto X = reference_in.detach(), Y = posed_in.detach(), W = weights_in.detach();
-  if (X.dim() != 2 || X.size(1) != 3 || Y.dim() != 3 || Y.size(1) != X.size(0) || Y.size(2) != 3 || W.dim() != 2 ||
-      W.size(0) != X.size(0)) {
-    throw InvalidInput("the part rotations take a reference [N, 3], posed frames [B, N, 3] and weights [N, J], got " +
+  const bool batched = X.dim() == 3;
+  const std::int64_t Nx = X.dim() >= 2 ? X.size(-2) : -1;
+  if (X.dim() < 2 || X.dim() > 3 || X.size(-1) != 3 || Y.dim() != 3 || Y.size(1) != Nx || Y.size(2) != 3 ||
+      W.dim() != 2 || W.size(0) != Nx || (batched && X.size(0) != Y.size(0))) {
+    throw InvalidInput("the part rotations take a reference [N, 3] or [B, N, 3], posed frames [B, N, 3] and weights [N, J], got " +
                        internal::shape_string(X) + ", " + internal::shape_string(Y) + " and " +
                        internal::shape_string(W));
   }
-  const std::int64_t B = Y.size(0), N = X.size(0), J = W.size(1);
+  const std::int64_t B = Y.size(0), N = Nx, J = W.size(1);
   check_parents(parents, J);
   const auto mass = W.sum(0).clamp_min(1e-12);                                   // [J]
-  const auto cx = torch::matmul(W.t(), X) / mass.unsqueeze(1);                   // [J, 3]
+  const auto cx = (torch::matmul(W.t(), X) / mass.unsqueeze(1)).reshape({-1, J, 3, 1});  // [1 or B, J, 3, 1]
   const auto cy = torch::matmul(W.t(), Y) / mass.view({1, J, 1});                // [B, J, 3]
   // sum_i w_ij x_i y_i^T for every part at once: [3J, N] x [B, N, 3].
-  const auto wx = (W.unsqueeze(2) * X.unsqueeze(1)).reshape({N, 3 * J}).t();    // [3J, N]
+  const auto wx = (W.unsqueeze(-1) * X.unsqueeze(-2)).reshape({-1, N, 3 * J}).transpose(1, 2);  // [1 or B, 3J, N]
   auto H = torch::matmul(wx, Y).reshape({B, J, 3, 3}) -
-           mass.view({1, J, 1, 1}) * cx.view({1, J, 3, 1}) * cy.unsqueeze(2);    // [B, J, 3, 3]
+           mass.view({1, J, 1, 1}) * cx * cy.unsqueeze(2);                       // [B, J, 3, 3]
   H = H / H.flatten(2).norm(2, -1).clamp_min(1e-12).view({B, J, 1, 1});
   std::vector<torch::Tensor> blended(static_cast<std::size_t>(J));
   // A tiny identity makes a part without weight (and without a parent) the identity rotation.

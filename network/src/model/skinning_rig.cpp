@@ -25,7 +25,11 @@ void SkinningRig::validate(Eigen::Index num_vertices) const {
                        std::to_string(joint_regressor.cols()) + " and its rest " + std::to_string(template_rest.rows()) +
                        " vertices, for " + std::to_string(num_vertices) + " vertices and " + std::to_string(J) + " joints");
   }
-  if (!weights.allFinite() || !joint_regressor.allFinite() || !template_rest.allFinite()) {
+  if (shape_basis.cols() > 0 && shape_basis.rows() != 3 * num_vertices) {
+    throw InvalidInput("the rig's shape basis has " + std::to_string(shape_basis.rows()) + " rows, for " +
+                       std::to_string(num_vertices) + " vertices (3 each)");
+  }
+  if (!weights.allFinite() || !joint_regressor.allFinite() || !template_rest.allFinite() || !shape_basis.allFinite()) {
     throw InvalidInput("the rig holds a non-finite number");
   }
   if (weights.minCoeff() < 0) throw InvalidInput("the rig's skinning weights include a negative one");
@@ -35,6 +39,14 @@ void SkinningRig::validate(Eigen::Index num_vertices) const {
     if (std::abs(weights.row(v).sum() - 1.0) > 1e-5) {
       throw InvalidInput("the rig's skinning weights of vertex " + std::to_string(v) + " sum to " +
                          std::to_string(weights.row(v).sum()) + ", not 1");
+    }
+  }
+  if (shape_basis.cols() > 0) {
+    const Eigen::MatrixXd gram = shape_basis.transpose() * shape_basis;
+    const double off = (gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).cwiseAbs().maxCoeff();
+    if (off > 1e-4) {
+      throw InvalidInput("the rig's shape basis is not orthonormal (its Gram matrix is " + std::to_string(off) +
+                         " from the identity)");
     }
   }
   for (Eigen::Index j = 0; j < J; ++j) {

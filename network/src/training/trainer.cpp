@@ -46,6 +46,10 @@ void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::s
   if (a.residual_bound != b.residual_bound || a.pose_estimate != b.pose_estimate) {
     differ("another residual bound or pose estimate", "", "different ones");
   }
+  if (a.carry_source != b.carry_source) differ("carry_source", a.carry_source ? "on" : "off", b.carry_source ? "on" : "off");
+  if (a.shape_components != b.shape_components) {
+    differ("a shape basis of column count", std::to_string(a.shape_components), std::to_string(b.shape_components));
+  }
   if (a.global_hidden != b.global_hidden || a.lstm_hidden != b.lstm_hidden || a.lstm_layers != b.lstm_layers ||
       a.pointwise_hidden != b.pointwise_hidden || a.pooled_discriminator != b.pooled_discriminator) {
     differ("other hidden sizes", "", "different ones");

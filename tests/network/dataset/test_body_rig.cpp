@@ -10,6 +10,7 @@
 
 #include "tstn/geometry/bodies/joint_regressor.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/bodies/shape_basis.h"
 #include "tstn/network/dataset/body_rig.h"
 #include "tstn/network/model/checkpoint.h"
 #include "tstn/network/model/skinning.h"
@@ -104,6 +105,131 @@ TEST(BodyRig, ASkinnedModelOfARealRigSavesAndLoads) {
   EXPECT_LT((again.joint_regressor - rig.joint_regressor).cwiseAbs().maxCoeff(), 1e-5 * rig.joint_regressor.cwiseAbs().maxCoeff());
   EXPECT_LT((again.weights - rig.weights).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LT((again.template_rest - rig.template_rest).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(again.shape_basis.cols(), 0);  // only a carry_source generator keeps the basis
+
+  // carry_source: the options, the basis and the rigid pairs come back, and so does the output.
+  o.carry_source = true;
+  o.shape_components = static_cast<int>(rig.shape_basis.cols());
+  LoadedModel carry;
+  carry.info.network = o;
+  torch::manual_seed(3);
+  carry.generator = Generator(o);
+  carry.generator->set_rig(rig);
+  carry.faces = body->faces();
+  save_model(carry, dir / "c.pt");
+  LoadedModel loaded = load_model(dir / "c.pt");
+  EXPECT_TRUE(loaded.info.network.carry_source);
+  EXPECT_EQ(loaded.info.network.shape_components, o.shape_components);
+  EXPECT_LT((loaded.generator->rig().shape_basis - rig.shape_basis).cwiseAbs().maxCoeff(), 1e-6);
+  const auto rest = to_tensor(body->rest_vertices(Eigen::VectorXd::Zero(body->num_shape_parameters())), torch::kFloat32);
+  const auto frame = centre_frames(to_tensor(body->posed_vertices(Eigen::VectorXd::Zero(body->num_shape_parameters()),
+                                                                  random_pose(body->skeleton().size(), 4, 0.3)),
+                                             torch::kFloat32));
+  torch::NoGradGuard no_grad;
+  carry.generator->eval();
+  loaded.generator->eval();
+  const auto a = carry.generator->forward(frame.unsqueeze(0).unsqueeze(0), rest.unsqueeze(0));
+  const auto b = loaded.generator->forward(frame.unsqueeze(0).unsqueeze(0), rest.unsqueeze(0));
+  EXPECT_LT((a - b).abs().max().item<float>(), 1e-6);
+}
+
+TEST(BodyRig, TheShapeBasisHoldsShapesItNeverSaw) {
+  const auto body = geometry::load_body_model("procedural:800");
+  const geometry::ShapeBasis basis = geometry::fit_shape_basis(*body);
+  EXPECT_GE(basis.basis.cols(), 4);
+  EXPECT_LT(basis.rms_error, 0.001);
+  const Eigen::MatrixXd gram = basis.basis.transpose() * basis.basis;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(gram.rows(), gram.cols())).cwiseAbs().maxCoeff(), 1e-9);
+  // A shape drawn here: the basis takes its offset from the mean (less its translation) to within 2 mm.
+  const Eigen::VectorXd beta = Eigen::VectorXd::LinSpaced(body->num_shape_parameters(), -1.2, 1.2);
+  const geometry::Vertices mean = body->rest_vertices(Eigen::VectorXd::Zero(body->num_shape_parameters()));
+  geometry::Vertices offset = body->rest_vertices(beta) - mean;
+  offset.rowwise() -= offset.colwise().mean();
+  Eigen::VectorXd d(3 * mean.rows());
+  for (Eigen::Index v = 0; v < mean.rows(); ++v) d.segment<3>(3 * v) = offset.row(v).transpose();
+  const Eigen::VectorXd e = d - basis.basis * (basis.basis.transpose() * d);
+  EXPECT_GT(d.cwiseAbs().maxCoeff(), 0.03);
+  double worst = 0;
+  for (Eigen::Index v = 0; v < mean.rows(); ++v) worst = std::max(worst, e.segment<3>(3 * v).norm());
+  EXPECT_LT(worst, 0.002);
+}
+
+// carry_source, untrained: the rest it estimates from a posed frame is the body's own rest; a body's
+// shape carried onto itself gives the frame back; onto another body it lands near the truth, where
+// copying the frame is far off.
+struct CarryBounds {
+  double spread;     // radians, the random pose's spread per joint
+  double rest_mean;  // metres, the estimated rest's mean vertex error
+  double rest_max;   // metres, its largest
+  double self;       // metres, the RMSD of the body carried onto itself from its frame
+};
+
+void check_carry_source(const geometry::BodyModel& body, const Eigen::VectorXd& beta, const Eigen::VectorXd& other,
+                        const CarryBounds& bound) {
+  const SkinningRig rig = body_rig(body);
+  NetworkOptions o;
+  o.num_vertices = static_cast<int>(body.num_vertices());
+  o.num_joints = rig.num_joints();
+  o.window = 1;
+  o.width = 16;
+  o.temporal = Temporal::kNone;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kSkinned;
+  o.carry_source = true;
+  o.shape_components = static_cast<int>(rig.shape_basis.cols());
+  o.pooled_discriminator = true;
+  torch::manual_seed(1);
+  Generator g(o);
+  g->set_rig(rig);
+  g->eval();
+  torch::NoGradGuard no_grad;
+  const auto truth = to_tensor(body.rest_vertices(beta), torch::kFloat32);
+  const auto target = to_tensor(body.rest_vertices(other), torch::kFloat32);
+  const auto rig_rest = to_tensor(rig.template_rest, torch::kFloat32);
+  const auto centred = [](const torch::Tensor& x) { return x - x.mean(-2, true); };
+  const auto rmsd = [](const torch::Tensor& a, const torch::Tensor& b) {
+    return (a - b).norm(2, -1).square().mean().sqrt().item<double>();
+  };
+  for (std::uint64_t seed : {1u, 2u}) {
+    const geometry::Pose pose = random_pose(body.skeleton().size(), seed, bound.spread);
+    const auto frame = centred(to_tensor(body.posed_vertices(beta, pose), torch::kFloat32)).unsqueeze(0).unsqueeze(0);
+    const GeneratorOutput parts = g->forward_parts(frame, truth.unsqueeze(0));
+    const auto error = (centred(parts.source_rest[0][0]) - centred(truth)).norm(2, 1);
+    // The template is centimetres from the truth: the estimate must be a fraction of that.
+    const double from_template = (centred(rig_rest) - centred(truth)).norm(2, 1).mean().item<double>();
+    EXPECT_GT(from_template, 4 * bound.rest_mean) << body.name();
+    EXPECT_LT(error.mean().item<double>(), bound.rest_mean) << body.name() << ", pose " << seed;
+    EXPECT_LT(error.max().item<double>(), bound.rest_max) << body.name() << ", pose " << seed;
+    EXPECT_LT(rmsd(parts.vertices, frame), bound.self) << body.name() << ", pose " << seed;
+    const auto posed_target = centred(to_tensor(body.posed_vertices(other, pose), torch::kFloat32));
+    const double copy = rmsd(frame[0][0], posed_target);
+    EXPECT_LT(rmsd(g->forward(frame, target.unsqueeze(0))[0][0], posed_target), copy / 4)
+        << body.name() << ", pose " << seed << ": copying the frame is " << copy << " m off";
+  }
+}
+
+TEST(BodyRig, ACarrySourceGeneratorEstimatesAPosedBodysRest) {
+  const auto body = geometry::load_body_model("procedural:800");
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(body->num_shape_parameters()), other = beta;
+  beta(0) = 1.0;
+  beta(2) = -0.8;
+  beta(6) = 1.2;
+  other(1) = -1.0;
+  other(5) = 0.9;
+  // The procedural body's weights blend widely, so fewer of its pairs are rigid, and a pose moves
+  // them more: 3.5 to 4.9 mm mean (28 mm from the template) and 6.6 to 9.2 mm back onto itself here.
+  check_carry_source(*body, beta, other, {0.2, 0.007, 0.035, 0.014});
+}
+
+TEST(BodyRig, ACarrySourceGeneratorEstimatesAPosedMakeHumansRest) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  const auto body = geometry::load_body_model("makehuman:" + (data / "makehuman").string(), 2000);
+  // Shapes of the datasets' range (an adult of either sex, lean to heavy).
+  Eigen::VectorXd beta(9), other(9);
+  beta << 0.45, 0.2, -0.3, 0.35, 0.25, -0.2, 0.3, -0.3, 0.0;
+  other << -0.45, -0.1, 0.3, -0.3, -0.25, 0.2, -0.3, 0.0, 0.3;
+  // 2.2 to 2.4 mm mean, 4.8 at most, 2.5 to 3.0 mm back onto itself here.
+  check_carry_source(*body, beta, other, {0.35, 0.0035, 0.008, 0.005});
 }
 
 }  // namespace

@@ -244,5 +244,33 @@ TEST(SkinnedGenerator, RefusesAMissingOrMismatchedRig) {
   EXPECT_THROW(o.validate(), InvalidInput);
 }
 
+TEST(SkinnedGenerator, CarrySourceNeedsItsShapeBasisAndThePoseEstimate) {
+  NetworkOptions o = skinned_options(72, 3, Temporal::kNone, 1);
+  o.carry_source = true;
+  EXPECT_THROW(o.validate(), InvalidInput);  // no shape basis columns
+  o.shape_components = 4;
+  EXPECT_NO_THROW(o.validate());
+  o.pose_estimate = false;
+  EXPECT_THROW(o.validate(), InvalidInput);
+  o.pose_estimate = true;
+  o.carry_source = false;
+  EXPECT_THROW(o.validate(), InvalidInput);  // shape_components without carry_source
+  NetworkOptions plain;
+  plain.carry_source = true;
+  EXPECT_THROW(plain.validate(), InvalidInput);  // not skinned
+  // A rig without a basis, or with another column count, is refused.
+  o.carry_source = true;
+  Generator g(o);
+  SkinningRig rig = ring_rig(24);
+  EXPECT_THROW(g->set_rig(rig), InvalidInput);
+  rig.shape_basis = Eigen::MatrixXd::Zero(216, 4);
+  EXPECT_THROW(g->set_rig(rig), InvalidInput);  // not orthonormal
+  rig.shape_basis = Eigen::MatrixXd::Identity(216, 3);
+  EXPECT_THROW(g->set_rig(rig), InvalidInput);  // 3 columns for 4
+  rig.shape_basis = Eigen::MatrixXd::Identity(216, 4);
+  EXPECT_NO_THROW(g->set_rig(rig));
+  EXPECT_EQ(g->rig().shape_basis.cols(), 4);
+}
+
 }  // namespace
 }  // namespace tstn::network

@@ -133,7 +133,11 @@ TORCH_MODULE(PoseHead);
 struct GeneratorOutput {
   torch::Tensor vertices;   // [B, T, N_id, 3] metres, centred per frame for a skinned generator
   torch::Tensor rotations;  // skinned: [B, T, J, 3, 3] local rotations
-  torch::Tensor skinned;    // skinned: [B, T, N, 3] the identity's rest posed by them
+  torch::Tensor skinned;    // skinned: [B, T, N, 3] the identity's rest posed by them (carry_source:
+                            // plus `carried`)
+  torch::Tensor carried;    // carry_source: [B, T, N, 3] the pose frame less its estimated rest posed by
+                            // the same rotations
+  torch::Tensor source_rest;  // carry_source: [B, T, N, 3] that estimate (no gradient)
   torch::Tensor residual;   // skinned: [B, T, N, 3] the decoder's bounded residual
 };
 
@@ -161,6 +165,11 @@ class GeneratorImpl : public torch::nn::Module {
   NetworkOptions options_;
   PoseHead pose_head_{nullptr};
   torch::Tensor rig_weights_, rig_regressor_, rig_rest_, rig_parents_;
+  torch::Tensor rig_shape_basis_;  // carry_source: [3 N, K]
+  // carry_source: each vertex's nearest neighbours at rest [N, Q], and 1 where the pair lies on one
+  // rigid part (its distance follows the shape, not the pose), else 0.
+  torch::Tensor rig_pair_index_, rig_pair_weight_;
+  static constexpr int kRigidNeighbours = 8;
   SpatialEncoder spatial_{nullptr};
   SpatialEncoder identity_spatial_{nullptr};  // global_codes: E_s on the identity
   TemporalEncoder temporal_{nullptr};

@@ -42,6 +42,14 @@ struct NetworkOptions {
   // against the template's rest (part_rotations), the head predicting a correction; else from
   // the identity rotation.
   bool pose_estimate = true;
+  // skinned: carry the source's own motion. Each frame's rest shape is estimated from the frame (the
+  // shape of the rig's basis whose rigid pair distances are the frame's: source_rest.h), and the
+  // output is the pose frame plus the identity's rest posed by the head's rotations minus that
+  // estimate posed by the same rotations, plus the residual: an error in a rotation moves the output
+  // only by what the two shapes differ, and the source's soft tissue and timing come through as
+  // they are.
+  bool carry_source = false;
+  int shape_components = 0;      // carry_source: the rig's shape basis columns
 
   // Throws tstn::InvalidInput saying which option is out of range or which combination cannot work.
   void validate() const;

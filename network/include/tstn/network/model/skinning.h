@@ -30,7 +30,8 @@ torch::Tensor skin_vertices(const torch::Tensor& rest, const torch::Tensor& join
 // Global rotations [B, J, 3, 3] -> local ones (R_j = G_parent^T G_j; the root keeps its own).
 torch::Tensor local_rotations(const torch::Tensor& global, const std::vector<std::int64_t>& parents);
 
-// The weighted Kabsch rotation of each part: reference [N, 3] (a rest mesh), posed [B, N, 3],
+// The weighted Kabsch rotation of each part: reference [N, 3] (a rest mesh, or one per frame
+// [B, N, 3]), posed [B, N, 3],
 // weights [N, J] -> global rotations [B, J, 3, 3] with posed_i ~ G_j reference_i + t_j over part j.
 // A part with no weight, or too flat to fix a rotation, leans on its parent's: each joint's
 // normalised cross-covariance gets `parent_share` of its parent's added. No gradient flows.

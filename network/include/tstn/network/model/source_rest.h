@@ -1,0 +1,31 @@
+// What a carry_source generator (options.h) needs to estimate a posed frame's own rest shape from the
+// frame alone: distances that only the shape changes, and a shape that matches them.
+//   - rigid_pairs: each vertex's nearest neighbours at rest, kept where both lie on one rigid part
+//     (the same blend of joints, one joint dominant), so that no pose of the skeleton changes their
+//     distance;
+//   - fit_rest_shape: the shape in the rig's shape basis whose rigid pair distances are the frame's,
+//     by Gauss-Newton from the template. Edge lengths know nothing of the rotations, so it needs no
+//     pose estimate: the per-part Kabsch rotations against the template are off by about 12 degrees on
+//     MakeHuman (its weights blend widely), and unposing a frame with them put the rest 3 cm off.
+#pragma once
+
+#include <torch/types.h>
+
+namespace tstn::network {
+
+struct RigidPairs {
+  torch::Tensor index;   // [N, Q] int64, vertex i's Q nearest vertices at rest
+  torch::Tensor weight;  // [N, Q] float, 1 where the pair lies on one rigid part, else 0
+};
+
+// rest [N, 3] (the template at rest), weights [N, J] (the skinning weights). A pair is rigid where
+// the two weight rows share at least `rigid` of their mass and each has a joint of weight `rigid`.
+RigidPairs rigid_pairs(const torch::Tensor& rest, const torch::Tensor& weights, int neighbours = 8, double rigid = 0.9);
+
+// frames [M, N, 3] -> rest shapes [M, N, 3]: template_rest [N, 3] plus basis [3 N, K] (entry
+// 3 v + c) times the coefficients that match the frames'
+// rigid pair distances in least squares, `rounds` Gauss-Newton steps from zero. No gradient flows.
+torch::Tensor fit_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest, const torch::Tensor& basis,
+                             const RigidPairs& pairs, int rounds = 4);
+
+}  // namespace tstn::network
