@@ -182,7 +182,7 @@ void check_architecture(const po::variables_map& vm) {
   try {
     // Any template, rig and shape basis size: the bounds do not depend on them.
     network::NetworkOptions net = network_options(vm, 1000, 31);
-    if (net.carry_source) net.shape_components = 27;
+    if (net.carry_source) net.shape_components = 1;
     net.validate();
   } catch (const InvalidInput& e) {
     throw po::error(e.reason() + (e.hint().empty() ? "" : ". " + e.hint()));

@@ -8,17 +8,11 @@
 
 #include <Eigen/Dense>
 
+#include "tstn/geometry/bodies/internal/draw_beta.h"
 #include "tstn/geometry/core/error.h"
 
 namespace tstn::geometry {
 namespace {
-
-Eigen::VectorXd draw_beta(const BodyModel& body, double range, std::mt19937_64& g) {
-  std::uniform_real_distribution<double> u(-range, range);
-  Eigen::VectorXd beta(body.num_shape_parameters());
-  for (Eigen::Index k = 0; k < beta.size(); ++k) beta(k) = u(g);
-  return beta;
-}
 
 // The `count` vertices of V nearest to p, nearest first.
 std::vector<Eigen::Index> nearest_vertices(const Vertices& V, const Eigen::RowVector3d& p, int count) {
@@ -44,7 +38,7 @@ JointRegressor fit_joint_regressor(const BodyModel& body, const JointRegressorOp
   std::vector<Vertices> rests;
   std::vector<JointPositions> joints;
   for (int s = 0; s < options.samples + options.held_out; ++s) {
-    const Eigen::VectorXd beta = s == 0 ? Eigen::VectorXd::Zero(body.num_shape_parameters()) : draw_beta(body, range, g);
+    const Eigen::VectorXd beta = s == 0 ? Eigen::VectorXd::Zero(body.num_shape_parameters()) : internal::draw_beta(body, range, g);
     rests.push_back(body.rest_vertices(beta));
     joints.push_back(body.joints(beta));
   }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "tstn/geometry/bodies/internal/draw_beta.h"
 #include "tstn/geometry/core/error.h"
 
 namespace tstn::geometry {
@@ -29,15 +30,9 @@ ShapeBasis fit_shape_basis(const BodyModel& body, const ShapeBasisOptions& optio
   const Eigen::Index V = body.num_vertices();
   const double range = options.beta_range > 0 ? options.beta_range : body.name() == "makehuman" ? 0.5 : 1.8;
   std::mt19937_64 g(options.seed);
-  std::uniform_real_distribution<double> u(-range, range);
-  auto draw = [&] {
-    Eigen::VectorXd beta(body.num_shape_parameters());
-    for (Eigen::Index k = 0; k < beta.size(); ++k) beta(k) = u(g);
-    return beta;
-  };
   const Vertices mean = body.rest_vertices(Eigen::VectorXd::Zero(body.num_shape_parameters()));
   Eigen::MatrixXd offsets(3 * V, options.samples);
-  for (int s = 0; s < options.samples; ++s) offsets.col(s) = offset_column(body.rest_vertices(draw()), mean);
+  for (int s = 0; s < options.samples; ++s) offsets.col(s) = offset_column(body.rest_vertices(internal::draw_beta(body, range, g)), mean);
   const Eigen::BDCSVD<Eigen::MatrixXd> svd(offsets, Eigen::ComputeThinU);
   const Eigen::VectorXd energy = svd.singularValues().array().square();
   const double total = energy.sum();
@@ -51,7 +46,7 @@ ShapeBasis fit_shape_basis(const BodyModel& body, const ShapeBasisOptions& optio
   out.basis = svd.matrixU().leftCols(K);
   double sum = 0;
   for (int s = 0; s < options.held_out; ++s) {
-    const Eigen::VectorXd d = offset_column(body.rest_vertices(draw()), mean);
+    const Eigen::VectorXd d = offset_column(body.rest_vertices(internal::draw_beta(body, range, g)), mean);
     const Eigen::VectorXd e = d - out.basis * (out.basis.transpose() * d);
     for (Eigen::Index v = 0; v < V; ++v) {
       const double n = e.segment<3>(3 * v).norm();

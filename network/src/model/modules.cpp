@@ -276,14 +276,14 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
     throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
   }
   const int64_t J = options_.num_joints;
+  const auto pose_frames = pose_in.reshape({B * T, N, 3});
   torch::Tensor start, source_rest;
   if (options_.carry_source) {
     // The source's own rest, then its parts' rotations against it (not the template's).
-    source_rest = fit_rest_shape(pose_in.reshape({B * T, N, 3}), rig_rest_, rig_shape_basis_,
-                                 {rig_pair_index_, rig_pair_weight_});
-    start = local_rotations(part_rotations(source_rest, pose_in.reshape({B * T, N, 3}), rig_weights_, parents), parents);
+    source_rest = fit_rest_shape(pose_frames, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+    start = local_rotations(part_rotations(source_rest, pose_frames, rig_weights_, parents), parents);
   } else if (options_.pose_estimate) {
-    start = local_rotations(part_rotations(rig_rest_, pose_in.reshape({B * T, N, 3}), rig_weights_, parents), parents);
+    start = local_rotations(part_rotations(rig_rest_, pose_frames, rig_weights_, parents), parents);
   } else {
     start = torch::eye(3, pose_in.options()).expand({B * T, J, 3, 3});
   }
@@ -301,8 +301,7 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
                                             rig_weights_, parents);
     // Both poses leave the root joint in place; the frame is centred: the difference is taken with
     // the frame moved onto the posed estimate, so that `carried` holds motion, not an offset.
-    const auto frames = pose_in.reshape({B * T, N, 3});
-    result.carried = (frames - frames.mean(1, true) + source_posed.mean(1, true).detach() - source_posed)
+    result.carried = (pose_frames - pose_frames.mean(1, true) + source_posed.mean(1, true) - source_posed)
                          .reshape({B, T, N, 3});
     result.source_rest = source_rest.reshape({B, T, N, 3});
     result.skinned = result.skinned + result.carried;

@@ -41,6 +41,22 @@ torch::Tensor rotation_tensor(const geometry::Pose& pose) {
   return torch::stack(R).unsqueeze(0);
 }
 
+// A small single-frame skinned generator for `body` and its rig; carry_source with the rig's basis.
+NetworkOptions skinned_options(const geometry::BodyModel& body, const SkinningRig& rig, bool carry_source = false) {
+  NetworkOptions o;
+  o.num_vertices = static_cast<int>(body.num_vertices());
+  o.num_joints = rig.num_joints();
+  o.window = 1;
+  o.width = 16;
+  o.temporal = Temporal::kNone;
+  o.decoder = DecoderKind::kMlp;
+  o.output = OutputKind::kSkinned;
+  o.carry_source = carry_source;
+  o.shape_components = carry_source ? static_cast<int>(rig.shape_basis.cols()) : 0;
+  o.pooled_discriminator = true;
+  return o;
+}
+
 TEST(BodyRig, SkinningMatchesTheBodyModelsOwnPosing) {
   const auto body = geometry::load_body_model("procedural:800");
   const SkinningRig rig = body_rig(*body);
@@ -84,15 +100,7 @@ TEST(BodyRig, ASkinnedModelOfARealRigSavesAndLoads) {
   TempDir dir;
   const auto body = geometry::load_body_model("procedural:800");
   const SkinningRig rig = body_rig(*body);
-  NetworkOptions o;
-  o.num_vertices = static_cast<int>(body->num_vertices());
-  o.num_joints = rig.num_joints();
-  o.window = 1;
-  o.width = 16;
-  o.temporal = Temporal::kNone;
-  o.decoder = DecoderKind::kMlp;
-  o.output = OutputKind::kSkinned;
-  o.pooled_discriminator = true;
+  NetworkOptions o = skinned_options(*body, rig);
   LoadedModel model;
   model.info.network = o;
   model.generator = Generator(o);
@@ -108,8 +116,7 @@ TEST(BodyRig, ASkinnedModelOfARealRigSavesAndLoads) {
   EXPECT_EQ(again.shape_basis.cols(), 0);  // only a carry_source generator keeps the basis
 
   // carry_source: the options, the basis and the rigid pairs come back, and so does the output.
-  o.carry_source = true;
-  o.shape_components = static_cast<int>(rig.shape_basis.cols());
+  o = skinned_options(*body, rig, /*carry_source=*/true);
   LoadedModel carry;
   carry.info.network = o;
   torch::manual_seed(3);
@@ -167,17 +174,7 @@ struct CarryBounds {
 void check_carry_source(const geometry::BodyModel& body, const Eigen::VectorXd& beta, const Eigen::VectorXd& other,
                         const CarryBounds& bound) {
   const SkinningRig rig = body_rig(body);
-  NetworkOptions o;
-  o.num_vertices = static_cast<int>(body.num_vertices());
-  o.num_joints = rig.num_joints();
-  o.window = 1;
-  o.width = 16;
-  o.temporal = Temporal::kNone;
-  o.decoder = DecoderKind::kMlp;
-  o.output = OutputKind::kSkinned;
-  o.carry_source = true;
-  o.shape_components = static_cast<int>(rig.shape_basis.cols());
-  o.pooled_discriminator = true;
+  const NetworkOptions o = skinned_options(body, rig, /*carry_source=*/true);
   torch::manual_seed(1);
   Generator g(o);
   g->set_rig(rig);
