@@ -286,8 +286,9 @@ JointMapGuess guess_joint_map(const Skeleton& body, const Skeleton& source) {
   return guess;
 }
 
-JointMap parse_joint_map(std::string_view text, const std::string& name) {
-  JointMap map;
+JointMapFile parse_joint_map(std::string_view text, const std::string& name) {
+  JointMapFile file;
+  JointMap& map = file.map;
   std::istringstream in{std::string(text)};
   std::string line;
   for (long number = 1; std::getline(in, line); ++number) {
@@ -311,11 +312,12 @@ JointMap parse_joint_map(std::string_view text, const std::string& name) {
       throw InvalidInput("the body joint " + internal::printable(w[0]) + " is mapped twice", where, kJointMapFormat);
     }
     map[w[0]] = w[1] == "-" ? std::string() : w[1];
+    file.lines[w[0]] = where;
   }
-  return map;
+  return file;
 }
 
-JointMap read_joint_map(const std::filesystem::path& path) {
+JointMapFile read_joint_map(const std::filesystem::path& path) {
   return parse_joint_map(internal::read_file(path), path.string());
 }
 

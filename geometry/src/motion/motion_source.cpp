@@ -73,13 +73,14 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
 }
 
 std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta,
-                             const JointMap& joint_map) {
+                             const JointMapFile& joint_map) {
   if (motion.skeleton.names == body.skeleton().names && motion.skeleton.parents == body.skeleton().parents) {
     return motion.frames;
   }
   RetargetOptions options;
   options.body_name = body.name();
-  options.joint_map = joint_map;
+  options.joint_map = joint_map.map;
+  options.joint_map_lines = joint_map.lines;
   return retarget(motion, body.skeleton(), body.joints(beta), options);
 }
 

@@ -43,15 +43,21 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
   const Skeleton& source = motion.skeleton;
   JointMapGuess guess = guess_joint_map(body, source);
   for (const auto& [b, m] : options.joint_map) {
+    // Issue 29, defect 26: the error names the map's line where there is one, not the motion.
+    const auto line = options.joint_map_lines.find(b);
+    const ErrorLocation where = line != options.joint_map_lines.end() ? line->second : ErrorLocation{};
     if (body.find(b) < 0) {
       throw InvalidInput("the joint map names the body joint " + internal::printable(b) + ", which the " +
                              options.body_name + " skeleton lacks",
-                         {}, "its joints are: " + joined(body.names));
+                         where, "its joints are: " + joined(body.names));
     }
     if (!m.empty() && source.find(m) < 0) {
       throw InvalidInput("the joint map names the motion's joint " + internal::printable(m) + " (for " +
                              internal::printable(b) + "), which the motion lacks",
-                         {motion.source}, "its joints are: " + joined(source.names));
+                         where.file.empty() ? ErrorLocation{motion.source} : where,
+                         "the joints of the motion" +
+                             (motion.source.empty() ? std::string() : " " + internal::printable(motion.source)) +
+                             " are: " + joined(source.names));
     }
     guess.map[b] = m;
     const std::string placed = b + " (";

@@ -156,8 +156,11 @@ TEST(JointMap, CharacterCreatorAndUnrealLeaveTwistShareAndIkBonesOut) {
 }
 
 TEST(JointMap, FileFormatAndItsErrors) {
-  const JointMap m = parse_joint_map("# body source\nl_hip  Bip01_L_Thigh\n\nr_hip Bip01_R_Thigh # right\nl_toe -\n", "m.txt");
-  EXPECT_EQ(m, (JointMap{{"l_hip", "Bip01_L_Thigh"}, {"r_hip", "Bip01_R_Thigh"}, {"l_toe", ""}}));
+  const JointMapFile m = parse_joint_map("# body source\nl_hip  Bip01_L_Thigh\n\nr_hip Bip01_R_Thigh # right\nl_toe -\n", "m.txt");
+  EXPECT_EQ(m.map, (JointMap{{"l_hip", "Bip01_L_Thigh"}, {"r_hip", "Bip01_R_Thigh"}, {"l_toe", ""}}));
+  EXPECT_EQ(m.lines.at("l_hip").line, 2);
+  EXPECT_EQ(m.lines.at("l_toe").line, 5);
+  EXPECT_EQ(m.lines.at("l_toe").file, "m.txt");
   expect_error<InvalidInput>([] { parse_joint_map("l_hip a\nr_hip\n", "m.txt"); },
                              {"m.txt:2", "found 1 words", "BODY_JOINT SOURCE_JOINT"});
   expect_error<InvalidInput>([] { parse_joint_map("l_hip a\nl_hip b\n", "m.txt"); }, {"m.txt:2", "l_hip is mapped twice"});

@@ -251,7 +251,19 @@ TEST(Retarget, UnmappableMotionNamesTheJointsItCouldNotPlaceAndTheMapFormat) {
                              {"and 463 more"});
   options.joint_map = {{"l_hip", "missing"}};
   expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
-                             {"missing (for l_hip)", "its joints are: root, knee, foot"});
+                             {"missing (for l_hip)", "joints of the motion are: root, knee, foot"});
+  // Issue 29, defect 26: a map read from a file is named with the line of the bad pair, for a body
+  // joint and a motion joint alike.
+  const JointMapFile file = parse_joint_map("l_hip root\n\nno_such_joint root\n", "map.txt");
+  options.joint_map = file.map;
+  options.joint_map_lines = file.lines;
+  expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
+                             {"map.txt:3", "no_such_joint"});
+  const JointMapFile unknown_source = parse_joint_map("l_hip root\nr_hip nowhere\n", "map.txt");
+  options.joint_map = unknown_source.map;
+  options.joint_map_lines = unknown_source.lines;
+  expect_error<InvalidInput>([&] { retarget(m, body().skeleton(), body().joints(Eigen::VectorXd()), options); },
+                             {"map.txt:2", "nowhere (for r_hip)", "root, knee, foot"});
 }
 
 TEST(Retarget, CmuMocapOnTheProceduralBodyKeepsFeetNearTheGround) {

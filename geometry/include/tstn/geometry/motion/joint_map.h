@@ -20,12 +20,22 @@
 #include <vector>
 
 #include "tstn/geometry/bodies/skeleton.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn::geometry {
 
 // body joint name -> source joint name; an empty source name leaves the body joint unmapped (it
 // follows its parent).
 using JointMap = std::map<std::string, std::string>;
+
+// body joint name -> the file and line that named it, for messages.
+using JointMapLines = std::map<std::string, ErrorLocation>;
+
+// A joint map as read from a file.
+struct JointMapFile {
+  JointMap map;
+  JointMapLines lines;
+};
 
 enum class BodyPart { kRoot, kSpine, kNeck, kHead, kClavicle, kUpperArm, kForearm, kHand, kThigh, kShin, kFoot, kToe };
 
@@ -64,7 +74,7 @@ inline constexpr const char* kJointMapFormat =
 
 // Reads a joint-map file. Throws tstn::IoError for a missing file and tstn::InvalidInput naming the
 // line for a line that is not a pair or a body joint given twice.
-JointMap read_joint_map(const std::filesystem::path& path);
-JointMap parse_joint_map(std::string_view text, const std::string& name);
+JointMapFile read_joint_map(const std::filesystem::path& path);
+JointMapFile parse_joint_map(std::string_view text, const std::string& name);
 
 }  // namespace tstn::geometry

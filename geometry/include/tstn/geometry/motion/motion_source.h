@@ -26,7 +26,7 @@ struct MotionSourceOptions {
   int first_frame = 0;        // drop the frames before this one (after resampling)
   double bvh_unit = 0.0;      // metres per BVH unit; 0 guesses it from the leg length (retargeting
                               // itself does not depend on it)
-  JointMap joint_map;         // replaces guessed pairs of the retargeting (joint_map.h)
+  JointMapFile joint_map;     // replaces guessed pairs of the retargeting (joint_map.h)
 };
 
 // The motion, resampled and trimmed as the options say. Throws tstn::InvalidInput for an unknown
@@ -36,7 +36,7 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
 // The body's poses for each frame of the motion: the motion itself when it is on the body's
 // skeleton, a retargeting otherwise, with `joint_map` over the guessed joint map.
 std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const Eigen::VectorXd& beta,
-                             const JointMap& joint_map = {});
+                             const JointMapFile& joint_map = {});
 
 // Poses the shaped body frame by frame.
 MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const std::vector<Pose>& poses,

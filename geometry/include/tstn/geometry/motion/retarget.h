@@ -21,6 +21,7 @@ namespace tstn::geometry {
 
 struct RetargetOptions {
   JointMap joint_map;               // replaces the guessed pairs it names
+  JointMapLines joint_map_lines;    // where joint_map's pairs were read, for messages (may be empty)
   std::string body_name = "body";   // for messages
 };
 
