@@ -401,6 +401,33 @@ class FolderLock {
   int fd_ = -1;
 };
 
+// The folders that a write creates, deepest first; removed again, where still empty, when the
+// write fails, so that a refused sequence leaves no empty output folder behind.
+class NewFolders {
+ public:
+  NewFolders(const fs::path& folder, const std::string& target) {
+    std::error_code ec;
+    for (fs::path p = folder; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+      made_.push_back(p);
+      if (p == p.parent_path()) break;
+    }
+    fs::create_directories(folder, ec);
+    if (ec) {
+      throw IoError("cannot create the folder '" + folder.string() + "': " + ec.message(), {target});
+    }
+  }
+  ~NewFolders() {
+    std::error_code ec;
+    for (const fs::path& p : made_) fs::remove(p, ec);  // refuses a folder that is not empty
+  }
+  void keep() { made_.clear(); }
+  NewFolders(const NewFolders&) = delete;
+  NewFolders& operator=(const NewFolders&) = delete;
+
+ private:
+  std::vector<fs::path> made_;
+};
+
 }  // namespace
 
 std::vector<fs::path> write_sequence(const std::string& target, const MeshSequence& sequence,
@@ -428,12 +455,7 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
   const MeshFormat format = mesh_format_from_path(paths.front());
   std::error_code ec;
   const fs::path folder = paths.front().parent_path().empty() ? fs::path(".") : paths.front().parent_path();
-  fs::create_directories(folder, ec);
-  if (ec) {
-    throw IoError("cannot create the folder '" + paths.front().parent_path().string() +
-                      "': " + ec.message(),
-                  {target});
-  }
+  NewFolders made(folder, target);
   // Two writers into one folder take turns, so that it ends with one whole sequence, never frames
   // of both: the lock spans finding the stale frames, the commit and their removal.
   const FolderLock lock(folder, target);
@@ -465,6 +487,7 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
     });
   }
   files.commit();
+  made.keep();
   // Frames of an earlier, longer sequence would be read back as this one's continuation.
   for (const fs::path& p : stale) {
     if (!fs::remove(p, ec) && ec) {

@@ -3,7 +3,10 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -235,6 +238,35 @@ TEST(Dataset, RegenerationFromTheManifestIsBitIdentical) {
     const fs::path rel = fs::relative(e.path(), tiny_dataset());
     EXPECT_EQ(test::read_text(e.path()), test::read_text(dir / "again" / rel)) << rel;
   }
+}
+
+// Issue 29, defect 26: a NaN in a frame file whose checksum was made to match was reported by
+// evaluation as "set A has NaN" and by export as the output mesh's fault, with no dataset file.
+TEST(Dataset, ANonFiniteFrameIsReportedWithTheFileAndFrame) {
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  const fs::path seq = dir / "ds" / "seq" / "train00_walk.f32";
+  std::string bytes = test::read_text(seq);
+  const DatasetReader clean(dir / "ds");
+  const std::size_t frame_floats = static_cast<std::size_t>(clean.num_vertices()) * 3;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&bytes[(2 * frame_floats + 3 * 5 + 1) * sizeof(float)], &nan, sizeof nan);  // frame 2, vertex 5
+  test::write_text(seq, bytes);
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64, as the manifest keeps it
+  for (const unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  nlohmann::json manifest = nlohmann::json::parse(test::read_text(dir / "ds" / "manifest.json"));
+  manifest["files"]["seq/train00_walk.f32"]["fnv1a64"] = hex;
+  test::write_text(dir / "ds" / "manifest.json", manifest.dump(1));
+  const DatasetReader r(dir / "ds");
+  const int identity = 0;
+  const int motion = 0;
+  ASSERT_EQ(r.spec().identities[identity].name, "train00");
+  ASSERT_EQ(r.spec().motions[motion].name, "walk");
+  expect_error<ModelError>([&] { r.verify(); }, {"train00_walk.f32", "frame 2", "vertex 5", "NaN", "regenerate"});
+  expect_error<ModelError>([&] { r.sequence(identity, motion); }, {"train00_walk.f32", "frame 2", "vertex 5"});
+  EXPECT_NO_THROW(r.rest_mesh(identity));
 }
 
 TEST(Dataset, DamageIsReportedWithTheFile) {

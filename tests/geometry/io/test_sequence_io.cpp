@@ -167,9 +167,16 @@ TEST(SequenceIo, FailedWriteLeavesNoPartialSequence) {
   seq.frames[4](3, 0) = std::nan("");  // frame 4 cannot be written
   expect_error<InvalidInput>([&] { write_sequence((dir / "out").string(), seq); },
                              {"frame 4", "NaN"});
-  EXPECT_TRUE(std::filesystem::is_empty(dir / "out"));
+  // The folders it made are gone again (they were left empty before); one the user had stays.
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_THROW(write_sequence((dir / "deep" / "er" / "out").string(), seq), InvalidInput);
+  EXPECT_FALSE(std::filesystem::exists(dir / "deep"));
+  std::filesystem::create_directory(dir / "mine");
+  EXPECT_THROW(write_sequence((dir / "mine").string(), seq), InvalidInput);
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "mine"));
   expect_error<InvalidInput>([&] { write_sequence((dir / "l.txt").string(), seq); }, {"frame 4"});
   EXPECT_FALSE(std::filesystem::exists(dir / "l.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "l"));
 }
 
 TEST(SequenceIo, FailedRewriteKeepsTheOldFrames) {
