@@ -194,6 +194,22 @@ Motion parse_biovision(std::string_view text, const std::string& file, const Bio
                 "the file is damaged, or its Frame Time is not in seconds");
   }
   m.fps = 1.0 / dt;
+  // Issue 29, defect 15: a pose keeps a 32-byte quaternion for every joint of every frame, so one-
+  // channel joints with two-character values took 16 times the file's size as poses (645 MB for a
+  // 21 MB file). Real captures take about 1.3 times (three values of about nine characters a joint).
+  // Poses beyond the readers' memory bound (docs/reliability.md: 4 times the file and 64 MB) are
+  // refused before any is made.
+  const double pose_bytes =
+      frames * (static_cast<double>(m.skeleton.size()) * sizeof(Eigen::Quaterniond) + sizeof(Pose) + 16.0);
+  const double bound = 4.0 * static_cast<double>(text.size()) + 64.0 * 1024 * 1024;
+  if (pose_bytes > bound) {
+    const auto mb = [](double bytes) { return std::to_string(static_cast<long>(std::ceil(bytes / (1024 * 1024)))); };
+    tokens.fail("the file's " + std::to_string(static_cast<long>(frames)) + " frames of " +
+                    std::to_string(m.skeleton.size()) + " joints would take " + mb(pose_bytes) +
+                    " MB as poses, more than the " + mb(bound) + " MB a file of its size may (4 times its size and 64 MB)",
+                "its values are far shorter than motion capture writes: the file is damaged or machine-made; "
+                "write it with the usual precision, or cut it into shorter clips");
+  }
 
   std::size_t channels = 0;
   for (const auto& j : joints) channels += j.channels.size();

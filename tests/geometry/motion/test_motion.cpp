@@ -167,6 +167,25 @@ TEST(Bvh, ASkeletonOfMoreThanAThousandJointsIsRefused) {
   EXPECT_LT(message.size(), 400u);
 }
 
+// Issue 29, defect 15: 100 one-channel joints with two-character values and 10^5 frames (21 MB)
+// took 645 MB as poses. Poses beyond 4 times the file and 64 MB are refused before any is made; the
+// same hierarchy at a length the bound allows still reads.
+TEST(Bvh, PosesBeyondTheMemoryBoundOfTheFileAreRefused) {
+  const auto file = [](int frames) {
+    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n";
+    for (int k = 0; k < 99; ++k) text += "JOINT j" + std::to_string(k) + "\n{\n OFFSET 0 1 0\n CHANNELS 1 Xrotation\n}\n";
+    text += "}\nMOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: 0.01\n";
+    std::string line;
+    for (int k = 0; k < 100; ++k) line += k ? " 0" : "0";
+    for (int t = 0; t < frames; ++t) text += line + "\n";
+    return text;
+  };
+  // 30,000 frames: 6 MB of text, 93 MB of poses against a bound of 87 MB.
+  expect_error<InvalidInput>([&] { parse_biovision(file(30000), "short.bvh"); },
+                             {"short.bvh:", "30000 frames of 100 joints", "MB as poses", "4 times its size"});
+  EXPECT_EQ(parse_biovision(file(2000), "short.bvh").num_frames(), 2000);
+}
+
 TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
   TSTN_REQUIRE_SHARED_DATA(data);
   for (const char* name : {"01_01.bvh", "131_03.bvh"}) {
