@@ -73,6 +73,12 @@ add_test(NAME reliability.kill_resume
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_kill_resume.sh ${CMAKE_CURRENT_BINARY_DIR}/kill-resume $<TARGET_FILE:tstn>)
 set_tests_properties(reliability.kill_resume PROPERTIES LABELS "unit;reliability" TIMEOUT 600)
 
+# Each reader's peak memory on large valid files and on issue 29's hostile ones, against the bound of
+# docs/reliability.md (4 x the file's size + 64 MB), and the exit status each must give.
+add_test(NAME reliability.reader_memory
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/reader_memory.sh ${PROJECT_BINARY_DIR} 0.5 --check)
+set_tests_properties(reliability.reader_memory PROPERTIES LABELS "unit;reliability" TIMEOUT 600)
+
 # The installed binary's exit codes, as a shell sees them.
 add_test(NAME cli.version COMMAND tstn --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS unit)
