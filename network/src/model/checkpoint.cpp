@@ -1,5 +1,7 @@
 #include "tstn/network/model/checkpoint.h"
 
+#include <caffe2/serialize/in_memory_adapter.h>
+#include <caffe2/serialize/inline_container.h>
 #include <torch/torch.h>
 
 
@@ -130,7 +132,24 @@ torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path
   // The records and the tensors they declare are checked before libtorch sees them, from the same
   // bytes that it then reads.
   const std::string bytes = geometry::internal::read_file(path);
-  check_checkpoint_records(bytes, path.string());
+  const CheckpointRecordsReport records = check_checkpoint_records(bytes, path.string());
+  // The deflated code records, inflated by libtorch's own reader (their sizes are bounded above),
+  // are checked before libtorch compiles them.
+  if (!records.deflated_code.empty()) {
+    try {
+      caffe2::serialize::PyTorchStreamReader reader(
+          std::make_shared<caffe2::serialize::MemoryReadAdapter>(bytes.data(), static_cast<off_t>(bytes.size())));
+      for (const std::string& name : records.deflated_code) {
+        const auto [data, size] = reader.getRecord(name);
+        check_checkpoint_code(std::string_view(static_cast<const char*>(data.get()), size), name, path.string());
+      }
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception&) {
+      throw ModelError("the checkpoint's code records cannot be read: it is corrupt or not a tstn checkpoint",
+                       {path.string()}, "train again or point at the right file");
+    }
+  }
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(bytes.data(), bytes.size());

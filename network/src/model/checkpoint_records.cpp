@@ -1,6 +1,7 @@
 #include "tstn/network/model/internal/checkpoint_records.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -309,7 +310,98 @@ class PickleScan {
   std::set<std::string> seen_;
 };
 
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// [A-Za-z_][A-Za-z0-9_]*, and with dots between names when `dotted`.
+bool is_name(std::string_view s, bool dotted = false) {
+  if (s.empty()) return false;
+  bool start = true;
+  for (const char c : s) {
+    if (dotted && c == '.' && !start) {
+      start = true;
+      continue;
+    }
+    if (!is_name_char(c) || (start && std::isdigit(static_cast<unsigned char>(c)))) return false;
+    start = false;
+  }
+  return !start;
+}
+
+// A TorchScript type: names, dots, brackets, commas and spaces ("Tensor", "Optional[List[int]]",
+// "__torch__.___torch_mangle_0.Module"); nothing that calls, assigns or quotes.
+bool is_type(std::string_view s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return is_name_char(c) || c == '.' || c == '[' || c == ']' || c == ',' || c == ' '; });
+}
+
+bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+// The text of a quoted key: anything printable but quotes and backslashes ("weight",
+// "param_groups/size", "0x55a1d47ef1a0"), so that it cannot end the string.
+bool is_key(std::string_view s) {
+  return std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+}
+
+// `["a", "b", ]` or `[]`, as libtorch writes the names of parameters, buffers and annotations.
+bool is_name_list(std::string_view s) {
+  if (!starts_with(s, "[") || s.back() != ']') return false;
+  s = s.substr(1, s.size() - 2);
+  while (!s.empty()) {
+    if (!starts_with(s, "\"")) return false;
+    const std::size_t close = s.find("\", ", 1);
+    if (close == std::string_view::npos || !is_key(s.substr(1, close - 1))) return false;
+    s.remove_prefix(close + 3);
+  }
+  return true;
+}
+
+bool is_declaration(std::string_view line) {
+  if (line.find_first_not_of(' ') == std::string_view::npos) return true;
+  if (starts_with(line, "class ")) {  // class NAME(BASE):
+    const std::string_view rest = line.substr(6);
+    const std::size_t open = rest.find('(');
+    return open != std::string_view::npos && rest.size() > open + 3 && rest.substr(rest.size() - 2) == "):" &&
+           is_name(rest.substr(0, open)) && is_name(rest.substr(open + 1, rest.size() - open - 3), true);
+  }
+  if (starts_with(line, "op_version_set = ")) {
+    const std::string_view n = line.substr(17);
+    return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  }
+  if (starts_with(line, "import ")) return is_name(line.substr(7), true);
+  if (!starts_with(line, "  ") || line[2] == ' ') return false;
+  const std::string_view body = line.substr(2);
+  for (const std::string_view list : {std::string_view("__parameters__ = "), std::string_view("__buffers__ = "),
+                                       std::string_view("__annotations__ = ")}) {
+    if (starts_with(body, list)) return is_name_list(body.substr(list.size()));
+  }
+  if (starts_with(body, "__annotations__[\"")) {  // a name that is no identifier: __annotations__["0"] = Type
+    const std::size_t close = body.find("\"] = ");
+    return close != std::string_view::npos && close > 17 && is_key(body.substr(17, close - 17)) &&
+           is_type(body.substr(close + 5));
+  }
+  const std::size_t colon = body.find(" : ");
+  return colon != std::string_view::npos && is_name(body.substr(0, colon)) && is_type(body.substr(colon + 3));
+}
+
 }  // namespace
+
+void check_checkpoint_code(std::string_view code, const std::string& record, const std::string& file) {
+  long number = 1;
+  for (std::size_t at = 0; at < code.size(); ++number) {
+    const std::size_t end = std::min(code.find('\n', at), code.size());
+    const std::string_view line = code.substr(at, end - at);
+    if (!is_declaration(line)) {
+      const bool method = line.find("def ") != std::string_view::npos;
+      throw ModelError("line " + std::to_string(number) + " of the checkpoint's code record " + printable(record) +
+                           (method ? " defines a method" : " is not an attribute declaration") + ": '" +
+                           printable(line) + "'",
+                       {file},
+                       "tstn's checkpoints declare attributes only, and libtorch compiles a file's methods while "
+                       "loading it; the file was not written by tstn, or was changed: train again or restore it");
+    }
+    at = end + 1;
+  }
+}
 
 CheckpointRecordsReport check_checkpoint_records(const std::string& bytes, const std::string& file) {
   std::vector<geometry::internal::ZipEntry> entries;
@@ -356,6 +448,18 @@ CheckpointRecordsReport check_checkpoint_records(const std::string& bytes, const
     if (stored) starts[e.name] = start;
   }
   CheckpointRecordsReport report;
+  for (const auto& e : entries) {
+    // TorchScript code: archive/code/....py (the .debug_pkl beside each are pickles, read below).
+    const std::size_t slash = e.name.find('/');
+    if (slash == std::string::npos || !ends_with(e.name, ".py") || e.name.compare(slash, 6, "/code/") != 0) continue;
+    if (starts.count(e.name)) {
+      check_checkpoint_code(std::string_view(bytes).substr(starts.at(e.name), static_cast<std::size_t>(e.uncompressed)),
+                            e.name, file);
+      ++report.code_records;
+    } else {
+      report.deflated_code.push_back(e.name.substr(slash + 1));
+    }
+  }
   for (const auto& [name, size] : sizes) {
     // data.pkl and constants.pkl hold tensors, in records under data/ and constants/; the code's
     // .debug_pkl records are pickles too, without tensors, and are read as well when stored.

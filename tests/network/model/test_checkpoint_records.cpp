@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "test_support.h"
 #include "torch_pickle.h"
@@ -141,4 +142,66 @@ TEST(CheckpointRecords, MalformedPicklesAndArchivesAreRefused) {
 }
 
 }  // namespace
+// The TorchScript code that libtorch writes for tstn's modules, line shapes taken from real
+// checkpoints (a training checkpoint's optimiser state included): all accepted.
+constexpr const char* kTstnCode =
+    "class Module(Module):\n"
+    "  __parameters__ = [\"weight\", \"bias\", ]\n"
+    "  __buffers__ = []\n"
+    "  __annotations__ = []\n"
+    "  meta : str\n"
+    "  weight : Tensor\n"
+    "  betas : Tuple[float, float]\n"
+    "  generator : __torch__.___torch_mangle_0.Module\n"
+    "  __annotations__[\"param_groups/size\"] = Tensor\n"
+    "  __annotations__[\"0x55a1d47ef1a0\"] = __torch__.___torch_mangle_19.Module\n";
+
+TEST(CheckpointCode, TheDeclarationsTstnWritesPass) {
+  EXPECT_NO_THROW(internal::check_checkpoint_code(kTstnCode, "code/__torch__.py", "m.pt"));
+  EXPECT_NO_THROW(internal::check_checkpoint_code("", "code/__torch__.py", "m.pt"));
+  EXPECT_NO_THROW(internal::check_checkpoint_code("op_version_set = 1\nimport __torch__.x\n\n", "code/a.py", "m.pt"));
+}
+
+// Issue 29: libtorch compiles a file's classes, and calls __setstate__ where a pickle builds an
+// object through it; TorchScript reaches no file, but can loop or allocate without end. Anything
+// but a declaration is refused, with the record and line.
+TEST(CheckpointCode, MethodsAndAnythingButDeclarationsAreRefused) {
+  const std::string base = kTstnCode;
+  expect_error<ModelError>(
+      [&] {
+        internal::check_checkpoint_code(base + "  def __setstate__(self, state: Tuple[int]) -> None:\n    while True:\n      pass\n",
+                                        "code/__torch__.py", "m.pt");
+      },
+      {"m.pt", "line 11", "code/__torch__.py", "defines a method", "def __setstate__", "not written by tstn"});
+  for (const char* line : {"  x : Tensor = torch.zeros([1000000000])", "  __buffers__ = [\"a\"] + [\"b\"]",
+                           "  __parameters__ = [\"a\\\", ]", "  __annotations__[\"a\"] = f()", "class M(Module): pass",
+                           "x = 1", "   weight : Tensor", "  weight : Tensor  # note", "import os; os.system(\"x\")",
+                           "  \x01 : Tensor"}) {
+    SCOPED_TRACE(line);
+    expect_error<ModelError>([&] { internal::check_checkpoint_code(base + line + "\n", "code/a.py", "m.pt"); },
+                             {"line 11", "not an attribute declaration"});
+  }
+}
+
+// A stored code record is checked with the archive; a deflated one is left to the caller (it
+// inflates it through libtorch's reader), and is listed.
+TEST(CheckpointCode, StoredCodeIsCheckedWithTheArchiveAndDeflatedCodeListed) {
+  auto records = good_records();
+  records.push_back({"archive/code/__torch__.py", kTstnCode, {}, false});
+  const auto report = check_checkpoint_records(archive_with(good_tensors(), records), "m.pt");
+  EXPECT_EQ(report.code_records, 1);
+  EXPECT_TRUE(report.deflated_code.empty());
+  records.back().data += "  def forward(self) -> int:\n    return 1\n";
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(good_tensors(), records), "m.pt"); },
+                           {"archive/code/__torch__.py", "defines a method"});
+  // Deflate's stored block (final, type 0): LEN, ~LEN, then the bytes.
+  const std::string code = kTstnCode;
+  std::string block = {'\x01', static_cast<char>(code.size() & 0xff), static_cast<char>(code.size() >> 8),
+                       static_cast<char>(~code.size() & 0xff), static_cast<char>((~code.size() >> 8) & 0xff)};
+  records.back() = {"archive/code/__torch__.py", code, block + code, true};
+  const auto deflated = check_checkpoint_records(archive_with(good_tensors(), records), "m.pt");
+  EXPECT_EQ(deflated.code_records, 0);
+  EXPECT_EQ(deflated.deflated_code, std::vector<std::string>{"code/__torch__.py"});
+}
+
 }  // namespace tstn::network

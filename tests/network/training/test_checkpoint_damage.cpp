@@ -120,6 +120,44 @@ TEST_F(CheckpointDamage, ACutRecordIsRefusedBeforeLibtorchReadsIt) {
   expect_error<ModelError>([&] { t.resume(dir / "weight.pt"); }, {"weight.pt", "holds 8 bytes"});
 }
 
+// Deflate's stored block (final, type 0: LEN, ~LEN, then the bytes), so that a test can deflate
+// without zlib.
+std::string deflated_as_stored(const std::string& text) {
+  const std::string head = {'\x01', static_cast<char>(text.size() & 0xff), static_cast<char>(text.size() >> 8),
+                            static_cast<char>(~text.size() & 0xff), static_cast<char>((~text.size() >> 8) & 0xff)};
+  return head + text;
+}
+
+// A method in the code of a real checkpoint, stored or deflated (libtorch deflates the larger code
+// records), is refused before libtorch compiles it.
+TEST_F(CheckpointDamage, CodeThatDefinesAMethodIsRefusedStoredOrDeflated) {
+  std::string name;
+  for (const auto& r : records) {
+    if (!r.deflated && r.name.find("/code/") != std::string::npos && r.name.size() > 3 &&
+        r.name.compare(r.name.size() - 3, 3, ".py") == 0) {
+      name = r.name;
+      break;
+    }
+  }
+  ASSERT_FALSE(name.empty());
+  const std::string original = record(records, name).data;
+  ASSERT_EQ(original.rfind("class Module(Module):", 0), 0u) << original;
+  const std::string method = "  def __setstate__(self, state: Tuple[str, Tensor]) -> None:\n    while True:\n      pass\n";
+  auto stored = records;
+  record(stored, name).data += method;
+  expect_error<ModelError>([&] { load_model(write("stored.pt", stored)); }, {"stored.pt", name, "defines a method"});
+  auto deflated = records;
+  test::ZipOut& r = record(deflated, name);
+  r = {name, original + method, deflated_as_stored(original + method), true};
+  expect_error<ModelError>([&] { load_model(write("deflated.pt", deflated)); },
+                           {"deflated.pt", name.substr(name.find('/') + 1), "defines a method"});
+  Trainer t = fresh();
+  expect_error<ModelError>([&] { t.resume(dir / "deflated.pt"); }, {"deflated.pt", "defines a method"});
+  // The control: the same record deflated without the method loads.
+  r = {name, original, deflated_as_stored(original), true};
+  EXPECT_EQ(load_model(write("same.pt", deflated)).faces, load_model(dir / "m.pt").faces);
+}
+
 // Defect 8: the metadata is covered by the checksum.
 TEST_F(CheckpointDamage, EditedMetadataIsCaughtByTheChecksum) {
   const std::string meta = meta_of(dir / "m.pt");
