@@ -21,7 +21,7 @@ namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
-      ("body", po::value<std::string>()->default_value("procedural"), "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
+      ("body", po::value<std::string>()->default_value(kDefaultBody), "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
       ("decimate", po::value<int>()->default_value(0), "decimate the body's template to this many vertices (0: no)")
       ("scan", po::value<std::string>()->required(), "the scan: an .obj, .ply or .off mesh, or a .ply or .pcd point cloud")
       ("out,o", po::value<std::string>()->required(), "the fitted template (.obj, .ply or .off), on the scan")

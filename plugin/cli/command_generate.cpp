@@ -24,7 +24,7 @@ double peak_rss_mib() {
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
       ("out,o", po::value<std::string>()->required(), "dataset folder to create")
-      ("body", po::value<std::string>()->default_value("procedural"),
+      ("body", po::value<std::string>()->default_value(kDefaultBody),
        "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
       ("decimate", po::value<int>()->default_value(0), "decimate the template to this many vertices (0: no)")
       ("identities", po::value<std::string>()->default_value("18+9"), "training+validation identities")

@@ -25,7 +25,7 @@ LoadedInput load_input(const std::string& source, const geometry::SequenceReadOp
 void add_body_options(boost::program_options::options_description& options) {
   namespace po = boost::program_options;
   options.add_options()
-      ("body", po::value<std::string>()->default_value("procedural"),
+      ("body", po::value<std::string>()->default_value(kDefaultBody),
        "procedural[:VERTICES], makehuman:FOLDER or smpl:FILE.npz")
       ("decimate", po::value<int>()->default_value(0),
        "decimate the body's template to this many vertices, with exact correspondence (0: no)")

@@ -25,7 +25,12 @@ struct LoadedInput {
 // A folder, a frame pattern or a list file is read as a sequence; a .obj/.ply/.off file as a mesh.
 LoadedInput load_input(const std::string& source, const geometry::SequenceReadOptions& options);
 
-// --body, --decimate and --beta, as the commands that build a body share them.
+// The commands' default --body: the body the default shipped model (data/models/tstn-procedural.pt)
+// was trained on, so that a body made, animated, fitted or generated with the defaults transfers
+// with that model (issue 31: the default was procedural:2000, whose 1,993 vertices it refused).
+inline constexpr const char* kDefaultBody = "procedural:1000";
+
+// --body (default kDefaultBody), --decimate and --beta, as the commands that build a body share them.
 void add_body_options(boost::program_options::options_description& options);
 geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& vm);
 // --scan-scale, --up and --no-refine, as `fit` and `transfer --fit` share them.

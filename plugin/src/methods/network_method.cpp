@@ -52,6 +52,24 @@ class NetworkMethod final : public TransferMethod {
     inference.stride = options_.stride;
     inference.smoothing = options_.smoothing;
     inference.device = options_.device;
+    // Issue 31: meshes made on another body (the default procedural resolution, say) were refused
+    // without the body the model wants.
+    const auto& o = model_.info.network;
+    if (o.num_vertices > 0 && o.pose_pool == network::PosePool::kNone) {
+      const bool motion_differs = motion.num_vertices() != o.num_vertices;
+      if (motion_differs || identity.V.rows() != o.num_vertices) {
+        const std::string body = "--body " + model_.info.body +
+                                 (model_.info.decimate > 0 ? " --decimate " + std::to_string(model_.info.decimate) : "");
+        throw InvalidInput(std::string(motion_differs ? "the motion" : "the identity") + " has " +
+                               std::to_string(motion_differs ? motion.num_vertices() : identity.V.rows()) +
+                               " vertices, but the model " + path_.string() + " was trained on a template of " +
+                               std::to_string(o.num_vertices) + " (" + body + ")",
+                           {},
+                           "make the identity and the motion on that body (tstn body and tstn animate with " + body +
+                               "), give the motion as a clip or BVH file to pose it on the model's body, or use "
+                               "--method dt, which takes any body");
+      }
+    }
     geometry::MeshSequence out;
     try {
       out = network::transfer_sequence(model_.generator, identity.V, motion, inference, &model_.faces);

@@ -14,6 +14,7 @@
 
 #include "cli.h"
 #include "command.h"
+#include "input.h"
 #include "progress.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/fitting/synthetic_scan.h"
@@ -326,7 +327,12 @@ TEST(Cli, GenerateTrainTransfer) {
   const Result m = tstn({"transfer", "--model", model, "--identity", (dir / "other" / "frame_0000.ply").string(),
                          "--motion", (dir / "other").string(), "--out", (dir / "x").string()});
   EXPECT_EQ(m.code, kFailure);
-  EXPECT_TRUE(contains(m.err, "vertices but the model's template has")) << m.err;
+  // It names the model's body, and how to make meshes on it (issue 31: the README's first
+  // transfer failed on meshes of the default body, with no way out named).
+  EXPECT_TRUE(contains(m.err, "the motion has")) << m.err;
+  EXPECT_TRUE(contains(m.err, "was trained on a template of")) << m.err;
+  EXPECT_TRUE(contains(m.err, "tstn body and tstn animate with --body")) << m.err;
+  EXPECT_TRUE(contains(m.err, "--method dt")) << m.err;
   // An identity of another template than the motion is refused before the network runs.
   const Result id = tstn({"transfer", "--model", model, "--identity-beta", "0", "--motion", (dir / "other").string(),
                           "--out", (dir / "x").string()});
@@ -544,6 +550,22 @@ TEST(Cli, AnimateTakesAJointMapForWhatNamesCannotTell) {
   const Result random = tstn({"animate", "--motion", "random:3", "--seconds", "0.5", "--out", (dir / "r").string()});
   ASSERT_EQ(random.code, kSuccess) << random.err;
   EXPECT_EQ(geometry::read_sequence((dir / "r").string()).num_frames(), 15);
+}
+
+// Issue 31: `tstn body -o id.obj`, `tstn animate -o walk/` and `tstn transfer --identity id.obj
+// --motion walk/` failed with the defaults (a 1,993-vertex body, a 962-vertex model). The
+// commands' default body is the default model's.
+TEST(Cli, TheDefaultBodyIsTheDefaultModelsAndTheirMeshesTransfer) {
+  const std::filesystem::path model = default_model_path();
+  ASSERT_FALSE(model.empty());
+  EXPECT_EQ(network::load_model(model).info.body, kDefaultBody);
+  TempDir dir;
+  ASSERT_EQ(tstn({"body", "-o", (dir / "id.obj").string()}).code, kSuccess);
+  ASSERT_EQ(tstn({"animate", "--frames", "4", "-o", (dir / "walk").string() + "/"}).code, kSuccess);
+  const Result r = tstn({"transfer", "--identity", (dir / "id.obj").string(), "--motion", (dir / "walk").string() + "/",
+                         "--out", (dir / "out").string() + "/"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_EQ(geometry::read_sequence((dir / "out").string()).num_frames(), 4);
 }
 
 TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
