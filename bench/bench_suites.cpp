@@ -268,7 +268,7 @@ int startup_suite(const po::variables_map& vm, CommandContext& context) {
   run_tstn({"animate", "-q", "--body", "procedural:2000", "--frames", "2", "-o", (dir / "walk").string()});
   const std::string a = (dir / "walk" / "frame_0000.ply").string(), b = (dir / "walk" / "frame_0001.ply").string();
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
-      {"version", {"--version"}}, {"info", {"info", mesh}}, {"compare", {"compare", a, b}}};
+      {"version", {"--version"}}, {"info", {"info", mesh}}, {"compare", {"compare", a, b, "--report"}}};
   out << "the light front (tstn), a 2000-vertex procedural body, " << repeats << " runs each after " << warmup
       << " warm-up (target: 50 ms and 40 MB each):\n";
   for (const auto& [name, args] : commands) {

@@ -15,7 +15,7 @@ if ldd "$tstn" | grep -E 'libtorch|libc10|libpcl|libvtk' >&2; then fail "the fro
 "$tstn" --version | grep -Eq '^tstn [0-9]+\.[0-9]+\.[0-9]+$' || fail "--version"
 "$tstn" animate --body procedural:800 --frames 2 -o "$work/a" -q
 "$tstn" info "$work/a/frame_0000.ply" | grep -q "watertight:  yes" || fail "info"
-"$tstn" compare "$work/a/frame_0000.ply" "$work/a/frame_0000.ply" | grep -q "within" || fail "compare"
+"$tstn" compare "$work/a/frame_0000.ply" "$work/a/frame_0000.ply" --max-rmsd 0 | grep -q "within" || fail "compare"
 
 # Through tstn-full: help (0), a bad argument (2), a failure (1).
 "$tstn" train --help | grep -q -- "--selection-subjects" || fail "train --help did not come through"

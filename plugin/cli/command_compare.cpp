@@ -21,6 +21,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("max-rmsd", po::value<double>(), "tolerance on the worst frame's RMSD, metres")
       ("max-edge-error", po::value<double>(), "tolerance on the worst frame's mean relative edge-length error")
       ("fps", po::value<double>()->default_value(30.0), "frame rate of a sequence that states none")
+      ("report", "measure only: print the figures and exit 0, checking no tolerance")
       ("json", "print one JSON object instead of the summary line");
   positional.add("a", 1).add("b", 1);
 }
@@ -48,6 +49,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
   tolerance("max-hausdorff", t.max_hausdorff);
   tolerance("max-rmsd", t.max_rmsd);
   tolerance("max-edge-error", t.max_edge_error);
+  // Issue 31: with no tolerance nothing was checked, and a transfer 25 cm off the truth printed
+  // "within" and exited 0.
+  const bool report = vm.count("report") > 0;
+  const bool checked = vm.count("max-hausdorff") || vm.count("max-rmsd") || vm.count("max-edge-error");
+  if (!report && !checked) {
+    throw po::error("give a tolerance to check (--max-hausdorff M, --max-rmsd M or --max-edge-error E), or --report "
+                    "to print the figures without a check");
+  }
+  if (report && checked) throw po::error("--report checks no tolerance: leave out --max-hausdorff, --max-rmsd and --max-edge-error");
   eval::Comparison c;
   std::vector<std::string> over;
   try {
@@ -72,9 +82,13 @@ int run(const po::variables_map& vm, CommandContext& context) {
                      {"rmsd", number(c.rmsd)}, {"rmsd_mean", number(c.rmsd_mean)}, {"rmsd_frame", c.rmsd_frame},
                      {"edge_error", number(c.edge_error)}, {"edge_frame", c.edge_frame},
                      {"within", over.empty()}, {"exceeded", over}};
+    if (report) {
+      j.erase("within");
+      j.erase("exceeded");
+    }
     context.out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // file names may not be UTF-8
   } else {
-    context.out << (over.empty() ? "within: " : "BEYOND: ") << eval::summary(c);
+    context.out << (report ? "measured: " : over.empty() ? "within: " : "BEYOND: ") << eval::summary(c);
     for (const auto& o : over) context.out << "; " << o;
     context.out << "\n";
   }
@@ -85,7 +99,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 
 Command compare_command() {
   return {"compare", "compare two meshes or sequences against tolerances (exit 0 within, 1 beyond, 2 bad input)",
-          describe, run, "A B [--max-hausdorff M --max-rmsd M --max-edge-error E --json]"};
+          describe, run, "A B --max-hausdorff M|--max-rmsd M|--max-edge-error E|--report [--json]"};
 }
 
 }  // namespace tstn::cli

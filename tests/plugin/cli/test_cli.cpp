@@ -416,7 +416,20 @@ TEST(Cli, CompareExitsByTolerance) {
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_TRUE(j["within"].get<bool>());
   EXPECT_GT(j["hausdorff"].get<double>(), 0.0);
-  EXPECT_EQ(tstn({"compare", A, (dir / "missing.ply").string()}).code, kBadArguments);
+  EXPECT_EQ(tstn({"compare", A, (dir / "missing.ply").string(), "--report"}).code, kBadArguments);
+  // Issue 31: with no tolerance, nothing was checked and 25 cm passed as "within"; now it is a bad
+  // argument, and --report measures without a verdict.
+  const Result unchecked = tstn({"compare", A, B});
+  EXPECT_EQ(unchecked.code, kBadArguments);
+  EXPECT_TRUE(contains(unchecked.err, "give a tolerance")) << unchecked.err;
+  const Result measured = tstn({"compare", A, B, "--report"});
+  EXPECT_EQ(measured.code, kSuccess) << measured.err;
+  EXPECT_TRUE(contains(measured.out, "measured: ")) << measured.out;
+  EXPECT_FALSE(contains(measured.out, "within")) << measured.out;
+  const Result measured_json = tstn({"compare", A, B, "--report", "--json"});
+  ASSERT_EQ(measured_json.code, kSuccess) << measured_json.err;
+  EXPECT_FALSE(nlohmann::json::parse(measured_json.out).contains("within"));
+  EXPECT_EQ(tstn({"compare", A, B, "--report", "--max-rmsd", "1"}).code, kBadArguments);
   geometry::write_mesh(dir / "c.ply", geometry::make_icosphere(1));
   const Result mismatch = tstn({"compare", A, (dir / "c.ply").string(), "--max-rmsd", "0.1"});
   EXPECT_EQ(mismatch.code, kBadArguments);
