@@ -20,6 +20,13 @@ namespace {
 
 using geometry::internal::printable;
 
+std::string ascii_lower(std::string s) {
+  for (char& c : s) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return s;
+}
+
 constexpr int kMaxDepth = 100;
 constexpr const char* kDamaged = "the file is damaged or was not written by tstn; train again or restore it";
 
@@ -227,7 +234,7 @@ class PickleScan {
     const std::int64_t itemsize = storage_itemsize(t[1]->text);
     if (itemsize == 0) fail("holds storage type '" + printable(t[1]->text) + "'");
     const std::int64_t numel = t[4]->integer;
-    const std::string name = folder_ + key;
+    const std::string name = folder_ + ascii_lower(key);  // as libtorch finds it, case ignored
     if (numel < 0 || numel > std::numeric_limits<std::int64_t>::max() / itemsize) {
       fail("declares " + std::to_string(numel) + " elements for storage " + name);
     }
@@ -411,6 +418,10 @@ CheckpointRecordsReport check_checkpoint_records(const std::string& bytes, const
     throw ModelError("the checkpoint cannot be read: it is corrupt or not a tstn checkpoint (" + e.reason() + ")", {file},
                      "train again or point at the right file");
   }
+  // libtorch finds records through miniz with case ignored (mz_zip_reader_locate_file, flags 0):
+  // "archive/CODE/x.PY" is code it compiles and "archive/DATA.PKL" the pickle it reads. Names are
+  // classified in lower case, and two that differ only in case are refused as a duplicate.
+  for (auto& e : entries) e.name = ascii_lower(e.name);
   std::map<std::string, std::uint64_t> sizes;
   std::map<std::string, std::size_t> starts;
   auto ends_with = [](const std::string& name, const std::string& suffix) {

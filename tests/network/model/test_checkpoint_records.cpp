@@ -202,6 +202,15 @@ TEST(CheckpointCode, StoredCodeIsCheckedWithTheArchiveAndDeflatedCodeListed) {
   const auto deflated = check_checkpoint_records(archive_with(good_tensors(), records), "m.pt");
   EXPECT_EQ(deflated.code_records, 0);
   EXPECT_EQ(deflated.deflated_code, std::vector<std::string>{"code/__torch__.py"});
+  // libtorch finds records with case ignored: upper-case names are code and pickles all the same
+  // (a review found "archive/CODE/....py" compiled unchecked), and two names that differ only in
+  // case are one record twice.
+  records.back() = {"archive/CODE/__torch__.PY", code + "  def forward(self) -> int:\n    return 1\n", {}, false};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(good_tensors(), records), "m.pt"); },
+                           {"archive/code/__torch__.py", "defines a method"});
+  records.back() = {"archive/DATA/0", std::string(24, '\0'), {}, false};
+  expect_error<ModelError>([&] { check_checkpoint_records(archive_with(good_tensors(), records), "m.pt"); },
+                           {"archive/data/0", "twice"});
 }
 
 }  // namespace tstn::network

@@ -153,6 +153,12 @@ TEST_F(CheckpointDamage, CodeThatDefinesAMethodIsRefusedStoredOrDeflated) {
                            {"deflated.pt", name.substr(name.find('/') + 1), "defines a method"});
   Trainer t = fresh();
   expect_error<ModelError>([&] { t.resume(dir / "deflated.pt"); }, {"deflated.pt", "defines a method"});
+  // libtorch finds records with case ignored, so an upper-case folder is still code.
+  auto upper = records;
+  test::ZipOut& u = record(upper, name);
+  u.name.replace(u.name.find("/code/"), 6, "/CODE/");
+  u.data += method;
+  expect_error<ModelError>([&] { load_model(write("upper.pt", upper)); }, {"upper.pt", "defines a method"});
   // The control: the same record deflated without the method loads.
   r = {name, original, deflated_as_stored(original), true};
   EXPECT_EQ(load_model(write("same.pt", deflated)).faces, load_model(dir / "m.pt").faces);
