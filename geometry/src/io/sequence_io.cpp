@@ -402,31 +402,78 @@ class FolderLock {
 };
 
 // The folders that a write creates, deepest first; removed again, where still empty, when the
-// write fails, so that a refused sequence leaves no empty output folder behind.
+// write fails, so that a refused sequence leaves no empty output folder behind. The writer removes
+// them while it holds the folder's lock; a writer that waited for the lock makes them again.
 class NewFolders {
  public:
-  NewFolders(const fs::path& folder, const std::string& target) {
+  NewFolders(const fs::path& folder, const std::string& target) : folder_(folder), target_(target) {
     std::error_code ec;
     for (fs::path p = folder; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
       made_.push_back(p);
       if (p == p.parent_path()) break;
     }
-    fs::create_directories(folder, ec);
+    make();
+  }
+  ~NewFolders() { remove(); }
+  // Creates the folder (again, when a writer before this one failed and removed it).
+  void make() {
+    std::error_code ec;
+    fs::create_directories(folder_, ec);
     if (ec) {
-      throw IoError("cannot create the folder '" + folder.string() + "': " + ec.message(), {target});
+      remove();
+      throw IoError("cannot create the folder '" + folder_.string() + "': " + ec.message(), {target_});
     }
   }
-  ~NewFolders() {
+  void remove() {
     std::error_code ec;
     for (const fs::path& p : made_) fs::remove(p, ec);  // refuses a folder that is not empty
+    made_.clear();
   }
   void keep() { made_.clear(); }
   NewFolders(const NewFolders&) = delete;
   NewFolders& operator=(const NewFolders&) = delete;
 
  private:
+  fs::path folder_;
+  std::string target_;
   std::vector<fs::path> made_;
 };
+
+// Formats, validates and commits the frames (and the list file) at once; returns the stale frames
+// of an earlier, longer sequence, to remove after the commit.
+std::vector<fs::path> commit_frames(SequenceSourceKind kind, const std::string& target, const MeshSequence& sequence,
+                                    const std::vector<fs::path>& paths, const SequenceWriteOptions& options,
+                                    MeshFormat format) {
+  const std::vector<fs::path> stale = stale_frames(kind, target, paths, options);
+  AtomicFileSet files;
+  for (long t = 0; t < sequence.num_frames(); ++t) {
+    const Mesh mesh{sequence.frames[static_cast<std::size_t>(t)], sequence.F};
+    const fs::path& path = paths[static_cast<std::size_t>(t)];
+    try {
+      validate_mesh(mesh, {path.string(), -1, t}, /*warn_degenerate=*/false);
+    } catch (const Error& e) {
+      rethrow_with_frame(e, t);
+    }
+    const std::string bytes = internal::format_mesh(mesh, format, options.mesh);
+    files.add(path, [&bytes](std::ostream& out) {
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    });
+  }
+  if (kind == SequenceSourceKind::kList) {
+    std::string list = "# tstn mesh sequence\n# fps ";
+    internal::append_double(list, sequence.fps);
+    list += '\n';
+    for (const fs::path& p : paths) list += fs::relative(p, fs::path(target).parent_path().empty()
+                                                                ? fs::path(".")
+                                                                : fs::path(target).parent_path())
+                                                .string() + "\n";
+    files.add(target, [&list](std::ostream& out) {
+      out.write(list.data(), static_cast<std::streamsize>(list.size()));
+    });
+  }
+  files.commit();
+  return stale;
+}
 
 }  // namespace
 
@@ -459,34 +506,14 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
   // Two writers into one folder take turns, so that it ends with one whole sequence, never frames
   // of both: the lock spans finding the stale frames, the commit and their removal.
   const FolderLock lock(folder, target);
-  const std::vector<fs::path> stale = stale_frames(kind, target, paths, options);
-  AtomicFileSet files;
-  for (long t = 0; t < sequence.num_frames(); ++t) {
-    const Mesh mesh{sequence.frames[static_cast<std::size_t>(t)], sequence.F};
-    const fs::path& path = paths[static_cast<std::size_t>(t)];
-    try {
-      validate_mesh(mesh, {path.string(), -1, t}, /*warn_degenerate=*/false);
-    } catch (const Error& e) {
-      rethrow_with_frame(e, t);
-    }
-    const std::string bytes = internal::format_mesh(mesh, format, options.mesh);
-    files.add(path, [&bytes](std::ostream& out) {
-      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    });
+  std::vector<fs::path> stale;
+  try {
+    made.make();
+    stale = commit_frames(kind, target, sequence, paths, options, format);
+  } catch (...) {
+    made.remove();  // under the lock, so that no other writer is between its make and its commit
+    throw;
   }
-  if (kind == SequenceSourceKind::kList) {
-    std::string list = "# tstn mesh sequence\n# fps ";
-    internal::append_double(list, sequence.fps);
-    list += '\n';
-    for (const fs::path& p : paths) list += fs::relative(p, fs::path(target).parent_path().empty()
-                                                                ? fs::path(".")
-                                                                : fs::path(target).parent_path())
-                                                .string() + "\n";
-    files.add(target, [&list](std::ostream& out) {
-      out.write(list.data(), static_cast<std::streamsize>(list.size()));
-    });
-  }
-  files.commit();
   made.keep();
   // Frames of an earlier, longer sequence would be read back as this one's continuation.
   for (const fs::path& p : stale) {
