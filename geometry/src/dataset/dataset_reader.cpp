@@ -75,14 +75,13 @@ std::uint64_t mix(std::uint64_t x) { return splitmix64(x); }
 
 // Issue 29, defect 26: a NaN or infinity in a dataset's vertex file is named with the file and the
 // frame, not found later as a mesh or metric error with no file.
-void check_finite(const Mapping& file, Eigen::Index vertices) {
+void check_finite(const Mapping& file, Eigen::Index vertices, bool sequence) {
   const std::size_t count = file.size() / sizeof(float);
   const std::size_t per_frame = static_cast<std::size_t>(vertices) * 3;
   for (std::size_t k = 0; k < count; ++k) {
     float v;
     std::memcpy(&v, file.bytes() + k * sizeof(float), sizeof v);
     if (!std::isfinite(v)) {
-      const bool sequence = file.size() > per_frame * sizeof(float);
       throw ModelError("vertex " + std::to_string((k % per_frame) / 3) + " has a NaN or infinite coordinate",
                        {file.path().string(), -1, sequence ? static_cast<long>(k / per_frame) : -1},
                        "the dataset is damaged; regenerate it with tstn generate");
@@ -264,7 +263,7 @@ MeshSequence DatasetReader::sequence(int identity, int motion) const {
   seq.fps = data_->spec.fps;
   const int T = num_frames(motion);
   const float* p = frames(identity, motion, 0, T);
-  check_finite(*data_->seqs.at({identity, motion}), data_->vertices);
+  check_finite(*data_->seqs.at({identity, motion}), data_->vertices, /*sequence=*/true);
   for (int t = 0; t < T; ++t) {
     Vertices V(data_->vertices, 3);
     for (Eigen::Index k = 0; k < V.size(); ++k) V.data()[k] = p[static_cast<std::size_t>(t) * static_cast<std::size_t>(V.size()) + static_cast<std::size_t>(k)];
@@ -275,7 +274,7 @@ MeshSequence DatasetReader::sequence(int identity, int motion) const {
 
 Mesh DatasetReader::rest_mesh(int identity) const {
   const float* p = rest(identity);
-  check_finite(*data_->rests[static_cast<std::size_t>(identity)], data_->vertices);
+  check_finite(*data_->rests[static_cast<std::size_t>(identity)], data_->vertices, /*sequence=*/false);
   Mesh m;
   m.F = data_->faces;
   m.V.resize(data_->vertices, 3);
@@ -322,7 +321,7 @@ void DatasetReader::verify() const {
       throw ModelError("the file's checksum differs from the manifest's", {(data_->folder / relative).string()},
                        "the dataset is damaged; regenerate it with tstn generate");
     }
-    if (relative != "faces.i32") check_finite(file, data_->vertices);
+    if (relative != "faces.i32") check_finite(file, data_->vertices, relative.rfind("seq/", 0) == 0);
   }
 }
 

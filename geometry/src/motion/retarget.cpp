@@ -78,9 +78,11 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
   }
   // Issue 29, defect 19: a map line "pelvis -" left the root unmapped, and -1 became an index.
   if (src[0] < 0) {
+    const auto line = options.joint_map_lines.find(body.names[0]);
     throw InvalidInput("the joint map leaves the body's root joint " + body.names[0] +
                            " unmapped, but the root carries the motion's translation",
-                       {motion.source}, "map " + body.names[0] + " to the motion's root joint (" + source.names[0] + ")");
+                       line != options.joint_map_lines.end() ? line->second : ErrorLocation{motion.source},
+                       "map " + body.names[0] + " to the motion's root joint (" + source.names[0] + ")");
   }
   return src;
 }

@@ -187,6 +187,15 @@ TEST(JointMap, AFileMapPlacesAnUnguessableSkeleton) {
   RetargetOptions rootless = options;
   rootless.joint_map["pelvis"] = "";
   expect_error<InvalidInput>([&] { retarget(renamed, body().skeleton(), P, rootless); }, {"root joint pelvis", "unmapped"});
+  // Read from a file, the error names the line that unmaps the root.
+  std::string text;
+  for (const auto& [b, m] : rootless.joint_map) text += b + " " + (m.empty() ? "-" : m) + "\n";
+  const JointMapFile file = parse_joint_map(text, "map.txt");
+  rootless.joint_map = file.map;
+  rootless.joint_map_lines = file.lines;
+  const long line = file.lines.at("pelvis").line;
+  expect_error<InvalidInput>([&] { retarget(renamed, body().skeleton(), P, rootless); },
+                             {"map.txt:" + std::to_string(line), "root joint pelvis"});
   const std::vector<Pose> poses = retarget(renamed, body().skeleton(), P, options);
   const double shift = poses[0].translation.y() - clip.frames[0].translation.y();
   for (std::size_t t = 0; t < poses.size(); t += 7) {
