@@ -279,8 +279,7 @@ int startup_suite(const po::variables_map& vm, CommandContext& context) {
       std::vector<std::string> argv = {tstn_executable()};
       argv.insert(argv.end(), args.begin(), args.end());
       const ChildCost c = run_measured(argv);
-      // compare exits 1 when the two differ beyond its tolerance: a measured run all the same.
-      if (c.status != 0 && !(name == "compare" && c.status == 1)) throw Error("tstn " + name + " failed:\n" + c.output);
+      if (c.status != 0) throw Error("tstn " + name + " failed:\n" + c.output);  // compare --report exits 0
       if (k < warmup) continue;
       ms.push_back(1e3 * c.seconds);
       peak = std::max(peak, c.peak_rss_mib);

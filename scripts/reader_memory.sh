@@ -18,6 +18,7 @@ tstn="$build/plugin/tstn"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 command -v /usr/bin/time >/dev/null || { echo "reader_memory.sh: needs GNU time (apt-get install time)" >&2; exit 1; }
+command -v python3 >/dev/null || { echo "reader_memory.sh: needs python3 to write its files (apt-get install python3)" >&2; exit 1; }
 
 python3 - "$work" "$scale" <<'PY'
 import math, struct, sys, zipfile, zlib
@@ -128,14 +129,18 @@ with open(f"{out}/repeat.txt", "w") as f:
     f.writelines("frame.ply\n" for _ in range(10000))
 PY
 
-# "PEAK_KIB STATUS" of a command; one killed by a signal has the status "signalN".
+# "PEAK_KIB STATUS" of a command; one killed by a signal has the status "signalN", one that ran past
+# 300 s "timeout", and an exit 1 whose message is an internal error (a failed allocation, say)
+# "internal-error": a refusal must be tstn's own error.
 peak_of() {
   local out sig last peak status
-  out="$( { /usr/bin/time -f 'peak %M %x' "$@" 2>&1 >/dev/null; } || true)"
+  out="$( { /usr/bin/time -f 'peak %M %x' timeout 300 "$@" 2>&1 >/dev/null; } || true)"
   sig="$(sed -n 's/.*terminated by signal \([0-9]*\).*/\1/p' <<<"$out")"
   last="$(grep '^peak ' <<<"$out" | tail -n 1)"
   read -r _ peak status <<<"$last"
   [[ -n "$sig" ]] && status="signal$sig"
+  [[ "$status" == 124 ]] && status="timeout"
+  grep -q "internal error" <<<"$out" && status="internal-error"
   echo "$peak $status"
 }
 failures=0
@@ -145,16 +150,16 @@ animate_base="$(peak_of "$tstn" animate --body procedural:600 --motion walk --fr
 # fit reads point clouds (and builds the body first); on 3 points it stops after the read.
 printf 'VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0 0 0\n1 0 0\n0 1 0\n' > "$work/tiny.pcd"
 fit_base="$(peak_of "$tstn" fit --scan "$work/tiny.pcd" --out "$work/fit.ply" -q | cut -d' ' -f1)"
-echo "baselines: tstn info on a triangle peaks at $((info_base / 1024)) MB, animate of one walk frame at $((animate_base / 1024)) MB, fit of a 3-point scan at $((fit_base / 1024)) MB"
+echo "baselines: tstn info on a triangle peaks at $((info_base * 1024 / 1000000)) MB, animate of one walk frame at $((animate_base * 1024 / 1000000)) MB, fit of a 3-point scan at $((fit_base * 1024 / 1000000)) MB"
 measure() {  # LABEL FILE BASELINE_KIB EXPECTED_STATUS COMMAND...
   local label="$1" file="$2" base="$3" expected="$4"
   shift 4
   local peak status verdict
   read -r peak status <<<"$(peak_of "$@")"
   verdict="$(awk -v l="$label" -v s="$(stat -c %s "$file")" -v p="$peak" -v b="$base" -v st="$status" -v ex="$expected" 'BEGIN {
-    mb = s / 1e6; own = (p - b) / 1024; bound = 4 * mb + 64;
+    mb = s / 1e6; own = (p - b) * 1024 / 1e6; bound = 4 * mb + 64;  # MB (10^6 bytes) throughout
     printf "%-30s %8.1f MB file %8.1f MB peak %8.1f MB above the baseline, bound %8.1f MB (%.2f of it), exit %s",
-           l, mb, p / 1024, own, bound, own / bound, st
+           l, mb, p * 1024 / 1e6, own, bound, own / bound, st
     if (st != ex) printf " (FAIL: expected exit %s)", ex
     else if (own > bound) printf " (FAIL: over the bound)"
     printf "\n" }')"

@@ -22,7 +22,7 @@ packages=(
   libeigen3-dev libtorch-dev libopenblas0-pthread libgloo-dev
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
   nlohmann-json3-dev zlib1g-dev libpng-dev
-  libgtest-dev libgmock-dev time
+  libgtest-dev libgmock-dev time python3
   clang libclang-rt-14-dev
 )
 
