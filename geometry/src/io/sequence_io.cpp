@@ -424,9 +424,10 @@ class NewFolders {
       throw IoError("cannot create the folder '" + folder_.string() + "': " + ec.message(), {target_});
     }
   }
+  // rmdir, not fs::remove: it takes only an empty folder, never a file or link that something else
+  // put where this write made a folder.
   void remove() {
-    std::error_code ec;
-    for (const fs::path& p : made_) fs::remove(p, ec);  // refuses a folder that is not empty
+    for (const fs::path& p : made_) ::rmdir(p.c_str());
     made_.clear();
   }
   void keep() { made_.clear(); }
