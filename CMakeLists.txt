@@ -7,7 +7,7 @@ option(TSTN_NETWORK_ONLY
   OFF)
 option(TSTN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSTN_SANITIZE
-  "Build only the targets without libtorch (geometry, evaluation, the methods without the network, the CGAL and PCL adapters), their tests and the fuzz targets, under AddressSanitizer and UndefinedBehaviorSanitizer (needs clang; scripts/sanitize.sh)"
+  "Build the targets without libtorch (geometry, evaluation, the methods without the network, the CGAL and PCL adapters), their tests, the network model library and the fuzz targets, under AddressSanitizer and UndefinedBehaviorSanitizer (needs clang; scripts/sanitize.sh)"
   OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -21,6 +21,7 @@ include(TstnDependencies)
 
 add_subdirectory(geometry)
 if(TSTN_SANITIZE)
+  add_subdirectory(network)  # the model library only, for the checkpoint loader's fuzz target
   add_subdirectory(evaluation)
   add_subdirectory(plugin)  # the methods without the network, and the CGAL and PCL adapters
 else()

@@ -5,13 +5,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 if(TSTN_SANITIZE)
-  # The sanitized build has no libtorch, Boost or FLANN: geometry, evaluation, the methods without
-  # the network, and the adapters (PCL's common component).
+  # The sanitized build has no Boost or FLANN: geometry, evaluation, the methods without the network,
+  # and the adapters (PCL's common component). libtorch is used only by the network model library
+  # and the checkpoint loader's fuzz target; the library itself is not instrumented.
   find_package(CGAL REQUIRED)
   find_package(PCL 1.12 REQUIRED COMPONENTS common)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(ZLIB REQUIRED)
   find_package(PNG REQUIRED)
+  find_package(Torch REQUIRED)
 else()
   # Debian's libtorch is CPU-only; a CUDA libtorch (e.g. from a PyTorch wheel) is found the same way
   # through CMAKE_PREFIX_PATH.

@@ -8,6 +8,9 @@ tstn_module(tstn_network_model ALIAS tstn::network_model SUBJECT model SOURCES
   checkpoint.cpp checkpoint_info.cpp checkpoint_records.cpp device.cpp flops.cpp losses.cpp modules.cpp options.cpp runtime.cpp skinning.cpp
   skinning_rig.cpp source_rest.cpp tensor_convert.cpp)
 target_link_libraries(tstn_network_model PUBLIC tstn::geometry_mesh torch PRIVATE ${CMAKE_DL_LIBS})
+if(TSTN_SANITIZE)
+  return()  # the sanitized build needs the model library alone, for the checkpoint loader's fuzz target
+endif()
 
 # Inference over sequences of any length, with blended windows.
 tstn_module(tstn_network_inference ALIAS tstn::network_inference SUBJECT inference SOURCES inference.cpp)

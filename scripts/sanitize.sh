@@ -13,7 +13,7 @@ cmake --build "$build" -j "$(nproc)"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 if [ "$seconds" -gt 0 ]; then
-  for target in obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records; do
+  for target in obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint; do
     "$root/scripts/fuzz.sh" "$target" "$seconds"
   done
 fi

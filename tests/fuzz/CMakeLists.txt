@@ -1,6 +1,6 @@
 # libFuzzer targets for every reader of untrusted files (TSTN_SANITIZE builds only), and the seed
 # corpora of valid files they start from. scripts/fuzz.sh TARGET SECONDS runs one.
-set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records)
+set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint)
 
 # The checkpoint metadata codec and the check of a checkpoint's records need no libtorch: their
 # sources are built into their targets.
@@ -15,6 +15,8 @@ set(fuzz_manifest_libs tstn::geometry_dataset)
 set(fuzz_checkpoint_info_libs tstn::geometry_core)
 set(fuzz_checkpoint_records_libs tstn::geometry_core)
 set(fuzz_checkpoint_records_sources ${PROJECT_SOURCE_DIR}/network/src/model/checkpoint_records.cpp)
+# The whole checkpoint loader, libtorch's side included.
+set(fuzz_checkpoint_libs tstn::network_model)
 set(fuzz_checkpoint_info_sources
   ${PROJECT_SOURCE_DIR}/network/src/model/checkpoint_info.cpp ${PROJECT_SOURCE_DIR}/network/src/model/options.cpp)
 
@@ -31,3 +33,7 @@ target_include_directories(fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/suppor
 target_sources(fuzz_seeds PRIVATE ${fuzz_checkpoint_info_sources})
 target_compile_definitions(fuzz_seeds PRIVATE TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}"
   TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The seeds of fuzz_checkpoint are small models that the network library itself writes.
+add_executable(fuzz_checkpoint_seeds fuzz_checkpoint_seeds.cpp)
+target_link_libraries(fuzz_checkpoint_seeds PRIVATE tstn::network_model tstn_warnings)

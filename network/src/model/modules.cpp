@@ -266,7 +266,11 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
   const auto decoded = options_.decoder == DecoderKind::kMlp ? mlp_decoder_->forward(z) : decoder_->forward(z, id);
   auto out = decoded.reshape({B, T, 3, Nid}).transpose(2, 3);  // [B, T, N_id, 3] metres
   if (options_.output == OutputKind::kDisplacement) out = out + pose_in;
-  if (options_.output != OutputKind::kSkinned) return {out, {}, {}, {}};
+  if (options_.output != OutputKind::kSkinned) {
+    GeneratorOutput result;
+    result.vertices = out;
+    return result;
+  }
 
   // Skinned: the identity's rest posed by the head's rotations, plus the bounded residual.
   const auto parents_tensor = rig_parents_.to(torch::kCPU).contiguous();
