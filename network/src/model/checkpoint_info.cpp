@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 
 namespace tstn::network {
 
@@ -77,6 +78,13 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
     info.epoch = std::stoi(get("epoch"));
     info.seed = std::stoull(get("seed"));
     info.body = kv.count("body") ? kv["body"] : "";
+    // The body is shown in messages as a --body argument to give, so it is refused, not escaped,
+    // when it could not be one: a control character, or longer than any path.
+    if (info.body.size() > 4096 || geometry::internal::has_control_characters(info.body)) {
+      throw ModelError("the checkpoint's body (" + geometry::internal::printable(info.body) +
+                           ") holds control characters or is over 4096 characters",
+                       {file}, "the file is damaged; train again");
+    }
     info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;
     info.checksum = kv.count("checksum") ? kv["checksum"] : "";
     info.training_checksum = kv.count("training_checksum") ? kv["training_checksum"] : "";

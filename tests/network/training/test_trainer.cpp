@@ -347,6 +347,21 @@ TEST(Checkpoints, ATrainingPositionOutOfRangeIsDamage) {
   }
 }
 
+// Review of issue 29: the body is echoed as a --body argument, so a body no command line could give
+// (control characters, or 5,000 characters) is damage, not something to print.
+TEST(Checkpoints, ABodyThatCouldNotBeAnArgumentIsDamage) {
+  CheckpointInfo info;
+  info.network = tiny();
+  info.network.num_vertices = 40;
+  info.body = "procedural:1000";
+  EXPECT_EQ(decode_checkpoint_info(encode_checkpoint_info(info), "m.pt").body, "procedural:1000");
+  for (const std::string& bad : {std::string("procedural\x01\x1b[2J"), std::string(5000, 'a')}) {
+    info.body = bad;
+    expect_error<ModelError>([&] { decode_checkpoint_info(encode_checkpoint_info(info), "m.pt"); },
+                             {"m.pt", "the checkpoint's body"});
+  }
+}
+
 // A two-joint rig on the icosphere of synthetic(): the lower half on the root, the upper on joint 1.
 SkinningRig sphere_rig() {
   const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
