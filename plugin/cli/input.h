@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 
 #include "tstn/geometry/bodies/body_model.h"
+#include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/fitting/fit_template.h"
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
@@ -25,10 +26,8 @@ struct LoadedInput {
 // A folder, a frame pattern or a list file is read as a sequence; a .obj/.ply/.off file as a mesh.
 LoadedInput load_input(const std::string& source, const geometry::SequenceReadOptions& options);
 
-// The commands' default --body: the body the default shipped model (data/models/tstn-procedural.pt)
-// was trained on, so that a body made, animated, fitted or generated with the defaults transfers
-// with that model (issue 31: the default was procedural:2000, whose 1,993 vertices it refused).
-inline constexpr const char* kDefaultBody = "procedural:1000";
+// The commands' default --body (geometry/bodies/load_body_model.h).
+using geometry::kDefaultBody;
 
 // --body (default kDefaultBody), --decimate and --beta, as the commands that build a body share them.
 void add_body_options(boost::program_options::options_description& options);

@@ -10,6 +10,12 @@
 
 namespace tstn::geometry {
 
+// The default body of the commands and of DatasetSpec: the one the default shipped model
+// (data/models/tstn-procedural.pt) was trained on, so that a body made, animated, fitted or generated
+// with the defaults transfers with that model (issue 31: procedural:2000, whose 1,993 vertices it
+// refused, was the default).
+inline constexpr const char* kDefaultBody = "procedural:1000";
+
 // decimate_to > 0 wraps the body in a DecimatedBody of that many vertices (at most).
 // Throws tstn::InvalidInput for an unknown kind (listing the known ones) and whatever the backend
 // throws for its data.

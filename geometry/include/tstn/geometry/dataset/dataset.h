@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/split.h"
 
 namespace tstn::geometry {
@@ -39,7 +40,7 @@ struct MotionSpec {
 bool performs(const IdentitySpec& identity, const MotionSpec& motion);
 
 struct DatasetSpec {
-  std::string body = "procedural";  // as load_body_model takes it
+  std::string body = kDefaultBody;  // as load_body_model takes it
   int decimate = 0;                 // template vertices after decimation (0: none)
   std::vector<IdentitySpec> identities;
   std::vector<MotionSpec> motions;
@@ -50,7 +51,7 @@ struct DatasetSpec {
 };
 
 struct DatasetPlanOptions {
-  std::string body = "procedural";
+  std::string body = kDefaultBody;
   int decimate = 0;
   int train_identities = 18;        // the paper's split: 18 training and 9 validation identities
   int validation_identities = 9;
