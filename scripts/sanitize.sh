@@ -10,8 +10,12 @@ build="${TSTN_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 export TSTN_SANITIZE_BUILD_DIR="$build"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTSTN_SANITIZE=ON > /dev/null
 cmake --build "$build" -j "$(nproc)"
+# One fit only under the sanitizers (issue 30): a fit runs the same stages on every scan, and under ASan
+# each took 112 to 464 s, 1,526 s of the suite's 1,790. The fits left out here run in the plain build's
+# ctest; FitTemplate.CleanRemeshedScanGivesTheTrueVerticesBack runs every stage of the fit here.
+unsanitized_fits='^(FitMakeHuman\.RemeshedScanOfAPosedBody|FitTemplate\.(NoisyScanWithHolesStaysWithinEightMillimetres|PointCloudWithoutNormalsStaysWithinEightMillimetres|ZUpScanIsFoundUpright|NonrigidIcpFitsWhatTheShapeSpaceCannot|ABoxIsFlaggedPoorNotPassedOff)|CgalAdapter\.FitsTheTemplateToASurfaceMeshScan|PclAdapter\.FitsTheTemplateToAPointCloudAndDropsInvalidPoints)$'
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E "$unsanitized_fits"
 if [ "$seconds" -gt 0 ]; then
   for target in obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint; do
     "$root/scripts/fuzz.sh" "$target" "$seconds"
