@@ -67,8 +67,22 @@ inline std::optional<std::filesystem::path> shared_data() {
   return std::nullopt;
 }
 
+// Whether this is CI ($CI set, and not "0" or "false"), where ../shared/data is always beside the
+// clone: a test that needs it fails there when it is missing, rather than skip and stop running
+// unseen (issue 30).
+inline bool under_ci() {
+  const char* env = std::getenv("CI");
+  if (env == nullptr) return false;
+  const std::string value = env;
+  return !value.empty() && value != "0" && value != "false";
+}
+
 #define TSTN_REQUIRE_SHARED_DATA(var)                                                      \
   const auto var##_opt = ::tstn::test::shared_data();                                      \
+  if (!var##_opt && ::tstn::test::under_ci()) {                                            \
+    FAIL() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT                    \
+              ") under CI=" << std::getenv("CI") << ", where it is always beside the clone";  \
+  }                                                                                        \
   if (!var##_opt) {                                                                        \
     GTEST_SKIP() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT               \
                     "); set TSTN_SHARED_DATA to run this test";                            \

@@ -368,6 +368,7 @@ TEST(ShippedModel, MatchesTheProceduralTemplateBuiltToday) {
 // the folder it was trained from on the machine that trained it; the shared data stands in for it.
 TEST(ShippedModel, EveryShippedModelMatchesItsBody) {
   const auto shared = test::shared_data();
+  ASSERT_TRUE(shared || !test::under_ci()) << "shared data folder not found under CI, where it is always beside the clone";
   int checked = 0;
   for (const auto& path : shipped_model_paths()) {
     SCOPED_TRACE(path.string());
