@@ -88,8 +88,11 @@ add_test(NAME cli.missing_file_exits_1
   COMMAND sh -c "\"$0\" info no-such-file.obj; test $? -eq 1" $<TARGET_FILE:tstn>)
 add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --frames 8 --vertices 800)
 # `tstn bench` runs tstn-bench: its help comes back through the front.
-add_test(NAME cli.bench_forwards COMMAND tstn bench --help)
-set_tests_properties(cli.bench_forwards PROPERTIES PASS_REGULAR_EXPRESSION "tstn bench" LABELS unit)
+# The front forwards `bench` to tstn-bench: exit 0 and tstn-bench's own help, not the front's error
+# (which names "tstn bench" too; issue 30: a PASS_REGULAR_EXPRESSION ignored the exit status).
+add_test(NAME cli.bench_forwards
+  COMMAND bash -c "out=$(\"$0\" bench --help) && grep -q 'print speed and memory figures (medians)' <<< \"$out\"" $<TARGET_FILE:tstn>)
+set_tests_properties(cli.bench_forwards PROPERTIES LABELS unit)
 # The bench suites' JSON, the PyTorch twin's architecture check and the transfer suite, at toy sizes.
 add_test(NAME bench.suites
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_bench.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/bench-test)
