@@ -28,16 +28,28 @@ for example in cgal_pipeline pcl_pipeline fit_scan; do
     -DCMAKE_PREFIX_PATH="$prefix" > "$work/configure-$example.log"
   cmake --build "$work/build-$example" > "$work/build-$example.log"
 done
+# Each example's figures are held to bounds, and the two adapters' dt results to each other (issue 30:
+# the checks once counted files, and accepted cpst's success and failure alike).
 "$work/build-cgal_pipeline/cgal_pipeline" dt "$work/identity.off" "$work/source_rest.off" "$work/motion" \
-  "$work/truth" "$work/out-cgal"
+  "$work/truth" "$work/out-cgal" | tee "$work/cgal.log"
+hausdorff=$(sed -n 's/^dt: [0-9]* frames, worst Hausdorff \([0-9.e+-]*\) m,.*$/\1/p' "$work/cgal.log")
+awk -v h="$hausdorff" 'BEGIN { exit !(h != "" && h < 0.005) }' ||
+  { echo "cgal_pipeline: worst Hausdorff '$hausdorff' m, expected under 0.005 (2.4 mm when written)" >&2; exit 1; }
+status=0
 "$work/build-pcl_pipeline/pcl_pipeline" cpst "$work/identity.off" "$work/source_rest.off" "$work/motion" \
-  "$work/out-pcl" || test $? -eq 1  # cpst needs body parts: a clear error is the expected answer here
+  "$work/out-cpst" 2> "$work/cpst.err" || status=$?
+# cpst needs body parts, which plain meshes lack: a clear error (exit 1) is the expected answer here.
+test "$status" -eq 1 || { echo "pcl_pipeline cpst: exit $status, expected 1" >&2; cat "$work/cpst.err" >&2; exit 1; }
+grep -q 'part' "$work/cpst.err" || { echo "pcl_pipeline cpst: the error does not name body parts:" >&2; cat "$work/cpst.err" >&2; exit 1; }
+test ! -e "$work/out-cpst" || { echo "pcl_pipeline cpst: a refused transfer left $work/out-cpst" >&2; exit 1; }
 "$work/build-pcl_pipeline/pcl_pipeline" dt "$work/identity.off" "$work/source_rest.off" "$work/motion" "$work/out-pcl"
+"$tstn" compare "$work/out-pcl" "$work/out-cgal" --max-rmsd 1e-6 -q ||
+  { echo "pcl_pipeline and cgal_pipeline disagree on dt (RMSD over 1e-6 m)" >&2; exit 1; }
 # The identity remeshed (another topology), fitted, then moved: within 5 mm of the truth every frame (1.3 mm when written).
 "$work/build-fit_scan/fit_scan" "$body" "$work/identity.off" "$work/motion" "$work/truth" "$work/out-fit" | tee "$work/fit_scan.log"
 worst=$(sed -n 's/^dt on the fitted scan: .* worst RMSD \([0-9.]*\) mm$/\1/p' "$work/fit_scan.log")
 awk -v w="$worst" 'BEGIN { exit !(w != "" && w < 5) }' || { echo "fit_scan: worst RMSD '$worst' mm, expected under 5" >&2; exit 1; }
-test "$(ls "$work/out-fit" | wc -l)" -eq "$(ls "$work/motion" | wc -l)"
-test "$(ls "$work/out-cgal" | wc -l)" -eq "$(ls "$work/motion" | wc -l)"
-test "$(ls "$work/out-pcl" | wc -l)" -eq "$(ls "$work/motion" | wc -l)"
+for out in out-fit out-cgal out-pcl; do
+  test "$(ls "$work/$out" | wc -l)" -eq "$(ls "$work/motion" | wc -l)" || { echo "$out: not one frame per motion frame" >&2; exit 1; }
+done
 echo "install and examples: ok"
