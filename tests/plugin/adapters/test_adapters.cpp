@@ -183,11 +183,21 @@ TEST(PclAdapter, ShapeTransferInPclStyle) {
   std::vector<::pcl::PolygonMesh> out;
   expect_error<InvalidInput>([&] { transfer->compute(out); }, {"setInputIdentity"});
   transfer->setInputIdentity(ptr(target));
-  transfer->setInputMotion({ptr({body().posed_vertices(thin, test::shoulder_down(body(), 30)), body().faces()})});
+  const geometry::Vertices pose = body().posed_vertices(thin, test::shoulder_down(body(), 30));
+  transfer->setInputMotion({ptr({pose, body().faces()})});
   transfer->setSourceRest(ptr(source));
   transfer->compute(out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].polygons.size(), static_cast<std::size_t>(body().faces().rows()));
+  // The core's answer on the same meshes as PCL holds them (float coordinates), to float precision
+  // (issue 30: the vertices were never compared).
+  const auto as_pcl = [](const geometry::Mesh& m) { return tstn::pcl::to_mesh(tstn::pcl::to_polygon_mesh(m)); };
+  const geometry::Mesh pcl_source = as_pcl(source), pcl_target = as_pcl(target), pcl_pose = as_pcl({pose, body().faces()});
+  const geometry::Vertices core = geometry::DeformationTransferSolver(pcl_source, pcl_target.V).transfer(pcl_pose.V);
+  const geometry::Mesh result = tstn::pcl::to_mesh(out[0]);
+  ASSERT_EQ(result.V.rows(), core.rows());
+  EXPECT_LT((result.V - core).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT((result.V - pose).cwiseAbs().maxCoeff(), 1e-3);  // the identity's shape, not the pose's
   EXPECT_EQ(transfer->getTimings().frame_seconds.size(), 1u);
 }
 
