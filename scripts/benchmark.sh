@@ -125,7 +125,7 @@ for config in "${configs[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 2; done
   echo "== train $name (${extra[*]}), log in $out/runs/$name.log"
   "$tstn" train --data "$data" --out "$checkpoint" "${schedule[@]}" --threads "$threads" "${extra[@]}" \
-    "${resume[@]}" > "$out/runs/$name.log" 2>&1 &
+    "${resume[@]}" >> "$out/runs/$name.log" 2>&1 &  # appended: a resumed run keeps the earlier output
   pids+=("$!")
   names+=("$name")
 done

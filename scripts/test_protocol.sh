@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The CI miniature of the benchmark protocol: scripts/benchmark.sh --scale tiny from scratch, then
-# again to show that a finished run resumes as a no-op, then a check that all three tables exist.
+# again to show that a finished run resumes as a no-op (nothing under data/, ood/ or runs/ written
+# again, each training's log keeping both runs), then a check that all three tables exist and that Table 1's figures are finite and meet
+# its oracles.
 # Usage: scripts/test_protocol.sh OUT_DIR TSTN_BINARY
 set -euo pipefail
 out=$1
@@ -8,15 +10,44 @@ tstn=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$out"
 "$here/benchmark.sh" --scale tiny --out "$out" --tstn "$tstn" > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
+# The rerun resumes as a no-op: no dataset, checkpoint or log is written again (issue 30: only its
+# seconds were printed).
+touch "$out.marker"
+sleep 1
 start=$(date +%s)
 "$here/benchmark.sh" --scale tiny --out "$out" --tstn "$tstn" >> "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 echo "resumed run: $(( $(date +%s) - start )) s"
+rewritten=$(find "$out/data" "$out/ood" "$out/runs" -type f -newer "$out.marker" ! -name '*.log' | head -5)
+test -z "$rewritten" || { echo "the resumed run wrote again: $rewritten"; exit 1; }
+# Each training's console log keeps the first run's output and adds the resumed start.
+for log in "$out"/runs/*.log; do
+  grep -q '^trained ' "$log" && grep -q '^tstn: resumed ' "$log" || { echo "$log lacks the first run or the resumed one"; cat "$log"; exit 1; }
+done
+rm -f "$out.marker"
 for table in table1 table2 table3; do
   for ext in md csv json; do
     test -s "$out/tables/$table/table.$ext" || { echo "missing $out/tables/$table/table.$ext"; exit 1; }
   done
 done
 test -s "$out/tables/curves_val_rmsd.png"
+# Every figure of Table 1 is a finite number, and the oracles hold: the truth scores zero on every
+# distance, copying the identity keeps its edges exactly, and deformation transfer beats copying the
+# pose on Val.
+python3 - "$out/tables/table1/table.json" <<'PY' || exit 1
+import json, math, sys
+table = json.load(open(sys.argv[1]))
+rows = {r["metric"]: r["values"] for r in table["rows"]}
+bad = [(m, meth, split, v) for m, values in rows.items() if m != "time" for meth, splits in values.items()
+       for split, v in splits.items() if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0]
+assert not bad, f"table1: figures that are not finite non-negative numbers: {bad[:5]}"
+for metric in ("HDF", "RMSD", "velocity L2", "velocity direction"):
+    for split in table["splits"]:
+        assert rows[metric]["truth"][split] == 0, f"table1: the truth's {metric} on {split} is {rows[metric]['truth'][split]}"
+for split in table["splits"]:
+    assert rows["edge error"]["identity-copy"][split] < 1e-9, "table1: identity-copy changes edge lengths"  # percent; 6e-15 of rounding
+assert rows["RMSD"]["dt"]["Val"] < rows["RMSD"]["pose-copy"]["Val"], "table1: dt does not beat pose-copy on Val"
+print("table1: every figure finite, the oracles hold")
+PY
 # The out-of-distribution table: the structured generator and the baselines on unseen random motions.
 test -s "$out/tables/table1_ood/table.md" || { echo "missing $out/tables/table1_ood/table.md"; exit 1; }
 grep -q "| skinned1 Val |" "$out/tables/table1_ood/table.md" || { echo "table1_ood lacks the skinned column"; exit 1; }
