@@ -25,6 +25,10 @@ packages=(
   libgtest-dev libgmock-dev time python3
   clang libclang-rt-14-dev
 )
+# The test command also runs the PyTorch twin of `tstn bench network --twin`, which checks that the
+# C++ network has the twin's architecture (scripts/test_bench.sh). It is a yardstick, never a
+# dependency of tstn.
+[ "$mode" = test ] && packages+=(python3-torch)
 
 missing=()
 for p in "${packages[@]}"; do

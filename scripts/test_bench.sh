@@ -2,12 +2,13 @@
 # The benchmark suites' machine-readable output, at toy sizes (figures, not pass/fail timings):
 #   scripts/test_bench.sh PATH/TO/tstn WORK_DIR
 # - `bench network --json` reports median, min and max of the timed runs and the warm-up count;
-# - with python3-torch, the PyTorch twin runs beside it and has the C++ network's parameter count
-#   (the same architecture); without it, the bench says how to install it and goes on;
+# - with python3-torch (setup.sh test installs it), the PyTorch twin runs beside it and has the C++
+#   network's parameter count (the same architecture); without it, the bench says how to install it
+#   and goes on;
 # - `bench transfer --json` times every method's transfer and one evaluate column as children, and
 #   `bench startup --json` the light commands;
 # - `bench fitting --json`, without the shared data, fits the procedural body to its three known-answer
-#   scans and compares transfers from the fitted and the true identity;
+#   scans within 8 mm and compares transfers from the fitted and the true identity (within 5 mm);
 # - bad options get an error that names them.
 set -euo pipefail
 tstn="$1"
@@ -43,6 +44,16 @@ for key in version info compare peak_rss_mib median_ms; do has "\"$key\"" "$work
 for key in makehuman_skipped procedural_600 clean noise_holes cloud rmsd_mm scan_to_template_p95_mm from_fit_mm ratio; do
   has "\"$key\"" "$work/fitting.json"
 done
+# The figures are held to what the fitting tests hold a fit to (issue 30: a fit 50 mm off passed):
+# each scan within 8 mm RMSD of the truth and not flagged poor, and dt from the fitted identity
+# within 5 mm of dt from the true one (1.3, 2.0, 2.0 and 1.2 mm when written).
+python3 - "$work/fitting.json" <<'PY' || fail "bench fitting's figures are out of bounds: $(head -c 3000 "$work/fitting.json")"
+import json, sys
+figures = json.load(open(sys.argv[1]))["figures"]["procedural_600"]
+for scan in ("clean", "noise_holes", "cloud"):
+    assert figures[scan]["rmsd_mm"] < 8 and not figures[scan]["poor"], scan
+assert figures["transfer"]["dt"]["from_fit_mm"] < 5, "transfer"
+PY
 
 set +e
 "$tstn" bench network --vertices 2 2> "$work/bad.txt"; bad=$?
