@@ -44,6 +44,81 @@ TEST(Inference, AnyLengthAndClearMismatches) {
   expect_error<InvalidInput>([&] { transfer_sequence(g, base.V, flipped, {}, &base.F); }, {"faces differ"});
 }
 
+// The icosphere moving: frame t scaled, bent and carried away from the origin.
+geometry::MeshSequence wandering_sphere(int frames) {
+  const geometry::Mesh base = geometry::make_icosphere(1, 0.5);
+  geometry::MeshSequence motion;
+  motion.F = base.F;
+  for (int t = 0; t < frames; ++t) {
+    geometry::Vertices V = base.V * (1.0 + 0.07 * t);
+    V.col(0) += 0.2 * std::sin(0.7 * t) * V.col(1).array().square().matrix();
+    V.rowwise() += Eigen::RowVector3d(0.3 * t, -0.1 * t, 0.05 * t * t);
+    motion.push_back(V);
+  }
+  return motion;
+}
+
+// Issue 30: what transfer_sequence computes, from outside it. On one window the answer is the
+// generator's forward on the frames each moved to its centroid and the centred identity, with
+// each frame's centroid added back.
+TEST(Inference, OneWindowIsTheForwardOnCentredFramesWithTheCentroidsRestored) {
+  torch::manual_seed(11);
+  NetworkOptions o = tiny(4);
+  o.num_vertices = 42;
+  Generator g(o);
+  g->eval();
+  const geometry::MeshSequence motion = wandering_sphere(4);
+  geometry::Vertices identity = geometry::make_icosphere(1, 0.5).V;
+  identity.col(1) *= 1.4;
+  identity.rowwise() += Eigen::RowVector3d(2, 0, -1);
+  std::vector<Eigen::RowVector3d> centroids;
+  std::vector<torch::Tensor> centred;
+  for (int t = 0; t < 4; ++t) {
+    centroids.push_back(motion.frames[static_cast<std::size_t>(t)].colwise().mean());
+    centred.push_back(to_tensor(geometry::Vertices(motion.frames[static_cast<std::size_t>(t)].rowwise() - centroids.back())));
+  }
+  const geometry::Vertices id_centred = identity.rowwise() - identity.colwise().mean();
+  torch::Tensor expected;
+  {
+    torch::NoGradGuard no_grad;
+    expected = g->forward(torch::stack(centred).unsqueeze(0), to_tensor(id_centred).unsqueeze(0))[0];
+  }
+  const auto out = transfer_sequence(g, identity, motion);
+  ASSERT_EQ(out.num_frames(), 4);
+  for (int t = 0; t < 4; ++t) {
+    const geometry::Vertices want =
+        network::to_vertices(expected[t]).rowwise() + centroids[static_cast<std::size_t>(t)];
+    EXPECT_LT((out.frames[static_cast<std::size_t>(t)] - want).cwiseAbs().maxCoeff(), 1e-5) << t;
+  }
+}
+
+// A translation of each motion frame moves that output frame by the same translation, over
+// overlapping windows too; moving the identity changes nothing.
+TEST(Inference, TranslatingTheMotionFramesTranslatesTheOutputFrames) {
+  torch::manual_seed(12);
+  NetworkOptions o = tiny(4);
+  o.num_vertices = 42;
+  Generator g(o);
+  const geometry::MeshSequence motion = wandering_sphere(11);
+  geometry::MeshSequence moved = motion;
+  std::vector<Eigen::RowVector3d> shifts;
+  for (int t = 0; t < 11; ++t) {
+    shifts.emplace_back(1.5 * std::cos(t), -0.4 * t, 0.9);
+    moved.frames[static_cast<std::size_t>(t)].rowwise() += shifts.back();
+  }
+  const geometry::Vertices identity = geometry::make_icosphere(1, 0.5).V;
+  const geometry::Vertices identity_moved = identity.rowwise() + Eigen::RowVector3d(-3, 4, 0.5);
+  const auto a = transfer_sequence(g, identity, motion), b = transfer_sequence(g, identity_moved, moved);
+  ASSERT_EQ(b.num_frames(), 11);
+  double moved_by = 0;
+  for (int t = 0; t < 11; ++t) {
+    const geometry::Vertices back = b.frames[static_cast<std::size_t>(t)].rowwise() - shifts[static_cast<std::size_t>(t)];
+    EXPECT_LT((back - a.frames[static_cast<std::size_t>(t)]).cwiseAbs().maxCoeff(), 1e-5) << t;
+    moved_by = std::max(moved_by, (b.frames[static_cast<std::size_t>(t)] - a.frames[static_cast<std::size_t>(t)]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(moved_by, 1.0);  // the shifts reached the output
+}
+
 // An untrained generator without a temporal encoder on the 42-vertex icosphere, seeded.
 Generator frame_independent(std::uint64_t seed) {
   torch::manual_seed(seed);
