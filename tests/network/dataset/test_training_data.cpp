@@ -12,44 +12,70 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/dataset/dataset.h"
 #include "tstn/network/dataset/dataset_examples.h"
+#include "tstn/network/dataset/body_rig.h"
 #include "tstn/network/model/runtime.h"
 #include "tstn/network/training/trainer.h"
 
 namespace tstn::network {
 namespace {
 
-TEST(TrainingOnData, BeatsCopyingTheIdentityOnValidation) {
+// The yardstick every learned method must beat is copying the pose source (issue 30: this test once
+// asked only to beat copying the identity, which pose-copy also beats). The structured generator
+// the shipped models use, trained briefly, must beat it on Val.
+TEST(TrainingOnData, BeatsCopyingThePoseOnValidation) {
   configure_cpu_runtime(0);
   test::TempDir dir;
   geometry::DatasetPlanOptions plan = test::small_plan(4, 2, {"walk", "squat"}, 12);
   plan.dynamics = true;
   geometry::generate_dataset(geometry::plan_dataset(plan), dir / "ds");
-  auto data = std::make_shared<DatasetExamples>(dir / "ds");
+  DatasetExampleOptions examples;
+  examples.window = 1;
+  examples.rest_identity = true;
+  auto data = std::make_shared<DatasetExamples>(dir / "ds", examples);
   ASSERT_GT(data->size(geometry::Split::kValidation), 0u);
 
-  // The baseline: the identity as it is, against every target frame.
-  double copy = 0;
+  // The baselines on the examples Trainer::validate uses: the pose frame, and the identity as it is.
+  double pose_copy = 0, identity_copy = 0;
   const std::size_t n = data->size(geometry::Split::kValidation);
   const std::size_t k = std::min<std::size_t>(32, n);
+  const auto rmsd_of = [](const torch::Tensor& a, const torch::Tensor& b) {
+    return (a - b).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
+  };
   for (std::size_t i = 0; i < k; ++i) {
     const Example e = data->get(geometry::Split::kValidation, i * n / k);
-    copy += (e.identity.unsqueeze(0) - e.target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
+    pose_copy += rmsd_of(e.pose, e.target);
+    identity_copy += rmsd_of(e.identity.unsqueeze(0), e.target);
   }
-  copy /= static_cast<double>(k);
+  pose_copy /= static_cast<double>(k);
+  identity_copy /= static_cast<double>(k);
 
   NetworkOptions net;
+  net.window = 1;
+  net.temporal = Temporal::kNone;
   net.width = 32;
-  net.global_hidden = 64;
-  net.lstm_hidden = 32;
-  net.lstm_layers = 1;
+  net.decoder = DecoderKind::kMlp;
+  net.output = OutputKind::kSkinned;
+  net.carry_source = true;
+  net.num_vertices = static_cast<int>(data->num_vertices());
+  const SkinningRig rig = dataset_rig(data->reader());
+  net.num_joints = rig.num_joints();
+  net.shape_components = static_cast<int>(rig.shape_basis.cols());
   TrainOptions train;
   train.epochs = 1;
   train.steps_per_epoch = 300;
+  train.batch = 8;
   train.validation_examples = 32;
+  train.schedule = LrSchedule::kCosine;
+  train.warmup_steps = 30;
+  train.weights.intrinsic = train.weights.extrinsic = train.weights.adversarial = 0;
   Trainer trainer(net, train, data);
+  trainer.generator()->set_rig(rig);
   trainer.run({}, {});
   const double rmsd = trainer.validate(32).first;
-  EXPECT_LT(rmsd, copy) << "network " << rmsd << " m, identity copied " << copy << " m";
+  EXPECT_LT(rmsd, pose_copy) << "network " << rmsd << " m, pose copied " << pose_copy << " m";
+  EXPECT_LT(pose_copy, identity_copy);  // the weaker yardstick, for the record
+  std::cout << "[ note ] Val RMSD: network " << rmsd << " m, pose-copy " << pose_copy << " m, identity-copy "
+            << identity_copy << " m\n";
 }
 
 TEST(TrainingOnData, ADamagedFrameIsRefusedBeforeTraining) {
