@@ -51,14 +51,18 @@ TEST(Trainer, TheDiscriminatorTrains) {
   Trainer t(tiny(), quick(1, 8), data);
   std::vector<torch::Tensor> before;
   for (const auto& p : t.discriminator()->parameters()) before.push_back(p.detach().clone());
-  double d_loss = 0;
-  t.run([&](int, const StepLosses& l) { d_loss = l.discriminator; }, {});
+  std::vector<double> d_losses;
+  t.run([&](int, const StepLosses& l) { d_losses.push_back(l.discriminator); }, {});
   double moved = 0;
   for (std::size_t k = 0; k < before.size(); ++k) {
     moved += (t.discriminator()->parameters()[k] - before[k]).abs().sum().item<double>();
   }
   EXPECT_GT(moved, 0.0);
-  EXPECT_GT(d_loss, 0.0);
+  // An untrained D is near chance on real and fake alike, so its first loss is the loss of a D that
+  // says 0.5 to everything (issue 30: `d_loss > 0` could not fail).
+  const double chance = discriminator_loss(torch::full({4, 1}, 0.5), torch::full({4, 1}, 0.5)).item<double>();
+  ASSERT_EQ(d_losses.size(), 8u);
+  EXPECT_NEAR(d_losses.front(), chance, 0.1 * chance);
   // Switching L_adv off leaves D untouched.
   TrainOptions off = quick(1, 3);
   off.weights.adversarial = 0;
@@ -82,8 +86,11 @@ TEST(Trainer, OneForwardServesBothUpdatesAsThePapersTwoForwardsDo) {
   const auto data = std::make_shared<MemoryExamples>(base.F, sequences, 4, items, items);
   NetworkOptions o = tiny();
   o.num_vertices = 42;
-  Trainer trainer(o, quick(1, 1), data);
-  torch::manual_seed(quick(1, 1).seed);  // the trainer's initialisation, in its order
+  // Weights other than 1, and L_vel on, so that a weight the step ignored would show (issue 30).
+  TrainOptions options = quick(1, 1);
+  options.weights = {1.3, 0.7, 0.4, 0.2, 5.0};
+  Trainer trainer(o, options, data);
+  torch::manual_seed(options.seed);  // the trainer's initialisation, in its order
   Generator g(o);
   Discriminator d(o);
   for (std::size_t k = 0; k < g->parameters().size(); ++k) {
@@ -104,8 +111,9 @@ TEST(Trainer, OneForwardServesBothUpdatesAsThePapersTwoForwardsDo) {
   d_opt.step();
   g_opt.zero_grad();
   const auto pred = g->forward(pose, identity);
-  (reconstruction_loss(pred, target) + intrinsic_loss(pred, identity, edges) + extrinsic_loss(pred, target, 2048, nullptr) +
-   generator_adversarial_loss(d->forward(pred.reshape({4, 42, 3}))))
+  (1.3 * reconstruction_loss(pred, target) + 0.7 * intrinsic_loss(pred, identity, edges) +
+   0.4 * extrinsic_loss(pred, target, 2048, nullptr) + 0.2 * generator_adversarial_loss(d->forward(pred.reshape({4, 42, 3}))) +
+   5.0 * velocity_loss(pred, target))
       .backward();
   // Adam's first step moves every weight by about the rate, whatever the size of its gradient, so
   // weights whose gradient is rounding noise (the biases in front of an instance norm, zero in
@@ -132,14 +140,22 @@ TEST(Trainer, OneForwardServesBothUpdatesAsThePapersTwoForwardsDo) {
   EXPECT_FALSE(torch::equal(g->parameters()[0], Generator(o)->parameters()[0]));
 }
 
-TEST(Trainer, TrainingLowersTheValidationError) {
+// Against a yardstick, not only an untrained network (issue 30): 300 steps must beat copying the
+// pose, on the examples validate() reads.
+TEST(Trainer, TrainingBeatsCopyingThePose) {
   const auto data = synthetic();
+  const std::size_t n = data->size(geometry::Split::kValidation), k = std::min<std::size_t>(8, n);
+  double pose_copy = 0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Example e = data->get(geometry::Split::kValidation, i * n / k);
+    pose_copy += (e.pose - e.target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>() / static_cast<double>(k);
+  }
   Trainer t(tiny(), quick(1, 1), data);
   const double before = t.validate(8).first;
-  TrainOptions longer = quick(1, 300);
-  Trainer u(tiny(), longer, data);
+  Trainer u(tiny(), quick(1, 300), data);
   u.run({}, {});
   const double after = u.validate(8).first;
+  EXPECT_LT(after, pose_copy) << "untrained " << before << ", trained " << after << ", pose-copy " << pose_copy;
   EXPECT_LT(after, 0.7 * before) << before << " -> " << after;
 }
 
