@@ -7,7 +7,8 @@ find_package(Threads REQUIRED)
 if(TSTN_SANITIZE)
   # The sanitized build has no Boost or FLANN: geometry, evaluation, the methods without the network,
   # and the adapters (PCL's common component). libtorch is used only by the network model library
-  # and the checkpoint loader's fuzz target; the library itself is not instrumented.
+  # (instrumented like every tstn target) and the checkpoint loader's fuzz target; Debian's libtorch
+  # itself is not instrumented.
   find_package(CGAL REQUIRED)
   find_package(PCL 1.12 REQUIRED COMPONENTS common)
   find_package(nlohmann_json 3.10 REQUIRED)

@@ -4,8 +4,9 @@ include(GNUInstallDirs)
 
 # The TransferMethod interface, the registry of methods, the shipped model's location, and the
 # evaluation protocol over registered methods. libtorch stays in network_method.cpp; the sanitized
-# build (TSTN_SANITIZE, no libtorch) registers the network methods all the same, and creating one
-# says that this build leaves them out (network_unavailable.cpp).
+# build (TSTN_SANITIZE, whose methods do not link libtorch; only the network model library and the
+# checkpoint fuzz target do) registers the network methods all the same, and creating one says that
+# this build leaves them out (network_unavailable.cpp).
 if(TSTN_SANITIZE)
   set(tstn_network_methods network_unavailable.cpp)
 else()
@@ -32,7 +33,7 @@ tstn_module(tstn_pcl ALIAS tstn::pcl SUBJECT pcl SOURCES fit_template.cpp polygo
 target_include_directories(tstn_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(tstn_pcl PUBLIC tstn_methods tstn::geometry_fitting ${PCL_COMMON_LIBRARIES})
 
-# The sanitized build stops here: the adapters' suite runs under the sanitizers without libtorch.
+# The sanitized build stops here: the adapters' suite runs under the sanitizers without the network.
 if(TSTN_SANITIZE)
   return()
 endif()

@@ -37,13 +37,12 @@ if [ ! -f "$work/seeds/.done" ] || [ "$build/tests/fuzz/fuzz_seeds" -nt "$work/s
 fi
 mkdir -p "$work/corpus/$target" "$work/artifacts"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp"
+export LSAN_OPTIONS="suppressions='$root/tests/fuzz/lsan.supp'"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The checkpoint target holds libtorch and its 4.7 KB leak on each refused zip (tests/fuzz/lsan.supp):
-# 703 MB after 1 minute, 906 MB after 5. Its RSS limit is higher; a single allocation is held to
-# 256 MB in every target.
+# The checkpoint target starts at about 730 MB (libtorch and its corpus under ASan) and reached 906 MB
+# in a 5-minute run: its RSS limit is higher. A single allocation is held to 256 MB in every target.
 rss_limit=1024
-[ "$target" = checkpoint ] && rss_limit=3072
+[ "$target" = checkpoint ] && rss_limit=2048
 start=$(date +%s)
 "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -runs="$runs_limit" -timeout=10 -malloc_limit_mb=256 -rss_limit_mb="$rss_limit" \
   -print_final_stats=1 -artifact_prefix="$work/artifacts/$target-" "$work/corpus/$target" "$work/seeds/$target" \

@@ -2,7 +2,8 @@
 # Sets up tstn on a Debian 12 machine and runs it:
 #   scripts/setup.sh demo   install the Debian packages, build Release in build/, run `tstn demo`
 #   scripts/setup.sh test   the same setup, then the whole test suite with ctest, and the suites
-#                           without libtorch under ASan and UBSan with 30 s of each fuzz target
+#                           without libtorch and the checkpoint loader under ASan and UBSan with
+#                           30 s of each fuzz target
 #   scripts/setup.sh build  the setup alone
 # Idempotent: installed packages are skipped and the build is incremental.
 set -euo pipefail

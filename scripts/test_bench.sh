@@ -27,6 +27,8 @@ if python3 -c 'import torch' 2>/dev/null || /usr/bin/python3 -c 'import torch' 2
   has '"twin_same_parameters": true' "$work/network.json"
   has '"twin_step_ratio"' "$work/network.json"
 else
+  # CI (TSTN_CI=1) installs python3-torch: there the twin must run.
+  [ "${TSTN_CI:-}" != 1 ] || fail "TSTN_CI=1 but no python3 has torch: the twin's architecture check did not run"
   has '"twin_skipped": ".*apt-get install python3-torch' "$work/network.json"
 fi
 # A Python without torch: the twin column is skipped with the way to get it, the figures stay.
@@ -51,8 +53,10 @@ python3 - "$work/fitting.json" <<'PY' || fail "bench fitting's figures are out o
 import json, sys
 figures = json.load(open(sys.argv[1]))["figures"]["procedural_600"]
 for scan in ("clean", "noise_holes", "cloud"):
-    assert figures[scan]["rmsd_mm"] < 8 and not figures[scan]["poor"], scan
-assert figures["transfer"]["dt"]["from_fit_mm"] < 5, "transfer"
+    if not (figures[scan]["rmsd_mm"] < 8 and not figures[scan]["poor"]):
+        sys.exit(f"{scan}: {figures[scan]}")
+if not figures["transfer"]["dt"]["from_fit_mm"] < 5:
+    sys.exit(f"transfer: {figures['transfer']}")
 PY
 
 set +e

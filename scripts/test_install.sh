@@ -28,6 +28,7 @@ for example in cgal_pipeline pcl_pipeline fit_scan; do
     -DCMAKE_PREFIX_PATH="$prefix" > "$work/configure-$example.log"
   cmake --build "$work/build-$example" > "$work/build-$example.log"
 done
+rm -rf "$work"/out-*  # a fixed work folder (ctest's) keeps the last run's outputs
 # Each example's figures are held to bounds, and the two adapters' dt results to each other (issue 30:
 # the checks once counted files, and accepted cpst's success and failure alike).
 "$work/build-cgal_pipeline/cgal_pipeline" dt "$work/identity.off" "$work/source_rest.off" "$work/motion" \
@@ -40,7 +41,7 @@ status=0
   "$work/out-cpst" 2> "$work/cpst.err" || status=$?
 # cpst needs body parts, which plain meshes lack: a clear error (exit 1) is the expected answer here.
 test "$status" -eq 1 || { echo "pcl_pipeline cpst: exit $status, expected 1" >&2; cat "$work/cpst.err" >&2; exit 1; }
-grep -q 'part' "$work/cpst.err" || { echo "pcl_pipeline cpst: the error does not name body parts:" >&2; cat "$work/cpst.err" >&2; exit 1; }
+grep -q 'body parts' "$work/cpst.err" || { echo "pcl_pipeline cpst: the error does not name body parts:" >&2; cat "$work/cpst.err" >&2; exit 1; }
 test ! -e "$work/out-cpst" || { echo "pcl_pipeline cpst: a refused transfer left $work/out-cpst" >&2; exit 1; }
 "$work/build-pcl_pipeline/pcl_pipeline" dt "$work/identity.off" "$work/source_rest.off" "$work/motion" "$work/out-pcl"
 "$tstn" compare "$work/out-pcl" "$work/out-cgal" --max-rmsd 1e-6 -q ||

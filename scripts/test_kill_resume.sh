@@ -16,21 +16,24 @@ train=(train --data "$work/data" --epochs 12 --steps 8 --width 16 --global-hidde
        --validation 4 --threads 1 --seed 3)
 "$tstn" "${train[@]}" --out "$work/whole.pt" -q > /dev/null
 
-# Each start is killed once it has logged one more epoch than it started with (so that a checkpoint
-# to resume from exists), after a random 0 to 0.4 s more: in a step, or in the next epoch's log and
-# checkpoint write. Timers alone once killed before the first checkpoint, or missed a fast run
-# (issue 30).
+# Each start is killed once it has logged one more epoch than it started with and written that
+# epoch's checkpoint (the log line comes first), after a random 0 to 0.4 s more: in a step, or in the
+# next epoch's log and checkpoint write. Timers alone once killed before the first checkpoint, or
+# missed a fast run (issue 30).
 lines() { if [ -f "$work/cut.pt.jsonl" ]; then wc -l < "$work/cut.pt.jsonl"; else echo 0; fi; }
+saved() { [ -f "$work/cut.pt" ] && [ "$work/cut.pt" -nt "$work/start.marker" ]; }
 kills=0
 resumed=0
 for attempt in $(seq 1 40); do
   resume=()
   [ -f "$work/cut.pt" ] && resume=(--resume)
   before=$(lines)
+  touch "$work/start.marker"
+  sleep 0.01  # so that a checkpoint written after the marker is strictly newer
   "$tstn" "${train[@]}" --out "$work/cut.pt" "${resume[@]}" > "$work/run.out" 2>&1 &
   pid=$!
   waited=0
-  while kill -0 "$pid" 2> /dev/null && [ "$(lines)" -le "$before" ]; do
+  while kill -0 "$pid" 2> /dev/null && { [ "$(lines)" -le "$before" ] || ! saved; }; do
     sleep 0.05
     waited=$((waited + 1))
     [ "$waited" -le 6000 ] || { kill -9 "$pid"; echo "kill_resume: no epoch logged in 300 s (seed $seed)" >&2; exit 1; }

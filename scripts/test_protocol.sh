@@ -17,11 +17,15 @@ sleep 1
 start=$(date +%s)
 "$here/benchmark.sh" --scale tiny --out "$out" --tstn "$tstn" >> "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 echo "resumed run: $(( $(date +%s) - start )) s"
-rewritten=$(find "$out/data" "$out/ood" "$out/runs" -type f -newer "$out.marker" ! -name '*.log' | head -5)
+rewritten=$(find "$out/data" "$out/ood" "$out/runs" -type f -newer "$out.marker" ! -name '*.log')
 test -z "$rewritten" || { echo "the resumed run wrote again: $rewritten"; exit 1; }
-# Each training's console log keeps the first run's output and adds the resumed start.
+# Each training's console log keeps the first run's output (which does not start with a resume)
+# and adds the resumed one: two "trained" lines, one "resumed".
 for log in "$out"/runs/*.log; do
-  grep -q '^trained ' "$log" && grep -q '^tstn: resumed ' "$log" || { echo "$log lacks the first run or the resumed one"; cat "$log"; exit 1; }
+  if [ "$(grep -c '^trained ' "$log")" -ne 2 ] || [ "$(grep -c '^tstn: resumed ' "$log")" -ne 1 ] ||
+     head -n 1 "$log" | grep -q '^tstn: resumed '; then
+    echo "$log does not hold the first run and then the resumed one:"; cat "$log"; exit 1
+  fi
 done
 rm -f "$out.marker"
 for table in table1 table2 table3; do
@@ -35,17 +39,21 @@ test -s "$out/tables/curves_val_rmsd.png"
 # pose on Val.
 python3 - "$out/tables/table1/table.json" <<'PY' || exit 1
 import json, math, sys
+def check(holds, message):
+    if not holds:
+        sys.exit("table1: " + message)
 table = json.load(open(sys.argv[1]))
 rows = {r["metric"]: r["values"] for r in table["rows"]}
 bad = [(m, meth, split, v) for m, values in rows.items() if m != "time" for meth, splits in values.items()
        for split, v in splits.items() if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0]
-assert not bad, f"table1: figures that are not finite non-negative numbers: {bad[:5]}"
+check(not bad, f"figures that are not finite non-negative numbers: {bad[:5]}")
 for metric in ("HDF", "RMSD", "velocity L2", "velocity direction"):
     for split in table["splits"]:
-        assert rows[metric]["truth"][split] == 0, f"table1: the truth's {metric} on {split} is {rows[metric]['truth'][split]}"
+        check(rows[metric]["truth"][split] == 0, f"the truth's {metric} on {split} is {rows[metric]['truth'][split]}")
 for split in table["splits"]:
-    assert rows["edge error"]["identity-copy"][split] < 1e-9, "table1: identity-copy changes edge lengths"  # percent; 6e-15 of rounding
-assert rows["RMSD"]["dt"]["Val"] < rows["RMSD"]["pose-copy"]["Val"], "table1: dt does not beat pose-copy on Val"
+    # percent; 6e-15 of rounding when written
+    check(rows["edge error"]["identity-copy"][split] < 1e-9, "identity-copy changes edge lengths")
+check(rows["RMSD"]["dt"]["Val"] < rows["RMSD"]["pose-copy"]["Val"], "dt does not beat pose-copy on Val")
 print("table1: every figure finite, the oracles hold")
 PY
 # The out-of-distribution table: the structured generator and the baselines on unseen random motions.

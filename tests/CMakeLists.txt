@@ -1,5 +1,6 @@
 # The GoogleTest suite mirrors the module tree: tests/<module>/<subject>/, one executable per subject
-# target. Tests that read ../shared/data skip with a message when it is absent; TSTN_SHARED_DATA
+# target. Tests that read ../shared/data skip with a message when it is absent (fail under TSTN_CI=1,
+# as in .ci/run); TSTN_SHARED_DATA
 # overrides where they look.
 include(GoogleTest)
 
@@ -87,11 +88,10 @@ add_test(NAME cli.bad_option_exits_2
 add_test(NAME cli.missing_file_exits_1
   COMMAND sh -c "\"$0\" info no-such-file.obj; test $? -eq 1" $<TARGET_FILE:tstn>)
 add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --frames 8 --vertices 800)
-# `tstn bench` runs tstn-bench: its help comes back through the front.
-# The front forwards `bench` to tstn-bench: exit 0 and tstn-bench's own help, not the front's error
-# (which names "tstn bench" too; issue 30: a PASS_REGULAR_EXPRESSION ignored the exit status).
+# The front forwards `bench` to tstn-bench: exit 0 and tstn-bench's own help (its suites), not the
+# front's error or overview (issue 30: a PASS_REGULAR_EXPRESSION ignored the exit status).
 add_test(NAME cli.bench_forwards
-  COMMAND bash -c "out=$(\"$0\" bench --help) && grep -q 'print speed and memory figures (medians)' <<< \"$out\"" $<TARGET_FILE:tstn>)
+  COMMAND bash -c "out=$(\"$0\" bench --help) && grep -q 'bodies|network|evaluation|distributed|transfer|startup|fitting' <<< \"$out\"" $<TARGET_FILE:tstn>)
 set_tests_properties(cli.bench_forwards PROPERTIES LABELS unit)
 # The bench suites' JSON, the PyTorch twin's architecture check and the transfer suite, at toy sizes.
 add_test(NAME bench.suites

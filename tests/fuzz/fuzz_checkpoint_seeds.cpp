@@ -3,6 +3,7 @@
 //   fuzz_checkpoint_seeds DIR
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 
 #include "tstn/geometry/mesh/primitives.h"
 #include "tstn/network/model/checkpoint.h"

@@ -67,21 +67,19 @@ inline std::optional<std::filesystem::path> shared_data() {
   return std::nullopt;
 }
 
-// Whether this is CI ($CI set, and not "0" or "false"), where ../shared/data is always beside the
-// clone: a test that needs it fails there when it is missing, rather than skip and stop running
-// unseen (issue 30).
+// Whether this is the project's CI ($TSTN_CI=1, which .ci/run exports), where ../shared/data is
+// always beside the clone: a test that needs it fails there when it is missing, rather than skip and
+// stop running unseen (issue 30). The generic $CI is not used: hosted runners set it on their own.
 inline bool under_ci() {
-  const char* env = std::getenv("CI");
-  if (env == nullptr) return false;
-  const std::string value = env;
-  return !value.empty() && value != "0" && value != "false";
+  const char* env = std::getenv("TSTN_CI");
+  return env != nullptr && std::string(env) == "1";
 }
 
 #define TSTN_REQUIRE_SHARED_DATA(var)                                                      \
   const auto var##_opt = ::tstn::test::shared_data();                                      \
   if (!var##_opt && ::tstn::test::under_ci()) {                                            \
     FAIL() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT                    \
-              ") under CI=" << std::getenv("CI") << ", where it is always beside the clone";  \
+              ") under TSTN_CI=1, where it is always beside the clone";                   \
   }                                                                                        \
   if (!var##_opt) {                                                                        \
     GTEST_SKIP() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT               \

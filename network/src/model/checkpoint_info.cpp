@@ -8,6 +8,10 @@
 
 namespace tstn::network {
 
+namespace {
+constexpr std::size_t kMaxBodyLength = 4096;  // longer than any path a --body names
+}  // namespace
+
 std::string encode_checkpoint_info(const CheckpointInfo& info) {
   const NetworkOptions& o = info.network;
   std::ostringstream s;
@@ -80,9 +84,9 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
     info.body = kv.count("body") ? kv["body"] : "";
     // The body is shown in messages as a --body argument to give, so it is refused, not escaped,
     // when it could not be one: a control character, or longer than any path.
-    if (info.body.size() > 4096 || geometry::internal::has_control_characters(info.body)) {
+    if (info.body.size() > kMaxBodyLength || geometry::internal::has_control_characters(info.body)) {
       throw ModelError("the checkpoint's body (" + geometry::internal::printable(info.body) +
-                           ") holds control characters or is over 4096 characters",
+                           ") holds control characters or is over " + std::to_string(kMaxBodyLength) + " characters",
                        {file}, "the file is damaged; train again");
     }
     info.decimate = kv.count("decimate") ? std::stoi(kv["decimate"]) : 0;

@@ -1,4 +1,4 @@
-// The network methods in a build without libtorch (the sanitized build, TSTN_SANITIZE): the
+// The network methods in a build whose methods have no network (the sanitized build, TSTN_SANITIZE): the
 // registry keeps its entries and metadata, and creating one says why it cannot run.
 #include "network_method.h"
 

@@ -11,8 +11,8 @@
 #include "small_dataset.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/dataset/dataset.h"
-#include "tstn/network/dataset/dataset_examples.h"
 #include "tstn/network/dataset/body_rig.h"
+#include "tstn/network/dataset/dataset_examples.h"
 #include "tstn/network/model/runtime.h"
 #include "tstn/network/training/trainer.h"
 

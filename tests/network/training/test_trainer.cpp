@@ -371,7 +371,9 @@ TEST(Checkpoints, ABodyThatCouldNotBeAnArgumentIsDamage) {
   info.network.num_vertices = 40;
   info.body = "procedural:1000";
   EXPECT_EQ(decode_checkpoint_info(encode_checkpoint_info(info), "m.pt").body, "procedural:1000");
-  for (const std::string& bad : {std::string("procedural\x01\x1b[2J"), std::string(5000, 'a')}) {
+  info.body = "makehuman:" + std::string(4086, 'a');  // 4,096 characters: the longest kept
+  EXPECT_EQ(decode_checkpoint_info(encode_checkpoint_info(info), "m.pt").body.size(), 4096u);
+  for (const std::string& bad : {std::string("procedural\x01\x1b[2J"), "makehuman:" + std::string(4087, 'a')}) {
     info.body = bad;
     expect_error<ModelError>([&] { decode_checkpoint_info(encode_checkpoint_info(info), "m.pt"); },
                              {"m.pt", "the checkpoint's body"});

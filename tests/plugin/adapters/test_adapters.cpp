@@ -227,12 +227,8 @@ TEST(CgalAdapter, FitsTheTemplateToASurfaceMeshScan) {
   for (auto v : fitted.vertices()) EXPECT_EQ(residual[v], fit.report.residual(i++));
 }
 
-TEST(PclAdapter, FitsTheTemplateToAPointCloudAndDropsInvalidPoints) {
-  const geometry::Mesh truth = fitting_truth();
-  geometry::SyntheticScanOptions o;
-  o.cloud_points = 8000;
-  o.cloud_normals = true;
-  const geometry::Scan sampled = geometry::synthetic_scan(truth, o);
+// The fitting truth sampled as a PCL cloud with normals, and one point of NaN after them.
+::pcl::PointCloud<::pcl::PointNormal> cloud_with_an_invalid_point(const geometry::Scan& sampled) {
   ::pcl::PointCloud<::pcl::PointNormal> cloud;
   for (Eigen::Index i = 0; i < sampled.points.rows(); ++i) {
     ::pcl::PointNormal p;
@@ -247,18 +243,36 @@ TEST(PclAdapter, FitsTheTemplateToAPointCloudAndDropsInvalidPoints) {
   ::pcl::PointNormal invalid;
   invalid.x = invalid.y = invalid.z = std::numeric_limits<float>::quiet_NaN();
   cloud.push_back(invalid);
-  const geometry::Scan scan = tstn::pcl::to_scan(cloud);
+  return cloud;
+}
+
+geometry::Scan sampled_truth() {
+  geometry::SyntheticScanOptions o;
+  o.cloud_points = 8000;
+  o.cloud_normals = true;
+  return geometry::synthetic_scan(fitting_truth(), o);
+}
+
+// The conversions apart from the fit, so that they also run under the sanitizers, where the fits
+// are left out (scripts/sanitize.sh).
+TEST(PclAdapter, ToScanDropsInvalidPointsKeepsNormalsAndRefusesNoFinitePoint) {
+  const geometry::Scan sampled = sampled_truth();
+  const geometry::Scan scan = tstn::pcl::to_scan(cloud_with_an_invalid_point(sampled));
   EXPECT_EQ(scan.points.rows(), sampled.points.rows());
   EXPECT_TRUE(scan.oriented);  // the cloud's own normals
-  const geometry::FitTemplateResult fit = tstn::pcl::fit_template(body(), cloud);
-  EXPECT_LT(rmsd(fit.fitted.V, truth.V), 0.008);
+  EXPECT_LT((scan.points - sampled.points).cwiseAbs().maxCoeff(), 1e-6);
   // A PolygonMesh with no polygons is a bare cloud; one with no finite point is refused.
-  ::pcl::PolygonMesh bare = tstn::pcl::to_polygon_mesh(truth);
+  ::pcl::PolygonMesh bare = tstn::pcl::to_polygon_mesh(fitting_truth());
   bare.polygons.clear();
   EXPECT_TRUE(tstn::pcl::to_scan(bare).is_point_cloud());
   ::pcl::PointCloud<::pcl::PointXYZ> none;
   none.push_back(::pcl::PointXYZ(std::nanf(""), 0.0f, 0.0f));
   expect_error<InvalidInput>([&] { tstn::pcl::to_scan(none, "the kinect cloud"); }, {"the kinect cloud", "no point with finite"});
+}
+
+TEST(PclAdapter, FitsTheTemplateToAPointCloudAndDropsInvalidPoints) {
+  const geometry::FitTemplateResult fit = tstn::pcl::fit_template(body(), cloud_with_an_invalid_point(sampled_truth()));
+  EXPECT_LT(rmsd(fit.fitted.V, fitting_truth().V), 0.008);
 }
 
 }  // namespace
