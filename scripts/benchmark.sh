@@ -18,7 +18,8 @@
 # L_vel at weight 30. "paper" is the paper's configuration (SPAdaIN decoder, absolute output, every
 # loss) at the same budget, so that each change is measured against it. "skinned" is the structured
 # generator of issue 27 (--output skinned: joint rotations pose the identity's rest through the
-# body's skinning, plus a bounded residual), single-frame and temporal.
+# body's skinning, plus a bounded residual), single-frame and temporal; "carry" is it with
+# --carry-source (the shipped models' recipe: the source's estimated rest carries its own motion).
 #
 # The training motions are the CMU clips of the training subjects and 40 random motions
 # (random:1 to random:40); Val is CMU subjects 6 and 131. A second dataset, ood, holds random
@@ -111,6 +112,8 @@ configs=(
   "skinned_s1:${skinned[*]} --window 1 --temporal none --batch 8 --seed 1"
   "skinned_s2:${skinned[*]} --window 1 --temporal none --batch 8 --seed 2"
   "skinned_t4:${skinned[*]} --window 4 --temporal pointwise --lstm-hidden 128 --lstm-layers 1 --batch 2 --w-vel 30 --seed 1"
+  "carry_s1:${skinned[*]} --carry-source --window 1 --temporal none --batch 8 --seed 1"
+  "carry_s2:${skinned[*]} --carry-source --window 1 --temporal none --batch 8 --seed 2"
 )
 # Up to --jobs trainings at once; each resumes from its checkpoint when one exists. A failed one
 # fails the script once every other has finished.
@@ -156,7 +159,8 @@ evaluate() {
   mv "$out/tables/$table.partial" "$out/tables/$table"
 }
 networks=("$(m TSTN_s1 tstn_s1)" "$(m TSTN_s2 tstn_s2)" npt1=npt:"$out/runs/npt_s1.pt" npt2=npt:"$out/runs/npt_s2.pt"
-          "$(m paper paper_s1)" "$(m skinned1 skinned_s1)" "$(m skinned2 skinned_s2)" "$(m skinned_T4 skinned_t4)")
+          "$(m paper paper_s1)" "$(m skinned1 skinned_s1)" "$(m skinned2 skinned_s2)" "$(m skinned_T4 skinned_t4)"
+          "$(m carry1 carry_s1)" "$(m carry2 carry_s2)")
 evaluate table1 --title "Table 1: TSTN, the single-frame network and the optimisation baselines" "${networks[@]}" dt cpst truth
 TSTN_DATA=$ood evaluate table1_ood --title "Table 1 on random motions no training set uses (Val identities)" --splits val \
   --heat-maps 0 --no-contacts "${networks[@]}" dt truth

@@ -153,6 +153,8 @@ tmp=$out.partial.$$
   echo
   spread skinned1 skinned2
   echo
+  spread carry1 carry2
+  echo
   echo "## Table 2: loss ablation"
   echo
   table_md table2

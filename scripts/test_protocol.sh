@@ -59,14 +59,15 @@ PY
 # The out-of-distribution table: the structured generator and the baselines on unseen random motions.
 test -s "$out/tables/table1_ood/table.md" || { echo "missing $out/tables/table1_ood/table.md"; exit 1; }
 grep -q "| skinned1 Val |" "$out/tables/table1_ood/table.md" || { echo "table1_ood lacks the skinned column"; exit 1; }
+grep -q "| carry1 Val |" "$out/tables/table1_ood/table.md" || { echo "table1_ood lacks the carry-source column"; exit 1; }
 grep -q "Table 2: loss ablation" "$out/tables/table2/table.md"
 # results.md: every table, both seed-spread tables, every training log, and a heat map that exists.
 for text in "Table 1: TSTN" "Table 2: loss ablation" "Table 3: window length" "| HDF (cm) | Val |" \
-    "| npt1 | npt2 |" "| skinned1 | skinned2 |" "Out of distribution" "| T5 | 1 | 2 |" \
+    "| npt1 | npt2 |" "| skinned1 | skinned2 |" "| carry1 | carry2 |" "Out of distribution" "| T5 | 1 | 2 |" \
     "<!-- end of the generated part -->"; do
   grep -qF "$text" "$out/results.md" || { echo "results.md lacks \"$text\""; exit 1; }
 done
-test "$(grep -c '^| HDF (cm) | Val |' "$out/results.md")" -eq 3  # the three seed-spread tables
+test "$(grep -c '^| HDF (cm) | Val |' "$out/results.md")" -eq 4  # the four seed-spread tables
 image=$(sed -n 's/^!\[[^]]*\](\(results\/[^)]*_dt\.png\))$/\1/p' "$out/results.md")
 test -s "$out/$image" || { echo "results.md shows a heat map that is not there: $image"; exit 1; }
 # A regeneration keeps what was written by hand after the marker; an unfinished run is refused.
