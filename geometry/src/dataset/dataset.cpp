@@ -281,10 +281,6 @@ std::vector<double> sample_shape(const std::string& body, std::mt19937_64& g) {
   return beta;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::string motion_name(const std::string& source) {
   std::string n = fs::path(source).stem().string();
@@ -394,11 +390,11 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
     if (fs::is_directory(s, ec)) {
       std::vector<std::string> found;
       for (const auto& e : fs::directory_iterator(s)) {
-        if (e.is_regular_file() && lower(e.path().extension().string()) == ".bvh") found.push_back(e.path().string());
+        if (e.is_regular_file() && internal::lower_extension(e.path()) == ".bvh") found.push_back(e.path().string());
       }
       if (found.empty()) throw InvalidInput("the folder holds no .bvh files", {s});
       files.insert(files.end(), found.begin(), found.end());
-    } else if (const std::string ext = lower(fs::path(s).extension().string()); ext == ".bvh" || ext == ".npz") {
+    } else if (const std::string ext = internal::lower_extension(s); ext == ".bvh" || ext == ".npz") {
       files.push_back(s);
     } else {
       throw InvalidInput("unknown motion source '" + s + "'", {},

@@ -1,25 +1,15 @@
 #include "tstn/geometry/io/mesh_io.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 #include "mesh_formats.h"
 #include "tstn/geometry/core/internal/read_file.h"
 #include "tstn/geometry/mesh/validate_mesh.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 
 namespace tstn::geometry {
-namespace {
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-}  // namespace
+using internal::lower_extension;
 
 bool is_mesh_path(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);

@@ -351,9 +351,7 @@ class PcdParser {
 }  // namespace
 
 bool is_point_cloud_path(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".pcd";
+  return internal::lower_extension(path) == ".pcd";
 }
 
 PointCloudFile parse_pcd(std::string_view bytes, const std::string& name) { return PcdParser(bytes, name).parse(); }

@@ -250,9 +250,7 @@ SequenceSourceKind sequence_source_kind(const std::string& source) {
     }
     return SequenceSourceKind::kPattern;
   }
-  std::string ext = fs::path(source).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  const std::string ext = internal::lower_extension(source);
   if (ext == ".txt" || ext == ".lst") return SequenceSourceKind::kList;
   return SequenceSourceKind::kFolder;
 }

@@ -191,7 +191,7 @@ std::vector<std::string> name_parts(std::string_view name) {
   std::string cur;
   auto flush = [&] {
     if (cur.empty()) return;
-    std::transform(cur.begin(), cur.end(), cur.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    cur = internal::ascii_lower(std::move(cur));
     // Lower-case compounds: 3ds Max's "lowerneck", "lowerback".
     for (const char* prefix : {"lower", "upper", "left", "right"}) {
       const std::size_t n = std::char_traits<char>::length(prefix);

@@ -10,6 +10,7 @@
 #include "tstn/geometry/motion/procedural_clips.h"
 #include "tstn/geometry/motion/random_motion.h"
 #include "tstn/geometry/motion/retarget.h"
+#include "tstn/geometry/core/internal/text_parse.h"
 
 namespace tstn::geometry {
 
@@ -42,8 +43,7 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
   } else if (const auto seed = random_motion_seed(source)) {
     m = random_motion(*seed, clip_options(options));
   } else {
-    std::string ext = std::filesystem::path(source).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = internal::lower_extension(source);
     if (ext == ".npz") {
       AmassReadOptions amass;
       // A SMPL-family body is the skeleton the motion was captured on.

@@ -18,14 +18,8 @@
 namespace tstn::network::internal {
 namespace {
 
+using geometry::internal::ascii_lower;
 using geometry::internal::printable;
-
-std::string ascii_lower(std::string s) {
-  for (char& c : s) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return s;
-}
 
 constexpr int kMaxDepth = 100;
 constexpr const char* kDamaged = "the file is damaged or was not written by tstn; train again or restore it";

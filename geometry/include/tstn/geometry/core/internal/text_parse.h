@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,17 @@ bool parse_int(std::string_view token, Int& value) {
   const auto result = std::from_chars(token.data(), end, value);
   return result.ec == std::errc() && result.ptr == end;
 }
+
+// `text` with A to Z lowered, whatever the locale: extensions and names compared without case.
+inline std::string ascii_lower(std::string text) {
+  for (char& c : text) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return text;
+}
+
+// A path's extension in lower case: ".PLY" reads as ".ply".
+inline std::string lower_extension(const std::filesystem::path& path) { return ascii_lower(path.extension().string()); }
 
 // Whether `text` holds an ASCII control character (below 0x20, or DEL): a name with one cannot go
 // on a line of a text file, or be shown as it is.
