@@ -37,24 +37,28 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// The file and line of the map's pair for body joint `joint` (issue 29, defect 26: errors name the
+// map's line where there is one), or `otherwise` for a map given in code.
+ErrorLocation map_line(const RetargetOptions& options, const std::string& joint, const ErrorLocation& otherwise) {
+  const auto line = options.joint_map_lines.find(joint);
+  return line != options.joint_map_lines.end() ? line->second : otherwise;
+}
+
 // For each body joint, the source joint it follows (-1: none): the guessed map with the given one
 // over it. Every problem goes into one message.
 std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, const RetargetOptions& options) {
   const Skeleton& source = motion.skeleton;
   JointMapGuess guess = guess_joint_map(body, source);
   for (const auto& [b, m] : options.joint_map) {
-    // Issue 29, defect 26: the error names the map's line where there is one, not the motion.
-    const auto line = options.joint_map_lines.find(b);
-    const ErrorLocation where = line != options.joint_map_lines.end() ? line->second : ErrorLocation{};
     if (body.find(b) < 0) {
       throw InvalidInput("the joint map names the body joint " + internal::printable(b) + ", which the " +
                              options.body_name + " skeleton lacks",
-                         where, "its joints are: " + joined(body.names));
+                         map_line(options, b, {}), "its joints are: " + joined(body.names));
     }
     if (!m.empty() && source.find(m) < 0) {
       throw InvalidInput("the joint map names the motion's joint " + internal::printable(m) + " (for " +
                              internal::printable(b) + "), which the motion lacks",
-                         where.file.empty() ? ErrorLocation{motion.source} : where,
+                         map_line(options, b, {motion.source}),
                          "the joints of the motion" +
                              (motion.source.empty() ? std::string() : " " + internal::printable(motion.source)) +
                              " are: " + joined(source.names));
@@ -78,10 +82,9 @@ std::vector<int> resolve_joints(const Motion& motion, const Skeleton& body, cons
   }
   // Issue 29, defect 19: a map line "pelvis -" left the root unmapped, and -1 became an index.
   if (src[0] < 0) {
-    const auto line = options.joint_map_lines.find(body.names[0]);
     throw InvalidInput("the joint map leaves the body's root joint " + body.names[0] +
                            " unmapped, but the root carries the motion's translation",
-                       line != options.joint_map_lines.end() ? line->second : ErrorLocation{motion.source},
+                       map_line(options, body.names[0], {motion.source}),
                        "map " + body.names[0] + " to the motion's root joint (" + source.names[0] + ")");
   }
   return src;
