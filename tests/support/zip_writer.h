@@ -20,6 +20,14 @@ struct ZipOut {
   std::uint64_t inflated_size = 0;
 };
 
+// `text` as one deflate block of type "stored" (final, type 0: LEN, ~LEN, then the bytes; at most
+// 65,535 of them), so that a test can write a deflated record without zlib.
+inline std::string deflated_as_stored(const std::string& text) {
+  const std::string head = {'\x01', static_cast<char>(text.size() & 0xff), static_cast<char>(text.size() >> 8),
+                            static_cast<char>(~text.size() & 0xff), static_cast<char>((~text.size() >> 8) & 0xff)};
+  return head + text;
+}
+
 inline std::uint32_t crc32_of(const std::string& data) {
   std::uint32_t c = 0xFFFFFFFFu;
   for (unsigned char b : data) {

@@ -7,6 +7,7 @@
 
 #include "test_support.h"
 #include "torch_pickle.h"
+#include "zip_writer.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/internal/checkpoint_records.h"
 
@@ -194,11 +195,8 @@ TEST(CheckpointCode, StoredCodeIsCheckedWithTheArchiveAndDeflatedCodeListed) {
   records.back().data += "  def forward(self) -> int:\n    return 1\n";
   expect_error<ModelError>([&] { check_checkpoint_records(archive_with(good_tensors(), records), "m.pt"); },
                            {"archive/code/__torch__.py", "defines a method"});
-  // Deflate's stored block (final, type 0): LEN, ~LEN, then the bytes.
   const std::string code = kTstnCode;
-  std::string block = {'\x01', static_cast<char>(code.size() & 0xff), static_cast<char>(code.size() >> 8),
-                       static_cast<char>(~code.size() & 0xff), static_cast<char>((~code.size() >> 8) & 0xff)};
-  records.back() = {"archive/code/__torch__.py", code, block + code, true};
+  records.back() = {"archive/code/__torch__.py", code, test::deflated_as_stored(code), true};
   const auto deflated = check_checkpoint_records(archive_with(good_tensors(), records), "m.pt");
   EXPECT_EQ(deflated.code_records, 0);
   EXPECT_EQ(deflated.deflated_code, std::vector<std::string>{"code/__torch__.py"});

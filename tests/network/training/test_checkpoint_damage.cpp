@@ -120,14 +120,6 @@ TEST_F(CheckpointDamage, ACutRecordIsRefusedBeforeLibtorchReadsIt) {
   expect_error<ModelError>([&] { t.resume(dir / "weight.pt"); }, {"weight.pt", "holds 8 bytes"});
 }
 
-// Deflate's stored block (final, type 0: LEN, ~LEN, then the bytes), so that a test can deflate
-// without zlib.
-std::string deflated_as_stored(const std::string& text) {
-  const std::string head = {'\x01', static_cast<char>(text.size() & 0xff), static_cast<char>(text.size() >> 8),
-                            static_cast<char>(~text.size() & 0xff), static_cast<char>((~text.size() >> 8) & 0xff)};
-  return head + text;
-}
-
 // A method in the code of a real checkpoint, stored or deflated (libtorch deflates the larger code
 // records), is refused before libtorch compiles it.
 TEST_F(CheckpointDamage, CodeThatDefinesAMethodIsRefusedStoredOrDeflated) {
@@ -148,7 +140,7 @@ TEST_F(CheckpointDamage, CodeThatDefinesAMethodIsRefusedStoredOrDeflated) {
   expect_error<ModelError>([&] { load_model(write("stored.pt", stored)); }, {"stored.pt", name, "defines a method"});
   auto deflated = records;
   test::ZipOut& r = record(deflated, name);
-  r = {name, original + method, deflated_as_stored(original + method), true};
+  r = {name, original + method, test::deflated_as_stored(original + method), true};
   expect_error<ModelError>([&] { load_model(write("deflated.pt", deflated)); },
                            {"deflated.pt", name.substr(name.find('/') + 1), "defines a method"});
   Trainer t = fresh();
@@ -160,7 +152,7 @@ TEST_F(CheckpointDamage, CodeThatDefinesAMethodIsRefusedStoredOrDeflated) {
   u.data += method;
   expect_error<ModelError>([&] { load_model(write("upper.pt", upper)); }, {"upper.pt", "defines a method"});
   // The control: the same record deflated without the method loads.
-  r = {name, original, deflated_as_stored(original), true};
+  r = {name, original, test::deflated_as_stored(original), true};
   EXPECT_EQ(load_model(write("same.pt", deflated)).faces, load_model(dir / "m.pt").faces);
 }
 
