@@ -41,7 +41,7 @@ tstn_test(geometry/dataset LIBS tstn::geometry_dataset)
 tstn_test(geometry/baselines LIBS tstn::geometry_baselines)
 tstn_test(geometry/fitting LIBS tstn::geometry_fitting tstn::geometry_motion)
 tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
-tstn_test(evaluation/report LIBS tstn::evaluation_report)
+tstn_test(evaluation/report LIBS tstn::evaluation_report PNG::PNG)
 tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
 
 # TSTN_SANITIZE: the suites above and the adapters' under ASan and UBSan, and the fuzz targets.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <png.h>
+
 #include <algorithm>
 
 #include "tstn/evaluation/report/render.h"
@@ -61,14 +63,38 @@ TEST(Render, AContactSheetStacksTheRows) {
   EXPECT_THROW(render_rows({}, o), InvalidInput);
 }
 
+// The file decoded by libpng's own reader, as RGB rows.
+Image decode_png(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error(png.message);
+  png.format = PNG_FORMAT_RGB;
+  Image img;
+  img.width = static_cast<int>(png.width);
+  img.height = static_cast<int>(png.height);
+  img.rgb.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, img.rgb.data(), 0, nullptr)) throw std::runtime_error(png.message);
+  return img;
+}
+
 TEST(Render, PngIsWrittenAtomically) {
   test::TempDir dir;
   RenderOptions o;
-  o.width = o.height = 16;
-  write_png(dir / "a.png", render({{geometry::make_cube(), {}}}, o));
-  const std::string bytes = test::read_text(dir / "a.png");
-  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  o.width = 40;
+  o.height = 24;  // not square, so that swapped rows and columns show
+  RenderItem item{geometry::make_icosphere(2), {}};
+  item.colours.setZero(item.mesh.V.rows(), 3);
+  item.colours.col(2) = (item.mesh.V.col(1).array() + 1.0) / 2.0;  // blue rising with height
+  const Image img = render({item}, o);
+  write_png(dir / "a.png", img);
+  const Image back = decode_png(dir / "a.png");
+  EXPECT_EQ(back.width, 40);
+  EXPECT_EQ(back.height, 24);
+  EXPECT_EQ(back.rgb, img.rgb);  // every pixel, losslessly
+  EXPECT_EQ(back.pixel(0, 0), Eigen::Vector3i(255, 255, 255));
+  EXPECT_GT(back.pixel(20, 7)(2), back.pixel(20, 17)(2));  // the top of the sphere is bluer
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.png"});
+  o.width = o.height = 16;
   EXPECT_THROW(write_png(dir / "no" / "b.png", render({{geometry::make_cube(), {}}}, o)), IoError);
   o.width = 4;
   EXPECT_THROW(render({{geometry::make_cube(), {}}}, o), InvalidInput);
