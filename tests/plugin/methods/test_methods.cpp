@@ -6,7 +6,9 @@
 #include "tstn/geometry/baselines/deformation_transfer.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/bodies/procedural_body.h"
+#include "tstn/evaluation/metrics/rmsd.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/mesh/centroid.h"
 #include "tstn/methods/default_model.h"
 #include "tstn/methods/registry.h"
 #include "tstn/network/model/checkpoint.h"
@@ -34,6 +36,12 @@ geometry::MeshSequence motion(const Eigen::VectorXd& b, int frames) {
   m.F = body().faces();
   for (int t = 0; t < frames; ++t) m.frames.push_back(body().posed_vertices(b, test::shoulder_down(body(), 10.0 * t)));
   return m;
+}
+
+// The mean over frames of the RMSD after moving each frame onto the truth's centroid, as the
+// benchmark measures it.
+double aligned_rmsd(const geometry::MeshSequence& truth, const geometry::MeshSequence& prediction) {
+  return eval::rmsd(truth, geometry::align_centroids(truth, prediction)).mean;
 }
 
 MethodOptions with_parts() {
@@ -116,12 +124,18 @@ TEST(Methods, InputIsValidatedBeforeTheMethodRuns) {
   expect_error<InvalidInput>([&] { cpst->transfer(target, motion(beta(0.0), 1)); }, {"body parts"});
 }
 
-TEST(Methods, ContactPreservingTransferRuns) {
+TEST(Methods, ContactPreservingTransferBeatsPoseCopy) {
   auto cpst = create_method("cpst", with_parts());
   cpst->set_source_rest(body().rest_mesh(beta(0.0)));
-  const TransferResult r = cpst->transfer(body().rest_mesh(beta(-1.0)), motion(beta(0.0), 2));
-  ASSERT_EQ(r.sequence.num_frames(), 2);
-  EXPECT_TRUE(r.sequence.frames[1].allFinite());
+  const geometry::MeshSequence source = motion(beta(0.0), 3), truth = motion(beta(-1.5), 3);
+  const TransferResult r = cpst->transfer(body().rest_mesh(beta(-1.5)), source);
+  ASSERT_EQ(r.sequence.num_frames(), 3);
+  EXPECT_TRUE(r.sequence.frames[2].allFinite());
+  // The truth is the target posed by the same skinning, which deformation transfer all but
+  // reproduces; copying the pose keeps the source's girth.
+  const double copied = aligned_rmsd(truth, source), transferred = aligned_rmsd(truth, r.sequence);
+  EXPECT_GT(copied, 0.005);
+  EXPECT_LT(transferred, 0.05 * copied) << transferred << " m against pose-copy's " << copied;
 }
 
 TEST(Methods, ShippedModelsAreMatchedByBodyKindResolutionAndDecimation) {
@@ -167,9 +181,17 @@ TEST(Methods, NetworksLoadTheirModels) {
   geometry::MeshSequence m;
   m.F = b->faces();
   for (int t = 0; t < 6; ++t) m.frames.push_back(b->posed_vertices(Eigen::VectorXd(), test::shoulder_down(*b, 5.0 * t)));
-  const TransferResult r = tstn->transfer(b->rest_mesh(beta(1.0)), m);
+  const TransferResult r = tstn->transfer(b->rest_mesh(beta(1.5)), m);
   EXPECT_EQ(r.sequence.num_frames(), 6);
   EXPECT_EQ(r.timings.frame_seconds.size(), 6u);
+  // The shipped model on its own body: nearer the target posed by the same skinning than copying
+  // the pose (3.5 against 15 mm when this was written).
+  geometry::MeshSequence truth;
+  truth.F = m.F;
+  for (int t = 0; t < 6; ++t) truth.frames.push_back(b->posed_vertices(beta(1.5), test::shoulder_down(*b, 5.0 * t)));
+  const double copied = aligned_rmsd(truth, m), transferred = aligned_rmsd(truth, r.sequence);
+  EXPECT_GT(copied, 0.01);
+  EXPECT_LT(transferred, 0.3 * copied) << transferred << " m against pose-copy's " << copied;
 }
 
 }  // namespace

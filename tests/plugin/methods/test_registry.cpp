@@ -75,6 +75,7 @@ TEST(EvaluateMethods, DeformationTransferBeatsTheTruthsOwnRowsItCanAndGetsTheSou
     // deformation transfer replaces.
     ASSERT_EQ(r.table.methods().size(), 6u);
     EXPECT_GT(r.table.get(eval::kRmsdRow, 4, split), dt);
+    EXPECT_LT(r.table.get(eval::kRmsdRow, 2, split), r.table.get(eval::kRmsdRow, 4, split));  // cpst too
     EXPECT_GT(r.table.get(eval::kRmsdRow, 5, split), 0.0);
   }
 }
