@@ -26,6 +26,7 @@
 #include "tstn/network/training/trainer.h"
 #include "test_support.h"
 #include "tstn/methods/default_model.h"
+#include "tstn/methods/evaluate_methods.h"
 
 namespace tstn::cli {
 namespace {
@@ -457,11 +458,22 @@ TEST(Cli, EvaluateWritesTheTableForEveryMethod) {
   for (const char* ext : {".md", ".csv", ".json"}) EXPECT_TRUE(std::filesystem::exists(dir / "eval" / (std::string("table") + ext)));
   const auto j = nlohmann::json::parse(test::read_text(dir / "eval" / "table.json"));
   EXPECT_EQ(j["methods"], (nlohmann::json{"dt", "cpst", "shipped", "truth", "pose-copy", "identity-copy"}));
-  for (const auto& row : j["rows"]) {
-    for (const char* method : {"dt", "cpst", "pose-copy", "identity-copy"}) {
-      for (const char* split : {"Train", "Val"}) {
+  // The oracle: the library's protocol on the same dataset, in this process, gives the same figures.
+  eval::EvaluationOptions options;
+  options.pairs = 1;
+  const auto library = evaluate_methods(eval::EvaluationProtocol(data, options), "T",
+                                        {parse_method_spec("dt"), parse_method_spec("cpst")}).table;
+  ASSERT_EQ(j["rows"].size(), eval::table_one_rows().size());
+  for (std::size_t ri = 0; ri < j["rows"].size(); ++ri) {
+    const auto& row = j["rows"][ri];
+    const std::vector<std::pair<const char*, std::size_t>> columns = {{"dt", 0}, {"cpst", 1}, {"pose-copy", 2}, {"identity-copy", 3}};
+    for (const auto& [method, column] : columns) {
+      for (std::size_t si = 0; si < 2; ++si) {
+        const char* split = si == 0 ? "Train" : "Val";
         ASSERT_FALSE(row["values"][method][split].is_null()) << row["metric"] << " " << method << " " << split;
-        EXPECT_GE(row["values"][method][split].get<double>(), 0.0);
+        if (ri == eval::kTimeRow) continue;  // a measured time, not a figure
+        EXPECT_NEAR(row["values"][method][split].get<double>(), library.get(ri, column, si), 1e-6)
+            << row["metric"] << " " << method << " " << split;
       }
     }
     EXPECT_TRUE(row["values"]["shipped"]["Val"].is_null());
