@@ -87,18 +87,27 @@ TEST(TransferMethod, RefusesMismatchedAndDegenerateInput) {
 
 BodyParts parts() { return test::body_parts(body()); }
 
-TEST(Contacts, FindsOnlyPairsOfPartsThatCanTouch) {
+TEST(Contacts, FindsEveryPairOfPartsThatCanTouchAndNoOther) {
   const BodyParts p = parts();
-  const Vertices V = body().rest_vertices(Eigen::VectorXd());
   const int l_wrist = body().skeleton().find("l_wrist"), l_elbow = body().skeleton().find("l_elbow");
   EXPECT_FALSE(p.can_touch(l_wrist, l_wrist));
   EXPECT_FALSE(p.can_touch(l_wrist, l_elbow));  // skeleton neighbours
   EXPECT_TRUE(p.can_touch(l_wrist, body().skeleton().find("l_knee")));
-  for (const Contact& c : find_contacts(V, p, 0.02)) {
-    EXPECT_LT(c.a, c.b);
-    EXPECT_LE((V.row(c.a) - V.row(c.b)).norm(), 0.02);
-    EXPECT_TRUE(p.can_touch(p.labels()[static_cast<std::size_t>(c.a)], p.labels()[static_cast<std::size_t>(c.b)]));
+  // The hand against the thigh: the oracle is every pair of vertices, checked by brute force.
+  const Vertices V = body().posed_vertices(shape(0.0, 0.0), test::plant_hand(body(), shape(0.0, 0.0)).pose);
+  const double epsilon = 0.02;
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> expected, found;
+  for (Eigen::Index a = 0; a < V.rows(); ++a) {
+    for (Eigen::Index b = a + 1; b < V.rows(); ++b) {
+      if ((V.row(a) - V.row(b)).norm() <= epsilon &&
+          p.can_touch(p.labels()[static_cast<std::size_t>(a)], p.labels()[static_cast<std::size_t>(b)])) {
+        expected.emplace_back(a, b);
+      }
+    }
   }
+  for (const Contact& c : find_contacts(V, p, epsilon)) found.emplace_back(c.a, c.b);
+  ASSERT_FALSE(expected.empty()) << "the planted hand touches nothing";
+  EXPECT_EQ(found, expected);  // the same pairs, sorted
 }
 
 double worst_gap(const Vertices& V, const std::vector<Contact>& contacts) {
