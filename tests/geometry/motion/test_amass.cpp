@@ -110,6 +110,15 @@ TEST(Amass, ACmuClipWrittenAsAmassDrivesTheBodyAsTheClipDoes) {
     const Eigen::Vector3d t = to_z_up * p.translation;  // the template's pelvis is the origin
     trans.insert(trans.end(), {t.x(), t.y(), t.z()});
   }
+  // The file is Z up by AMASS's own convention, checked without the reader: the root orientation
+  // turns the template's up (+Y) to about +Z in every frame of a standing clip. Otherwise an axis
+  // error in the reader could be cancelled by the same error here.
+  for (int t = 0; t < T; ++t) {
+    const Eigen::Vector3d aa(poses[static_cast<std::size_t>(t * 3 * J)], poses[static_cast<std::size_t>(t * 3 * J + 1)],
+                             poses[static_cast<std::size_t>(t * 3 * J + 2)]);
+    const Eigen::Vector3d up = Eigen::AngleAxisd(aa.norm(), aa.normalized()) * Eigen::Vector3d::UnitY();
+    ASSERT_GT(up.z(), 0.8) << "frame " << t;
+  }
   TempDir dir;
   test::write_npz(dir / "clip.npz", {{"poses", {T, 3 * J}, poses}, {"trans", {T, 3}, trans},
                                      {"mocap_framerate", {}, {15.0}}}, true);

@@ -300,6 +300,7 @@ std::vector<fs::path> shared_clips(const fs::path& data) {
 }
 
 void expect_plausible(const BodyModel& b, const std::vector<fs::path>& clips) {
+  ASSERT_EQ(clips.size(), 66u) << "the shared data's README lists 5 clips in mocap/cmu and 61 in mocap/cmu-cc";
   const JointPositions P = b.joints(Eigen::VectorXd());
   for (const auto& clip : clips) {
     SCOPED_TRACE(clip.string());
