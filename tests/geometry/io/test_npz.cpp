@@ -2,14 +2,39 @@
 
 #include <Eigen/Geometry>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
 #include <random>
-
-#include <sys/resource.h>
 
 #include "npz_writer.h"
 #include "tstn/geometry/io/npz.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "test_support.h"
+
+// The largest single request to operator new while `watching`: what a reader allocates up front,
+// measured inside this process without depending on what other tests left in its high-water mark.
+namespace {
+std::atomic<bool> watching{false};
+std::atomic<std::size_t> largest_request{0};
+
+void* allocate(std::size_t n) {
+  if (watching.load(std::memory_order_relaxed)) {
+    std::size_t seen = largest_request.load();
+    while (n > seen && !largest_request.compare_exchange_weak(seen, n)) {
+    }
+  }
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return allocate(n); }
+void* operator new[](std::size_t n) { return allocate(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace tstn::geometry {
 namespace {
@@ -95,13 +120,14 @@ TEST(Npz, ADeclaredSizeIsNotAllocatedBeforeTheDataBearsItOut) {
   put_u32(zip, 22, huge);                       // the local header's uncompressed size
   put_u32(zip, central_entry(zip) + 24, huge);  // and the directory's
   test::write_text(dir / "bomb.npz", zip);
-  struct rusage before {};
-  getrusage(RUSAGE_SELF, &before);
   const NpzFile npz(dir / "bomb.npz");
+  largest_request = 0;
+  watching = true;
   expect_error<InvalidInput>([&] { npz.array("a"); }, {"bomb.npz", "declared 62914560 bytes"});
-  struct rusage after {};
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 32 * 1024) << "KiB";  // not the 60 MB declared
+  watching = false;
+  EXPECT_GT(largest_request.load(), 0u);  // the watch saw the reader's buffers
+  // The reader reserves 4 times the compressed bytes and 1 MiB at most.
+  EXPECT_LT(largest_request.load(), 2u << 20) << "bytes in one allocation, not the 60 MB declared";
   // Beyond 64 MB, an entry may not claim more than 100 times its compressed bytes.
   put_u32(zip, 22, 1536u * 1024u * 1024u);
   put_u32(zip, central_entry(zip) + 24, 1536u * 1024u * 1024u);
