@@ -14,6 +14,7 @@ if(TSTN_SANITIZE)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(ZLIB REQUIRED)
   find_package(PNG REQUIRED)
+  find_package(TinyGLTF REQUIRED CONFIG)
   find_package(Torch REQUIRED)
 else()
   # Debian's libtorch is CPU-only; a CUDA libtorch (e.g. from a PyTorch wheel) is found the same way
@@ -31,6 +32,7 @@ if(NOT TSTN_NETWORK_ONLY AND NOT TSTN_SANITIZE)
   find_package(nlohmann_json 3.10 REQUIRED)
   find_package(ZLIB REQUIRED)
   find_package(PNG REQUIRED)
+  find_package(TinyGLTF REQUIRED CONFIG)  # the .glb sequences that Blender and web viewers play
   message(STATUS "tstn: CGAL ${CGAL_VERSION}, PCL ${PCL_VERSION}, Boost ${Boost_VERSION}")
 endif()
 

@@ -20,8 +20,9 @@ endif()
 
 # File formats: OBJ, PLY, OFF, PCD point clouds, sequences, NPY/NPZ.
 tstn_module(tstn_geometry_io ALIAS tstn::geometry_io SUBJECT io SOURCES
-  mesh_io.cpp npz.cpp obj_format.cpp off_format.cpp pcd_format.cpp ply_format.cpp read_gzip.cpp sequence_io.cpp)
-target_link_libraries(tstn_geometry_io PUBLIC tstn::geometry_mesh PRIVATE ZLIB::ZLIB)
+  mesh_io.cpp npz.cpp npz_write.cpp obj_format.cpp off_format.cpp pcd_format.cpp ply_format.cpp read_gzip.cpp
+  sequence_archives.cpp sequence_io.cpp stl_format.cpp)
+target_link_libraries(tstn_geometry_io PUBLIC tstn::geometry_mesh PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
 
 # Skeletons, skinning, body models, decimation, soft tissue, contacts. CGAL stays in few
 # translation units (cgal_mesh_ops.cpp, contacts.cpp) and out of the public headers.

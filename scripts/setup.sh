@@ -22,14 +22,17 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libtorch-dev libopenblas0-pthread libgloo-dev
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
-  nlohmann-json3-dev zlib1g-dev libpng-dev
+  nlohmann-json3-dev zlib1g-dev libpng-dev libtinygltf-dev
   libgtest-dev libgmock-dev time python3
   clang libclang-rt-14-dev
 )
 # The test command also runs the PyTorch twin of `tstn bench network --twin`, which checks that the
 # C++ network has the twin's architecture (scripts/test_bench.sh). It is a yardstick, never a
 # dependency of tstn.
-[ "$mode" = test ] && packages+=(python3-torch)
+[ "$mode" = test ] && packages+=(python3-torch python3-numpy)
+# The test command also checks the .glb that tstn writes with Khronos's glTF-Validator, from npm
+# (scripts/test_formats.sh); node and npm come from Debian where the machine has no node of its own.
+if [ "$mode" = test ] && ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -58,6 +61,9 @@ cmake --build "$build" -j "$jobs"
 case "$mode" in
   demo) "$build/plugin/tstn" demo --out "$root/tstn-demo" ;;
   test)
+    if [ ! -f "$build/npm/node_modules/gltf-validator/index.js" ]; then
+      npm install --prefix "$build/npm" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
+    fi
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
     # The suites without libtorch again under ASan and UBSan, and 30 s of each fuzz target.
     "$root/scripts/sanitize.sh" 30

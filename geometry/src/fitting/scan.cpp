@@ -91,7 +91,7 @@ Scan read_scan(const std::filesystem::path& path, const ScanReadOptions& options
     if (!is_mesh_path(path)) {
       const std::string ext = path.extension().string();
       throw InvalidInput("unsupported scan format '" + (ext.empty() ? std::string("(none)") : ext) + "'", {file},
-                         "use a .obj, .ply or .off mesh, or a .ply or .pcd point cloud");
+                         "use a .obj, .ply, .off or .stl mesh, or a .ply or .pcd point cloud");
     }
     MeshReadOptions read;
     read.allow_point_cloud = true;

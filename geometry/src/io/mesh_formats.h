@@ -13,10 +13,12 @@ namespace tstn::geometry::internal {
 MeshFile parse_obj(std::string_view text, const std::string& file, const MeshReadOptions& options);
 MeshFile parse_ply(std::string_view bytes, const std::string& file);
 MeshFile parse_off(std::string_view text, const std::string& file);
+MeshFile parse_stl(std::string_view bytes, const std::string& file);
 
 std::string format_obj(const Mesh& mesh);
 std::string format_ply(const Mesh& mesh, const MeshWriteOptions& options);
 std::string format_off(const Mesh& mesh);
+std::string format_stl(const Mesh& mesh);  // binary
 // The bytes of `mesh` in `format`, as write_mesh writes them.
 std::string format_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options);
 

@@ -13,7 +13,7 @@ using internal::lower_extension;
 
 bool is_mesh_path(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".obj" || ext == ".ply" || ext == ".off";
+  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
 }
 
 MeshFormat mesh_format_from_path(const std::filesystem::path& path) {
@@ -21,8 +21,11 @@ MeshFormat mesh_format_from_path(const std::filesystem::path& path) {
   if (ext == ".obj") return MeshFormat::kObj;
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".off") return MeshFormat::kOff;
+  if (ext == ".stl") return MeshFormat::kStl;
+  const bool sequence = ext == ".npz" || ext == ".glb";
   throw InvalidInput("unsupported mesh format '" + (ext.empty() ? std::string("(none)") : ext) + "'",
-                     {path.string()}, "use a .obj, .ply or .off file");
+                     {path.string()}, std::string("use a .obj, .ply, .off or .stl file") +
+                                          (sequence ? "; " + ext + " holds a sequence, even of one frame" : ""));
 }
 
 MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions& options) {
@@ -30,7 +33,7 @@ MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions
   const std::string file = path.string();
   if (!options.group.empty() && format != MeshFormat::kObj) {
     throw InvalidInput("group selection needs an OBJ file", {file},
-                       "PLY and OFF files have no groups; drop the group option");
+                       "PLY, OFF and STL files have no groups; drop the group option");
   }
   return parse_mesh(internal::read_file(path), format, file, options);
 }
@@ -38,13 +41,14 @@ MeshFile read_mesh_file(const std::filesystem::path& path, const MeshReadOptions
 MeshFile parse_mesh(std::string_view bytes, MeshFormat format, const std::string& file, const MeshReadOptions& options) {
   if (!options.group.empty() && format != MeshFormat::kObj) {
     throw InvalidInput("group selection needs an OBJ file", {file},
-                       "PLY and OFF files have no groups; drop the group option");
+                       "PLY, OFF and STL files have no groups; drop the group option");
   }
   MeshFile result;
   switch (format) {
     case MeshFormat::kObj: result = internal::parse_obj(bytes, file, options); break;
     case MeshFormat::kPly: result = internal::parse_ply(bytes, file); break;
     case MeshFormat::kOff: result = internal::parse_off(bytes, file); break;
+    case MeshFormat::kStl: result = internal::parse_stl(bytes, file); break;
   }
   if (options.allow_point_cloud && result.mesh.F.rows() == 0) {
     validate_points(result.mesh.V, {file});
@@ -64,6 +68,7 @@ std::string format_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOpti
     case MeshFormat::kObj: return format_obj(mesh);
     case MeshFormat::kPly: return format_ply(mesh, options);
     case MeshFormat::kOff: return format_off(mesh);
+    case MeshFormat::kStl: return format_stl(mesh);
   }
   return {};
 }

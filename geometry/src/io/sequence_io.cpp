@@ -17,6 +17,7 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
 #include "mesh_formats.h"
+#include "sequence_archives.h"
 #include "tstn/geometry/core/internal/read_file.h"
 #include "tstn/geometry/core/internal/text_parse.h"
 #include "tstn/geometry/mesh/validate_mesh.h"
@@ -136,7 +137,7 @@ std::vector<fs::path> folder_frames(const fs::path& folder) {
     }
   }
   if (frames.empty()) {
-    throw InvalidInput("the folder holds no .obj, .ply or .off files", {folder.string()});
+    throw InvalidInput("the folder holds no .obj, .ply, .off or .stl files", {folder.string()});
   }
   std::sort(frames.begin(), frames.end(), [](const fs::path& a, const fs::path& b) {
     return natural_less(a.filename().string(), b.filename().string());
@@ -252,6 +253,8 @@ SequenceSourceKind sequence_source_kind(const std::string& source) {
   }
   const std::string ext = internal::lower_extension(source);
   if (ext == ".txt" || ext == ".lst") return SequenceSourceKind::kList;
+  if (ext == ".npz") return SequenceSourceKind::kNpz;
+  if (ext == ".glb") return SequenceSourceKind::kGlb;
   return SequenceSourceKind::kFolder;
 }
 
@@ -268,6 +271,13 @@ SequenceFile read_sequence_file(const std::string& source, const SequenceReadOpt
   SequenceFile out;
   out.sequence.fps = options.fps;
   switch (sequence_source_kind(source)) {
+    case SequenceSourceKind::kNpz:
+      out.sequence = internal::read_npz_sequence(source, options.fps);
+      out.frame_paths.assign(out.sequence.frames.size(), source);
+      return out;
+    case SequenceSourceKind::kGlb:
+      throw InvalidInput("tstn writes .glb sequences but does not read them", {source},
+                         "give a folder of .obj/.ply/.off frames, a frame pattern, a .txt list or an .npz");
     case SequenceSourceKind::kFolder: out.frame_paths = folder_frames(source); break;
     case SequenceSourceKind::kPattern:
       out.frame_paths = pattern_frames(source, options.first_index);
@@ -482,6 +492,11 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
     throw InvalidInput("the sequence has no frames to write", {target});
   }
   const SequenceSourceKind kind = sequence_source_kind(target);
+  if (kind == SequenceSourceKind::kNpz || kind == SequenceSourceKind::kGlb) {
+    if (kind == SequenceSourceKind::kNpz) internal::write_npz_sequence(target, sequence);
+    else internal::write_glb_sequence(target, sequence);
+    return {fs::path(target)};
+  }
   std::vector<fs::path> paths;
   fs::path list_folder;
   for (long t = 0; t < sequence.num_frames(); ++t) {
@@ -496,6 +511,8 @@ std::vector<fs::path> write_sequence(const std::string& target, const MeshSequen
         list_folder = fs::path(target).parent_path() / fs::path(target).stem();
         paths.push_back(list_folder / format_frame_pattern(options.frame_pattern, number));
         break;
+      case SequenceSourceKind::kNpz:
+      case SequenceSourceKind::kGlb: break;  // written whole above
     }
   }
   const MeshFormat format = mesh_format_from_path(paths.front());

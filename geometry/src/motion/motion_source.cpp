@@ -98,7 +98,9 @@ MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const s
 bool is_motion_to_pose(const std::string& source) {
   const std::string ext = std::filesystem::path(source).extension().string();
   if (ext == ".txt" || ext == ".lst" || source.find('%') != std::string::npos) return false;
-  return ext == ".bvh" || ext == ".npz" || !is_sequence_source(source) || !std::filesystem::exists(source);
+  // An .npz is an AMASS motion, unless it holds a mesh sequence's `vertices`.
+  if (ext == ".npz") return !is_npz_mesh_sequence(source);
+  return ext == ".bvh" || !is_sequence_source(source) || !std::filesystem::exists(source);
 }
 
 MeshSequence load_motion_sequence(const std::string& source, const std::function<const BodyModel&()>& body,

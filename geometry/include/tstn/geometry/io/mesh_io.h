@@ -1,4 +1,5 @@
-// Reading and writing single meshes in OBJ, PLY (ASCII and binary) and OFF.
+// Reading and writing single meshes in OBJ, PLY (ASCII and binary), OFF and STL (read in either
+// encoding, corners welded by position; written binary).
 // Readers triangulate quads and polygons (as a fan from the first corner, so a given file always gives
 // the same triangles), validate the result (tstn/geometry/validate_mesh.h) and name the file and line
 // of anything malformed. Writers are atomic: a failed write leaves the old file, or none, never half.
@@ -13,9 +14,9 @@
 
 namespace tstn::geometry {
 
-enum class MeshFormat { kObj, kPly, kOff };
+enum class MeshFormat { kObj, kPly, kOff, kStl };
 
-// Picks the format from the extension (.obj, .ply, .off, any case). Throws tstn::InvalidInput for
+// Picks the format from the extension (.obj, .ply, .off, .stl, any case). Throws tstn::InvalidInput for
 // another extension, listing the supported ones.
 MeshFormat mesh_format_from_path(const std::filesystem::path& path);
 bool is_mesh_path(const std::filesystem::path& path);

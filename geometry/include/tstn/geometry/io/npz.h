@@ -1,6 +1,7 @@
 // NumPy .npy arrays and .npz archives, read for real: the zip container (stored or deflated
 // entries, zip64 sizes), .npy headers of versions 1 to 3, bool/int/uint/float dtypes of either byte
-// order, and C or Fortran order. SMPL-family models and AMASS motions come in this format.
+// order, and C or Fortran order. SMPL-family models and AMASS motions come in this format. Written:
+// stored (uncompressed) archives of little-endian arrays, which numpy.load reads.
 #pragma once
 
 #include <cstdint>
@@ -59,5 +60,20 @@ class NpzFile {
   struct Data;
   std::unique_ptr<Data> data_;
 };
+
+// One array to write: `data` holds the raw little-endian values in C order, whose element type
+// `dtype` names ("<f4", "<f8", "<i4", "<i8").
+struct NpyEntry {
+  std::string key;                  // without ".npy"
+  std::vector<std::int64_t> shape;  // {} for a scalar
+  std::string dtype;
+  std::string data;
+};
+
+// A .npz archive of the entries, stored without compression. Throws tstn::InvalidInput when an
+// entry's data does not hold its shape, or the archive would pass 4 GiB (no zip64 is written).
+std::string format_npz(const std::vector<NpyEntry>& entries, const std::string& name);
+// The same written atomically to `path` (tstn/geometry/core/atomic_file.h).
+void write_npz(const std::filesystem::path& path, const std::vector<NpyEntry>& entries);
 
 }  // namespace tstn::geometry

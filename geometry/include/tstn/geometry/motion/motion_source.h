@@ -42,9 +42,9 @@ std::vector<Pose> body_poses(const Motion& motion, const BodyModel& body, const 
 MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const std::vector<Pose>& poses,
                      double fps);
 
-// Whether `source` is a motion to pose on a body (a clip name, a .bvh or .npz file, or anything that
-// is not an existing sequence) rather than a mesh sequence (a folder, a printf frame pattern, or a
-// .txt/.lst list of frames).
+// Whether `source` is a motion to pose on a body (a clip name, a .bvh file, an AMASS .npz, or
+// anything that is not an existing sequence) rather than a mesh sequence (a folder, a printf frame
+// pattern, a .txt/.lst list of frames, or an .npz with a `vertices` array).
 bool is_motion_to_pose(const std::string& source);
 
 // `source` as a mesh sequence: read as one (tstn/geometry/io/sequence_io.h), or loaded with
