@@ -23,7 +23,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("first-frame", po::value<int>()->default_value(0), "skip the frames before this one")
       ("dynamics", "add soft-tissue secondary motion")
       ("dynamics-seed", po::value<std::uint64_t>()->default_value(1), "seed of the soft-tissue variation")
-      ("out,o", po::value<std::string>()->required(), "output folder, frame pattern or .txt list")
+      ("out,o", po::value<std::string>()->required(), "output folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"),
        "frame file names inside a folder or beside a list");
 }

@@ -14,7 +14,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("dataset", po::value<std::string>()->required(), "dataset folder")
       ("identity", po::value<std::string>(), "identity name (e.g. train00); --list shows them")
       ("motion", po::value<std::string>(), "motion name; leave out to export the identity's rest mesh")
-      ("out,o", po::value<std::string>(), "a folder, frame pattern or .txt list; a mesh file for a rest mesh")
+      ("out,o", po::value<std::string>(), "a folder, frame pattern, .txt list, .npz or .glb; a mesh file for a rest mesh")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"), "frame file names in a folder")
       ("list", "list the identities and motions");
   positional.add("dataset", 1);
@@ -53,8 +53,9 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const int m = find_named(motions, vm["motion"].as<std::string>(), "motion");
   geometry::SequenceWriteOptions write;
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
-  const auto paths = geometry::write_sequence(out, reader.sequence(i, m), write);
-  context.out << "wrote " << paths.size() << " frames to " << out << "\n";
+  const geometry::MeshSequence sequence = reader.sequence(i, m);
+  geometry::write_sequence(out, sequence, write);
+  context.out << "wrote " << sequence.num_frames() << " frames to " << out << "\n";
   return kSuccess;
 }
 

@@ -45,7 +45,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("decimate", po::value<int>(), "its decimation (default: the model's)")
       ("frames", po::value<int>()->default_value(0), "clips and mocap: at most this many frames (0: all)")
       ("seconds", po::value<double>()->default_value(3.0), "length of a procedural clip")
-      ("out,o", po::value<std::string>()->required(), "output sequence: a folder, frame pattern or .txt list")
+      ("out,o", po::value<std::string>()->required(), "output sequence: a folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"), "frame file names")
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("smooth", po::value<double>()->default_value(kDefaultSmoothing, "2"),
@@ -185,8 +185,8 @@ int run(const po::variables_map& vm, CommandContext& context) {
   geometry::SequenceWriteOptions write;
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
   const std::string target = vm["out"].as<std::string>();
-  const auto paths = geometry::write_sequence(target, result.sequence, write);
-  context.out << "wrote " << paths.size() << " frames to " << target << " (" << name;
+  geometry::write_sequence(target, result.sequence, write);
+  context.out << "wrote " << result.sequence.num_frames() << " frames to " << target << " (" << name;
   if (info.is_network) context.out << ", model " << options.model;
   context.out << ", " << result.timings.total_seconds << " s)\n";
   return kSuccess;
