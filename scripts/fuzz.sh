@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target of tests/fuzz under ASan and UBSan:
-#   scripts/fuzz.sh TARGET SECONDS [RUNS]   TARGET: obj ply off pcd biovision npy npz manifest checkpoint_info
+#   scripts/fuzz.sh TARGET SECONDS [RUNS]   TARGET: obj ply off stl pcd biovision npy npz manifest checkpoint_info
 #                                           checkpoint_records checkpoint
 # RUNS stops after that many executions (a soak: scripts/fuzz.sh npz 3600 1000000).
 # Builds the sanitized build (build-sanitize/, or $TSTN_SANITIZE_BUILD_DIR) when needed, writes the
@@ -12,8 +12,8 @@ set -euo pipefail
 target=$1
 seconds=$2
 runs_limit=${3:--1}
-case "$target" in obj|ply|off|pcd|biovision|npy|npz|manifest|checkpoint_info|checkpoint_records|checkpoint) ;;
-  *) echo "fuzz.sh: unknown target '$target' (obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint)" >&2; exit 2 ;;
+case "$target" in obj|ply|off|stl|pcd|biovision|npy|npz|manifest|checkpoint_info|checkpoint_records|checkpoint) ;;
+  *) echo "fuzz.sh: unknown target '$target' (obj ply off stl pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint)" >&2; exit 2 ;;
 esac
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2; }
 [[ "$runs_limit" =~ ^(-1|[0-9]+)$ ]] || { echo "fuzz.sh: RUNS must be a whole number, got '$runs_limit'" >&2; exit 2; }

@@ -19,7 +19,7 @@ unsanitized_fits='^(FitMakeHuman\.RemeshedScanOfAPosedBody|FitTemplate\.(NoisySc
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E "$unsanitized_fits"
 if [ "$seconds" -gt 0 ]; then
-  for target in obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint; do
+  for target in obj ply off stl pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint; do
     "$root/scripts/fuzz.sh" "$target" "$seconds"
   done
 fi

@@ -34,7 +34,7 @@ if(TSTN_NETWORK_ONLY)
   return()
 endif()
 
-tstn_test(geometry/io LIBS tstn::geometry_io ZLIB::ZLIB)
+tstn_test(geometry/io LIBS tstn::geometry_io ZLIB::ZLIB TinyGLTF::TinyGLTF)
 tstn_test(geometry/bodies LIBS tstn::geometry_bodies tstn::geometry_motion ZLIB::ZLIB)
 tstn_test(geometry/motion LIBS tstn::geometry_motion ZLIB::ZLIB)
 tstn_test(geometry/dataset LIBS tstn::geometry_dataset)
@@ -103,3 +103,8 @@ set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PR
 add_test(NAME cli.front
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_front.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/front-test)
 set_tests_properties(cli.front PROPERTIES LABELS unit TIMEOUT 300)
+# The .glb through Khronos's glTF-Validator and the .npz through numpy.
+add_test(NAME cli.formats
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_formats.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/formats-test)
+set_tests_properties(cli.formats PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "TSTN_GLTF_VALIDATOR=${CMAKE_BINARY_DIR}/npm/node_modules/gltf-validator")

@@ -1,12 +1,13 @@
 # libFuzzer targets for every reader of untrusted files (TSTN_SANITIZE builds only), and the seed
 # corpora of valid files they start from. scripts/fuzz.sh TARGET SECONDS runs one.
-set(tstn_fuzz_targets obj ply off pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint)
+set(tstn_fuzz_targets obj ply off stl pcd biovision npy npz manifest checkpoint_info checkpoint_records checkpoint)
 
 # The checkpoint metadata codec and the check of a checkpoint's records need no libtorch: their
 # sources are built into their targets.
 set(fuzz_obj_libs tstn::geometry_io)
 set(fuzz_ply_libs tstn::geometry_io)
 set(fuzz_off_libs tstn::geometry_io)
+set(fuzz_stl_libs tstn::geometry_io)
 set(fuzz_pcd_libs tstn::geometry_io)
 set(fuzz_biovision_libs tstn::geometry_motion)
 set(fuzz_npy_libs tstn::geometry_io)

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* t : {"obj", "ply", "off", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info",
+  for (const char* t : {"obj", "ply", "off", "stl", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info",
                         "checkpoint_records"}) {
     fs::create_directories(out / t);
   }
@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   coloured.vertex_scalars = {{"quality", Eigen::VectorXd::LinSpaced(sphere.V.rows(), 0, 1)}};
   geometry::write_mesh(out / "ply" / "sphere_heat.ply", sphere, coloured);
   geometry::write_mesh(out / "off" / "cube.off", cube);
+  geometry::write_mesh(out / "stl" / "cube.stl", cube);
+  test::write_text(out / "stl" / "tri.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                             "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
   test::write_text(out / "off" / "coff.off", "COFF\n# comment\n4 2 0\n0 0 0 255 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2 9 9 9\n");
   const std::string pcd_header =
       "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"

@@ -70,8 +70,11 @@ TEST(MeshIoErrors, PlyFloatFaceIndicesMustBeWholeNumbers) {
 
 TEST(MeshIoErrors, UnsupportedExtension) {
   TempDir dir;
-  expect_error<InvalidInput>([&] { read_mesh(dir / "m.stl"); }, {"m.stl", ".stl", ".obj"});
-  expect_error<InvalidInput>([&] { write_mesh(dir / "m.stl", make_cube()); }, {"m.stl"});
+  expect_error<InvalidInput>([&] { read_mesh(dir / "m.3ds"); }, {"m.3ds", "'.3ds'", ".obj, .ply, .off or .stl"});
+  expect_error<InvalidInput>([&] { write_mesh(dir / "m.3ds", make_cube()); }, {"m.3ds"});
+  // The one-file sequence formats are named as such, not as unknown.
+  expect_error<InvalidInput>([&] { write_mesh(dir / "m.glb", make_cube()); }, {"m.glb", ".glb holds a sequence"});
+  EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(MeshIoErrors, ObjGarbledAndTruncated) {
