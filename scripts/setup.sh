@@ -61,8 +61,10 @@ cmake --build "$build" -j "$jobs"
 case "$mode" in
   demo) "$build/plugin/tstn" demo --out "$root/tstn-demo" ;;
   test)
+    # Without the npm registry the glTF check is skipped, except under TSTN_CI=1 where it fails.
     if [ ! -f "$build/npm/node_modules/gltf-validator/index.js" ]; then
-      npm install --prefix "$build/npm" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
+      npm install --prefix "$build/npm" --no-audit --no-fund --loglevel=error gltf-validator@2.0.0-dev.3.10 ||
+        echo "setup: could not install gltf-validator from npm; scripts/test_formats.sh will skip its check" >&2
     fi
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
     # The suites without libtorch again under ASan and UBSan, and 30 s of each fuzz target.

@@ -71,7 +71,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 }  // namespace
 
 Command convert_command() {
-  return {"convert", "convert a mesh or a sequence between OBJ, PLY, OFF, NPZ and glTF (.glb, written only)", describe, run,
+  return {"convert", "convert a mesh or a sequence between OBJ, PLY, OFF, STL, NPZ and glTF (.glb, written only)", describe, run,
           "<input> <output> [--ply binary|ascii] [--group NAME]"};
 }
 

@@ -34,7 +34,11 @@ std::string npy_bytes(const NpyEntry& e, const std::string& name) {
   std::string shape = "(";
   for (std::size_t i = 0; i < e.shape.size(); ++i) {
     if (e.shape[i] < 0) throw InvalidInput("a negative extent in the shape of '" + e.key + "'", {name});
-    count *= static_cast<std::uint64_t>(e.shape[i]);
+    const auto extent = static_cast<std::uint64_t>(e.shape[i]);
+    if (extent != 0 && count > std::numeric_limits<std::uint32_t>::max() / extent) {
+      throw InvalidInput("the shape of '" + e.key + "' is too large for an archive without zip64", {name});
+    }
+    count *= extent;
     shape += (i ? ", " : "") + std::to_string(e.shape[i]);
   }
   shape += e.shape.size() == 1 ? ",)" : ")";

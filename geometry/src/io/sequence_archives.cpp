@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "sequence_archives.h"
@@ -27,6 +28,9 @@ void append(std::string& out, T value) {
 
 void check_frames(const MeshSequence& sequence, const std::string& file) {
   if (sequence.frames.empty()) throw InvalidInput("the sequence has no frames to write", {file});
+  if (!(sequence.fps > 0) || !std::isfinite(sequence.fps)) {
+    throw InvalidInput("the frame rate must be positive and finite, got " + std::to_string(sequence.fps), {file});
+  }
   for (long t = 0; t < sequence.num_frames(); ++t) {
     const Vertices& X = sequence.frames[static_cast<std::size_t>(t)];
     if (X.rows() != sequence.num_vertices()) {
@@ -45,29 +49,37 @@ bool is_integer_dtype(const std::string& dtype) {
 
 MeshSequence read_npz_sequence(const std::filesystem::path& path, double fps) {
   const std::string file = path.string();
-  const NpzFile npz(path);
   const std::string hint = "an .npz sequence holds 'vertices' [T, V, 3] and 'faces' [F, 3] of integers";
-  if (!npz.contains("vertices") || !npz.contains("faces")) {
-    throw InvalidInput(std::string("has no '") + (npz.contains("vertices") ? "faces" : "vertices") + "' array", {file},
-                       hint);
+  NpyArray vertices, faces;
+  MeshSequence s;
+  s.fps = fps;
+  {  // the archive's bytes are freed before the frames are built
+    const NpzFile npz(path);
+    if (!npz.contains("vertices") || !npz.contains("faces")) {
+      throw InvalidInput(std::string("has no '") + (npz.contains("vertices") ? "faces" : "vertices") + "' array", {file},
+                         hint);
+    }
+    vertices = npz.array("vertices");
+    faces = npz.array("faces");
+    if (npz.contains("fps")) {
+      const NpyArray rate = npz.array("fps");
+      if (rate.size() != 1 || !(rate.values[0] > 0) || !std::isfinite(rate.values[0])) {
+        throw InvalidInput("'fps' must be one positive number, got " +
+                           (rate.size() == 1 ? std::to_string(rate.values[0]) : "shape " + rate.shape_string()), {file});
+      }
+      s.fps = rate.values[0];
+    }
   }
-  const NpyArray vertices = npz.array("vertices"), faces = npz.array("faces");
   const bool one_frame = vertices.shape.size() == 2;
   if (!(vertices.shape.size() == 3 || one_frame) || vertices.shape.back() != 3) {
     throw InvalidInput("'vertices' has shape " + vertices.shape_string() + ", expected (T, V, 3) or (V, 3)", {file}, hint);
   }
+  if (vertices.size() == 0 || vertices.shape[one_frame ? 0 : 1] > std::numeric_limits<int>::max()) {
+    throw InvalidInput("'vertices' has shape " + vertices.shape_string() + ": no frames or no vertices", {file}, hint);
+  }
   if (faces.shape.size() != 2 || faces.shape[1] != 3 || !is_integer_dtype(faces.dtype)) {
     throw InvalidInput("'faces' has shape " + faces.shape_string() + " of " + faces.dtype + ", expected (F, 3) of integers",
                        {file}, hint);
-  }
-  MeshSequence s;
-  s.fps = fps;
-  if (npz.contains("fps")) {
-    const NpyArray rate = npz.array("fps");
-    if (rate.size() != 1 || !(rate.values[0] > 0) || !std::isfinite(rate.values[0])) {
-      throw InvalidInput("'fps' must be one positive number, got shape " + rate.shape_string(), {file});
-    }
-    s.fps = rate.values[0];
   }
   const std::int64_t T = one_frame ? 1 : vertices.shape[0], V = vertices.shape[one_frame ? 0 : 1];
   s.F.resize(faces.shape[0], 3);
@@ -158,6 +170,16 @@ int add_positions(tinygltf::Model& m, const Vertices& X) {
 void write_glb_sequence(const std::filesystem::path& path, const MeshSequence& sequence) {
   const std::string file = path.string();
   check_frames(sequence, file);
+  // glTF's binary container counts its bytes in 32 bits, and tinygltf does not check: refuse what
+  // would not fit (positions and targets, indices, and T x (T - 1) weights).
+  const double T = static_cast<double>(sequence.num_frames());
+  const double size = 12.0 * T * static_cast<double>(sequence.num_vertices()) + 12.0 * static_cast<double>(sequence.F.rows()) +
+                       4.0 * T * T + (1 << 20);
+  if (size > 4.0e9) {
+    throw InvalidInput("a .glb of " + std::to_string(sequence.num_frames()) + " frames of " +
+                       std::to_string(sequence.num_vertices()) + " vertices would pass glTF's 4 GiB", {file},
+                       "write fewer frames (every n-th), or an .npz");
+  }
   tinygltf::Model m;
   m.asset.version = "2.0";
   m.asset.generator = "tstn";
@@ -176,14 +198,12 @@ void write_glb_sequence(const std::filesystem::path& path, const MeshSequence& s
   for (std::size_t t = 1; t < sequence.frames.size(); ++t) {
     primitive.targets.push_back({{"POSITION", add_positions(m, sequence.frames[t] - sequence.frames[0])}});
   }
-  tinygltf::Mesh mesh;
-  mesh.name = path.stem().string();
+  tinygltf::Mesh mesh;  // unnamed: glTF names must be UTF-8, and a file name need not be
   mesh.primitives.push_back(primitive);
   mesh.weights.assign(targets, 0.0);
   m.meshes.push_back(mesh);
   tinygltf::Node node;
   node.mesh = 0;
-  node.name = mesh.name;
   m.nodes.push_back(node);
   m.scenes.push_back({});
   m.scenes[0].nodes = {0};
@@ -227,7 +247,8 @@ namespace tstn::geometry {
 bool is_npz_mesh_sequence(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
-  return NpzFile(path).contains("vertices");
+  const NpzFile npz(path);
+  return npz.contains("vertices") && npz.contains("faces");
 }
 
 }  // namespace tstn::geometry

@@ -277,7 +277,7 @@ SequenceFile read_sequence_file(const std::string& source, const SequenceReadOpt
       return out;
     case SequenceSourceKind::kGlb:
       throw InvalidInput("tstn writes .glb sequences but does not read them", {source},
-                         "give a folder of .obj/.ply/.off frames, a frame pattern, a .txt list or an .npz");
+                         "give a folder of .obj/.ply/.off/.stl frames, a frame pattern, a .txt list or an .npz");
     case SequenceSourceKind::kFolder: out.frame_paths = folder_frames(source); break;
     case SequenceSourceKind::kPattern:
       out.frame_paths = pattern_frames(source, options.first_index);

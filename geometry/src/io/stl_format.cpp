@@ -99,10 +99,14 @@ MeshFile parse_ascii(std::string_view text, const std::string& file) {
       }
       w.triangle(c);
       corners = 0;
+    } else if (corners != 0 && (word == "facet" || word == "endsolid" || word == "solid")) {
+      throw InvalidInput("'" + word + "' inside a facet with " + std::to_string(corners) + " vertices", {file, at},
+                         "every facet ends with 'endfacet' after 3 vertices");
     } else if (word == "endsolid") {
-      ended = true;
-      break;
-    } else if (word != "solid" && word != "facet" && word != "outer" && word != "endloop") {
+      ended = true;  // another solid may follow: a multi-body file
+    } else if (word == "solid") {
+      ended = false;
+    } else if (word != "facet" && word != "outer" && word != "endloop") {
       throw InvalidInput("unexpected '" + printable(tokens[0]) + "' in an ASCII STL", {file, at},
                          "check that the file is STL and not truncated");
     }

@@ -89,6 +89,11 @@ TEST(NpzSequence, NumpysOwnLayoutsAreReadAndDamageIsNamed) {
   test::write_npz(dir / "nan.npz", {{"vertices", {2, tri.V.rows(), 3}, two}, {"faces", {tri.F.rows(), 3}, F, "<i4"}}, false);
   const std::string e = expect_error<InvalidInput>([&] { read_sequence((dir / "nan.npz").string()); }, {"nan.npz", "vertex 1", "NaN"});
   EXPECT_NE(e.find("frame 1"), std::string::npos) << e;
+  test::write_npz(dir / "empty.npz", {{"vertices", {0, 100000, 3}, {}}, {"faces", {tri.F.rows(), 3}, F, "<i4"}}, false);
+  expect_error<InvalidInput>([&] { read_sequence((dir / "empty.npz").string()); }, {"empty.npz", "(0, 100000, 3)", "no frames"});
+  test::write_npz(dir / "noface.npz", {{"vertices", {tri.V.rows(), 3}, V}}, false);
+  EXPECT_FALSE(is_npz_mesh_sequence(dir / "noface.npz"));
+  expect_error<InvalidInput>([&] { read_sequence((dir / "noface.npz").string()); }, {"noface.npz", "no 'faces'"});
   test::write_npz(dir / "shape.npz", {{"vertices", {4, 9}, std::vector<double>(36, 0.0)}, {"faces", {tri.F.rows(), 3}, F, "<i4"}}, false);
   expect_error<InvalidInput>([&] { read_sequence((dir / "shape.npz").string()); }, {"shape.npz", "(4, 9)", "(T, V, 3)"});
 }
@@ -102,6 +107,13 @@ TEST(NpzSequence, AWriteThatFailsLeavesTheOldFile) {
   bad.frames[2](0, 0) = std::nan("");
   const std::string e = expect_error<InvalidInput>([&] { write_sequence(target, bad); }, {"a.npz", "NaN"});
   EXPECT_NE(e.find("frame 2"), std::string::npos) << e;
+  EXPECT_EQ(test::read_text(target), before);
+  MeshSequence no_rate = breathing(2);
+  for (double fps : {0.0, std::nan("")}) {
+    no_rate.fps = fps;
+    expect_error<InvalidInput>([&] { write_sequence(target, no_rate); }, {"a.npz", "frame rate"});
+    expect_error<InvalidInput>([&] { write_sequence((dir / "a.glb").string(), no_rate); }, {"a.glb", "frame rate"});
+  }
   EXPECT_EQ(test::read_text(target), before);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.npz"});
 }
@@ -182,6 +194,15 @@ TEST(Stl, BinaryRoundTripWeldsCornersAndAsciiIsRead) {
   const Mesh two = read_mesh(dir / "tri.stl");
   EXPECT_EQ(two.V.rows(), 4);
   EXPECT_EQ(two.F, (Faces(2, 3) << 0, 1, 2, 1, 3, 2).finished());
+  // Two solids in one file (a multi-body export): both are read.
+  const std::string facet = " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+                            "  endloop\n endfacet\n";
+  test::write_text(dir / "two.stl", "solid a\n" + facet + "endsolid a\nsolid b\n" +
+                                        std::string(facet).replace(facet.find("0 1 0"), 5, "0 0 1") + "endsolid b\n");
+  EXPECT_EQ(read_mesh(dir / "two.stl").F.rows(), 2);
+  test::write_text(dir / "open.stl", "solid a\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                                     " facet normal 0 0 1\n");
+  expect_error<InvalidInput>([&] { read_mesh(dir / "open.stl"); }, {"open.stl:6", "inside a facet with 2 vertices"});
   test::write_text(dir / "bad.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n");
   expect_error<InvalidInput>([&] { read_mesh(dir / "bad.stl"); }, {"bad.stl:4", "vertex x y z"});
   test::write_text(dir / "short.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n  endloop\n endfacet\n");

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "npz_writer.h"
 #include "test_support.h"
 #include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/io/sequence_io.h"
@@ -54,6 +55,17 @@ TEST(MotionSequence, AMeshSequenceIsReadWithoutABody) {
     ASSERT_EQ(back.num_frames(), 3) << source;
     EXPECT_EQ(back.frames[2], s.frames[2]);
   }
+  // An .npz with vertices and faces is a mesh sequence too, read as float32; one without faces is
+  // a motion (AMASS files may carry vertices).
+  const std::string npz = (dir / "seq.npz").string();
+  write_sequence(npz, s);
+  EXPECT_FALSE(is_motion_to_pose(npz));
+  const MeshSequence from_npz = load_motion_sequence(npz, no_body, Eigen::VectorXd());
+  ASSERT_EQ(from_npz.num_frames(), 3);
+  EXPECT_EQ(from_npz.frames[2], s.frames[2].cast<float>().cast<double>());
+  test::write_npz(dir / "amass.npz", {{"poses", {1, 72}, std::vector<double>(72, 0.0)},
+                                      {"vertices", {1, 3, 3}, std::vector<double>(9, 0.0)}}, false);
+  EXPECT_TRUE(is_motion_to_pose((dir / "amass.npz").string()));
   // A list file names a sequence even before it exists; reading it then says what is missing.
   EXPECT_FALSE(is_motion_to_pose((dir / "frames.txt").string()));
   EXPECT_THROW(load_motion_sequence((dir / "frames.txt").string(), no_body, Eigen::VectorXd()), IoError);

@@ -29,8 +29,8 @@ enum class SequenceSourceKind { kFolder, kPattern, kList, kNpz, kGlb };
 SequenceSourceKind sequence_source_kind(const std::string& source);
 // True when `source` names a sequence rather than a single mesh file.
 bool is_sequence_source(const std::string& source);
-// True for an existing .npz file with a `vertices` array: a mesh sequence rather than an AMASS
-// motion's poses.
+// True for an existing .npz file with `vertices` and `faces` arrays: a mesh sequence rather than an
+// AMASS motion's poses (which may carry vertices, but no faces).
 bool is_npz_mesh_sequence(const std::filesystem::path& path);
 
 struct SequenceReadOptions {
