@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "mesh_formats.h"
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/io/npz.h"
@@ -11,15 +12,8 @@
 namespace tstn::geometry {
 namespace {
 
-void put16(std::string& out, std::uint32_t v) {
-  out += static_cast<char>(v & 0xFF);
-  out += static_cast<char>((v >> 8) & 0xFF);
-}
-
-void put32(std::string& out, std::uint32_t v) {
-  put16(out, v & 0xFFFF);
-  put16(out, v >> 16);
-}
+void put16(std::string& out, std::uint32_t v) { internal::append_little_endian(out, static_cast<std::uint16_t>(v)); }
+void put32(std::string& out, std::uint32_t v) { internal::append_little_endian(out, v); }
 
 std::size_t item_size(const std::string& dtype, const std::string& where) {
   if (dtype == "<f4" || dtype == "<i4") return 4;

@@ -90,13 +90,6 @@ class BinaryCursor {
   bool swap_;
 };
 
-bool host_is_little_endian() {
-  const uint16_t probe = 1;
-  unsigned char first;
-  std::memcpy(&first, &probe, 1);
-  return first == 1;
-}
-
 struct Header {
   Encoding encoding = Encoding::kAscii;
   std::vector<Element> elements;
@@ -395,38 +388,22 @@ std::string format_ply(const Mesh& mesh, const MeshWriteOptions& options) {
     }
     return out;
   }
-  const bool swap = !host_is_little_endian();
-  auto put = [&](const void* data, std::size_t n) {
-    unsigned char raw[8];
-    std::memcpy(raw, data, n);
-    if (swap) {
-      for (std::size_t i = 0; i < n / 2; ++i) std::swap(raw[i], raw[n - 1 - i]);
-    }
-    out.append(reinterpret_cast<const char*>(raw), n);
-  };
   out.reserve(out.size() + static_cast<std::size_t>(mesh.V.rows()) * (24 + (colours ? 3 : 0) + 4 * options.vertex_scalars.size()) +
               static_cast<std::size_t>(mesh.F.rows()) * 13);
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
     for (int k = 0; k < 3; ++k) {
-      const double value = mesh.V(v, k);
-      put(&value, 8);
+      append_little_endian(out, static_cast<double>(mesh.V(v, k)));
     }
     for (int k = 0; colours && k < 3; ++k) {
-      const std::uint8_t c = colour(v, k);
-      put(&c, 1);
+      append_little_endian(out, static_cast<std::uint8_t>(colour(v, k)));
     }
     for (const VertexScalar& s : options.vertex_scalars) {
-      const float value = static_cast<float>(s.values(v));
-      put(&value, 4);
+      append_little_endian(out, static_cast<float>(s.values(v)));
     }
   }
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const uint8_t three = 3;
-    put(&three, 1);
-    for (int k = 0; k < 3; ++k) {
-      const int32_t index = mesh.F(f, k);
-      put(&index, 4);
-    }
+    append_little_endian(out, std::uint8_t{3});
+    for (int k = 0; k < 3; ++k) append_little_endian(out, static_cast<std::int32_t>(mesh.F(f, k)));
   }
   return out;
 }

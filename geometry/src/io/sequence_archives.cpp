@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "mesh_formats.h"
 #include "sequence_archives.h"
 #include "tstn/geometry/core/atomic_file.h"
 #include "tstn/geometry/core/error.h"
@@ -18,13 +19,6 @@
 
 namespace tstn::geometry::internal {
 namespace {
-
-template <typename T>
-void append(std::string& out, T value) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  out.append(bytes, sizeof(T));
-}
 
 void check_frames(const MeshSequence& sequence, const std::string& file) {
   if (sequence.frames.empty()) throw InvalidInput("the sequence has no frames to write", {file});
@@ -112,15 +106,15 @@ void write_npz_sequence(const std::filesystem::path& path, const MeshSequence& s
   vertices.data.reserve(static_cast<std::size_t>(sequence.num_frames() * sequence.num_vertices() * 3 * 4));
   for (const Vertices& X : sequence.frames) {
     for (Eigen::Index i = 0; i < X.rows(); ++i) {
-      for (int k = 0; k < 3; ++k) append(vertices.data, static_cast<float>(X(i, k)));
+      for (int k = 0; k < 3; ++k) append_little_endian(vertices.data, static_cast<float>(X(i, k)));
     }
   }
   NpyEntry faces{"faces", {sequence.F.rows(), 3}, "<i4", {}};
   for (Eigen::Index f = 0; f < sequence.F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) append(faces.data, static_cast<std::int32_t>(sequence.F(f, k)));
+    for (int k = 0; k < 3; ++k) append_little_endian(faces.data, static_cast<std::int32_t>(sequence.F(f, k)));
   }
   NpyEntry fps{"fps", {}, "<f8", {}};
-  append(fps.data, sequence.fps);
+  append_little_endian(fps.data, sequence.fps);
   write_npz(path, {vertices, faces, fps});
 }
 
@@ -156,7 +150,7 @@ int add_positions(tinygltf::Model& m, const Vertices& X) {
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     for (int k = 0; k < 3; ++k) {
       const float v = static_cast<float>(X(i, k));
-      append(bytes, v);
+      append_little_endian(bytes, v);
       lo[static_cast<std::size_t>(k)] = i == 0 ? v : std::min(lo[static_cast<std::size_t>(k)], static_cast<double>(v));
       hi[static_cast<std::size_t>(k)] = i == 0 ? v : std::max(hi[static_cast<std::size_t>(k)], static_cast<double>(v));
     }
@@ -189,7 +183,7 @@ void write_glb_sequence(const std::filesystem::path& path, const MeshSequence& s
   primitive.attributes["POSITION"] = add_positions(m, sequence.frames[0]);
   std::string indices;
   for (Eigen::Index f = 0; f < sequence.F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) append(indices, static_cast<std::uint32_t>(sequence.F(f, k)));
+    for (int k = 0; k < 3; ++k) append_little_endian(indices, static_cast<std::uint32_t>(sequence.F(f, k)));
   }
   primitive.indices = add_accessor(m, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                    static_cast<std::size_t>(sequence.F.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
@@ -212,8 +206,8 @@ void write_glb_sequence(const std::filesystem::path& path, const MeshSequence& s
     // One key a frame, each weighting only its own target, linearly in between.
     std::string times, weights;
     for (std::size_t t = 0; t < sequence.frames.size(); ++t) {
-      append(times, static_cast<float>(static_cast<double>(t) / sequence.fps));
-      for (std::size_t k = 0; k < targets; ++k) append(weights, static_cast<float>(k + 1 == t ? 1.0 : 0.0));
+      append_little_endian(times, static_cast<float>(static_cast<double>(t) / sequence.fps));
+      for (std::size_t k = 0; k < targets; ++k) append_little_endian(weights, static_cast<float>(k + 1 == t ? 1.0 : 0.0));
     }
     const double end = static_cast<double>(targets) / sequence.fps;
     tinygltf::AnimationSampler sampler;

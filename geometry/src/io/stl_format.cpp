@@ -135,24 +135,13 @@ MeshFile parse_stl(std::string_view bytes, const std::string& file) {
 std::string format_stl(const Mesh& mesh) {
   std::string out(80, ' ');
   out.replace(0, 28, "binary STL written by tstn  ");
-  const auto append_u32 = [&out](std::uint32_t v) {
-    char b[4];
-    std::memcpy(b, &v, 4);
-    out.append(b, 4);
-  };
-  const auto append_float = [&out](double v) {
-    const float f = static_cast<float>(v);
-    char b[4];
-    std::memcpy(b, &f, 4);
-    out.append(b, 4);
-  };
-  append_u32(static_cast<std::uint32_t>(mesh.F.rows()));
+  append_little_endian(out, static_cast<std::uint32_t>(mesh.F.rows()));
   out.reserve(out.size() + 50 * static_cast<std::size_t>(mesh.F.rows()));
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::RowVector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     const Eigen::RowVector3d n = (b - a).cross(c - a).normalized();
     for (const Eigen::RowVector3d& p : {n.allFinite() ? n : Eigen::RowVector3d::Zero().eval(), a, b, c}) {
-      for (int k = 0; k < 3; ++k) append_float(p(k));
+      for (int k = 0; k < 3; ++k) append_little_endian(out, static_cast<float>(p(k)));
     }
     out.append(2, '\0');  // attribute byte count
   }
