@@ -96,11 +96,15 @@ MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const s
 }
 
 bool is_motion_to_pose(const std::string& source) {
-  const std::string ext = std::filesystem::path(source).extension().string();
-  if (ext == ".txt" || ext == ".lst" || source.find('%') != std::string::npos) return false;
-  // An .npz is an AMASS motion, unless it holds a mesh sequence's `vertices`.
-  if (ext == ".npz") return !is_npz_mesh_sequence(source);
-  return ext == ".bvh" || !is_sequence_source(source) || !std::filesystem::exists(source);
+  switch (sequence_source_kind(source)) {
+    case SequenceSourceKind::kPattern:
+    case SequenceSourceKind::kList:
+    case SequenceSourceKind::kGlb: return false;
+    // An .npz is an AMASS motion, unless it holds a mesh sequence's `vertices` and `faces`.
+    case SequenceSourceKind::kNpz: return !is_npz_mesh_sequence(source);
+    case SequenceSourceKind::kFolder: break;
+  }
+  return internal::lower_extension(source) == ".bvh" || !is_sequence_source(source) || !std::filesystem::exists(source);
 }
 
 MeshSequence load_motion_sequence(const std::string& source, const std::function<const BodyModel&()>& body,

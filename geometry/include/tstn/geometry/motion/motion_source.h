@@ -44,7 +44,8 @@ MeshSequence animate(const BodyModel& body, const Eigen::VectorXd& beta, const s
 
 // Whether `source` is a motion to pose on a body (a clip name, a .bvh file, an AMASS .npz, or
 // anything that is not an existing sequence) rather than a mesh sequence (a folder, a printf frame
-// pattern, a .txt/.lst list of frames, or an .npz with a `vertices` array).
+// pattern, a .txt/.lst list of frames, an .npz with `vertices` and `faces`, or a .glb, which is then
+// refused as written only). Patterns and lists are told apart as sequence_source_kind does.
 bool is_motion_to_pose(const std::string& source);
 
 // `source` as a mesh sequence: read as one (tstn/geometry/io/sequence_io.h), or loaded with
