@@ -1,10 +1,15 @@
 # Compiler settings shared by every tstn target, as interface targets rather than global flags.
 
 # ccache, when present, makes rebuilds of the heavy CGAL, PCL and torch translation units cheap.
+# CCACHE_BASEDIR makes the source tree's paths relative in what ccache hashes, and CCACHE_NOHASHDIR
+# leaves the build folder out of the hash of -g builds, so that a second clone of the same commit
+# (CI's clean clone, a worktree) hits the cache the first one filled.
 find_program(TSTN_CCACHE ccache)
 if(TSTN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_C_COMPILER_LAUNCHER "${TSTN_CCACHE}")
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${TSTN_CCACHE}")
+  set(tstn_ccache_launcher "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+      CCACHE_NOHASHDIR=1 "${TSTN_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER ${tstn_ccache_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${tstn_ccache_launcher})
   message(STATUS "tstn: using ccache at ${TSTN_CCACHE}")
 endif()
 
