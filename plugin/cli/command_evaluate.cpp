@@ -37,6 +37,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("smooth", po::value<double>()->default_value(0.0, "0"),
        "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off)")
+      ("per-frame-rest", "carry-source networks: estimate the source's rest from each frame alone, as in training "
+       "(default: once, from frames spread over the whole motion)")
       ("title", po::value<std::string>()->default_value("Table 1: shape and motion transfer"), "the table's title")
       ("json", "print the table as JSON instead of Markdown");
   positional.add("methods", -1);
@@ -83,6 +85,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   method_options.device = vm["device"].as<std::string>();
   method_options.stride = vm["stride"].as<int>();
   method_options.smoothing = vm["smooth"].as<double>();
+  method_options.per_frame_rest = vm.count("per-frame-rest") > 0;
   eval::EvaluationOptions options;
   options.splits = parse_splits(vm["splits"].as<std::string>());
   options.pairs = vm["pairs"].as<int>();

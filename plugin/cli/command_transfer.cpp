@@ -23,10 +23,6 @@
 namespace tstn::cli {
 namespace {
 
-// Chosen on the training split of the cpu data (docs/results.md): it lowered the velocity error of
-// every model measured there, and the RMSD of each too. evaluate measures a network unsmoothed.
-constexpr double kDefaultSmoothing = 2.0;
-
 void describe(po::options_description& options, po::positional_options_description&) {
   options.add_options()
       ("method", po::value<std::string>()->default_value("tstn"), method_name_list().c_str())
@@ -48,9 +44,12 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("out,o", po::value<std::string>()->required(), "output sequence: a folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"), "frame file names")
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
-      ("smooth", po::value<double>()->default_value(kDefaultSmoothing, "2"),
-       "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off; by default "
-       "off for an identity with another vertex count than the motion's)")
+      ("smooth", po::value<double>(),
+       "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off; default: 0 "
+       "for carry-source models such as the shipped ones, 2 for others, 0 for an identity with another vertex "
+       "count than the motion's)")
+      ("per-frame-rest", "carry-source networks: estimate the source's rest from each frame alone, as in training "
+       "(default: once, from frames spread over the whole motion)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto");
   add_fit_options(options);
@@ -126,7 +125,8 @@ int run(const po::variables_map& vm, CommandContext& context) {
   MethodOptions options;
   options.device = vm["device"].as<std::string>();
   options.stride = vm["stride"].as<int>();
-  options.smoothing = vm["smooth"].as<double>();
+  if (vm.count("smooth")) options.smoothing = vm["smooth"].as<double>();
+  options.per_frame_rest = vm.count("per-frame-rest") > 0;
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
   if (info.is_network) {
@@ -173,8 +173,6 @@ int run(const po::variables_map& vm, CommandContext& context) {
     options.part_labels = b.part_labels();
     options.part_parents = b.skeleton().parents;
   }
-  // Smoothing is per vertex; a pooled model's identity of another topology gets none unless asked.
-  if (vm["smooth"].defaulted() && identity.num_vertices() != motion.num_vertices()) options.smoothing = 0;
   const TransferMethod::Ptr method = create_method(name, options);
   if (method->needs_source_rest()) {
     method->set_source_rest(vm.count("source-rest") ? geometry::read_mesh(vm["source-rest"].as<std::string>())

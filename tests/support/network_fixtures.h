@@ -9,6 +9,8 @@
 #include <torch/torch.h>
 
 #include "tstn/geometry/mesh/primitives.h"
+#include "tstn/network/model/modules.h"
+#include "tstn/network/model/skinning_rig.h"
 #include "tstn/network/model/tensor_convert.h"
 #include "tstn/network/training/trainer.h"
 #include "tstn/network/training/training_examples.h"
@@ -64,6 +66,58 @@ inline network::TrainOptions quick(int epochs, int steps) {
   t.steps_per_epoch = steps;
   t.validation_examples = 4;
   return t;
+}
+
+// A small rig: three parts along y, each a jittered ring of vertices.
+inline network::SkinningRig ring_rig(int per_part) {
+  network::SkinningRig rig;
+  rig.parents = {-1, 0, 1};
+  const int N = 3 * per_part;
+  rig.template_rest.resize(N, 3);
+  rig.weights = Eigen::MatrixXd::Zero(N, 3);
+  rig.joint_regressor = Eigen::MatrixXd::Zero(3, N);
+  for (int p = 0; p < 3; ++p) {
+    for (int k = 0; k < per_part; ++k) {
+      const double a = 2 * M_PI * k / per_part;
+      const int v = p * per_part + k;
+      rig.template_rest.row(v) << (0.1 + 0.03 * (k % 3)) * std::cos(a), 0.4 * p + 0.1 * std::sin(3 * a), 0.08 * std::sin(a);
+      rig.weights(v, p) = 1.0;
+      rig.joint_regressor(p, v) = 1.0 / per_part;
+    }
+  }
+  return rig;
+}
+
+// Options of a small skinned generator on N vertices and J joints.
+inline network::NetworkOptions skinned_options(int N, int J, network::Temporal temporal, int window) {
+  network::NetworkOptions o;
+  o.num_vertices = N;
+  o.num_joints = J;
+  o.window = window;
+  o.width = 16;
+  o.temporal = temporal;
+  o.lstm_hidden = 16;
+  o.lstm_layers = 1;
+  o.pointwise_hidden = 8;
+  o.global_hidden = 16;
+  o.decoder = network::DecoderKind::kMlp;
+  o.output = network::OutputKind::kSkinned;
+  o.pooled_discriminator = true;
+  return o;
+}
+
+// A carry_source generator on the ring rig, its shape basis the first four coordinates, untrained.
+inline network::Generator carry_source_generator(int window) {
+  torch::manual_seed(6);
+  network::NetworkOptions o = skinned_options(72, 3, window > 1 ? network::Temporal::kPointwise : network::Temporal::kNone, window);
+  o.carry_source = true;
+  o.shape_components = 4;
+  network::Generator g(o);
+  network::SkinningRig rig = ring_rig(24);
+  rig.shape_basis = Eigen::MatrixXd::Identity(216, 4);
+  g->set_rig(rig);
+  g->eval();
+  return g;
 }
 
 }  // namespace tstn::test

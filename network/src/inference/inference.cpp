@@ -20,6 +20,10 @@ int windows_per_batch(const NetworkOptions& network, std::int64_t identity_verti
   return static_cast<int>(std::clamp<std::int64_t>(kBatchActivationBudget / per_window, 1, 16));
 }
 
+double default_smoothing(const NetworkOptions& network, SourceRestEstimate source_rest) {
+  return network.carry_source && source_rest == SourceRestEstimate::kSequence ? 0.0 : kFrameModelSmoothing;
+}
+
 namespace {
 
 void check_smoothing(double sigma) {
@@ -51,13 +55,13 @@ torch::Tensor smooth_correction(const torch::Tensor& out, const torch::Tensor& p
   return pose + sum / total;
 }
 
-geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Vertices& identity,
-                                         const geometry::MeshSequence& motion, const InferenceOptions& options,
-                                         const geometry::Faces* template_faces) {
-  const NetworkOptions& o = generator->options();
+namespace {
+
+// The checks on transfer_sequence's inputs and options (its header says which); returns the stride.
+int checked_stride(const NetworkOptions& o, const geometry::Vertices& identity, const geometry::MeshSequence& motion,
+                   const InferenceOptions& options, const geometry::Faces* template_faces) {
   const int T = o.window;
-  const int64_t F = motion.num_frames();
-  if (F == 0) throw InvalidInput("the motion has no frames");
+  if (motion.num_frames() == 0) throw InvalidInput("the motion has no frames");
   if (o.num_vertices > 0 && o.pose_pool == PosePool::kNone && motion.num_vertices() != o.num_vertices) {
     throw InvalidInput("the motion has " + std::to_string(motion.num_vertices()) + " vertices but the model's template has " +
                        std::to_string(o.num_vertices), {}, "the motion must have the template's connectivity");
@@ -77,7 +81,6 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
                            std::to_string(identity.rows()) + ", the motion " + std::to_string(motion.num_vertices()) + ")",
                        {}, "leave smoothing at 0 for an identity of another topology");
   }
-  const torch::Device device = select_device(options.device);
   const int stride = options.stride > 0 ? options.stride : std::max(1, T / 2);
   // A stride beyond the window leaves frames that no window covers (issue 29, defect 22: NaN frames).
   if (stride > T) {
@@ -85,6 +88,19 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
                            std::to_string(T) + ", so frames between windows would have no prediction",
                        {}, "give a stride from 1 to " + std::to_string(T) + ", or 0 for half the window");
   }
+  return stride;
+}
+
+}  // namespace
+
+geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Vertices& identity,
+                                         const geometry::MeshSequence& motion, const InferenceOptions& options,
+                                         const geometry::Faces* template_faces) {
+  const NetworkOptions& o = generator->options();
+  const int T = o.window;
+  const int64_t F = motion.num_frames();
+  const int stride = checked_stride(o, identity, motion, options, template_faces);
+  const torch::Device device = select_device(options.device);
   torch::NoGradGuard no_grad;
   generator->eval();
 
@@ -109,12 +125,17 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   torch::Tensor sum = torch::zeros({padded, Nid, 3});
   torch::Tensor total = torch::zeros({padded, 1, 1});
   const int per_batch = windows_per_batch(o, Nid, options);
+  torch::Tensor source_rest;  // [N, 3], or undefined: each frame's own
+  if (o.carry_source && options.source_rest == SourceRestEstimate::kSequence) {
+    source_rest = generator->estimate_source_rest(frames.slice(0, 0, F).to(device));
+  }
   for (std::size_t b = 0; b < starts.size(); b += static_cast<std::size_t>(per_batch)) {
     std::vector<torch::Tensor> batch;
     const std::size_t end = std::min(starts.size(), b + static_cast<std::size_t>(per_batch));
     for (std::size_t k = b; k < end; ++k) batch.push_back(frames.slice(0, starts[k], starts[k] + T));
     const auto pose = torch::stack(batch).to(device);
-    const auto pred = generator->forward(pose, id.expand({pose.size(0), Nid, 3})).to(torch::kCPU);
+    const auto rest = source_rest.defined() ? source_rest.unsqueeze(0).expand({pose.size(0), -1, 3}) : source_rest;
+    const auto pred = generator->forward(pose, id.expand({pose.size(0), Nid, 3}), rest).to(torch::kCPU);
     for (std::size_t k = b; k < end; ++k) {
       const auto s = starts[k];
       sum.slice(0, s, s + T) += pred[static_cast<int64_t>(k - b)] * weights;

@@ -1,5 +1,6 @@
 #include "tstn/network/model/modules.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <torch/torch.h>
@@ -219,17 +220,43 @@ SkinningRig GeneratorImpl::rig() const {
   return rig;
 }
 
-torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
-  return forward_parts(pose_in, identity_in).vertices;
+torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::Tensor& identity_in,
+                                     const torch::Tensor& source_rest) {
+  return forward_parts(pose_in, identity_in, source_rest).vertices;
 }
 
-GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const torch::Tensor& identity_in) {
+torch::Tensor GeneratorImpl::estimate_source_rest(const torch::Tensor& frames) const {
+  if (!options_.carry_source) throw InvalidInput("only a carry_source generator estimates the source's rest");
+  if (frames.dim() != 3 || frames.size(0) == 0 || frames.size(1) != options_.num_vertices || frames.size(2) != 3) {
+    throw InvalidInput("the source rest estimate takes frames [F, " + std::to_string(options_.num_vertices) +
+                       ", 3], got " + internal::shape_string(frames));
+  }
+  const int64_t F = frames.size(0), M = std::min(F, kSourceRestFrames);
+  // Frames 0, ..., F - 1 spread evenly: the first and the last, and M - 2 between.
+  const auto picked = M == 1 ? torch::zeros({1}, torch::kInt64)
+                             : torch::round(torch::linspace(0, static_cast<double>(F - 1), M, torch::kFloat64)).to(torch::kInt64);
+  const auto Y = frames.index_select(0, picked.to(frames.device())).to(rig_rest_.device(), rig_rest_.scalar_type());
+  return fit_shared_rest_shape(Y, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+}
+
+GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const torch::Tensor& identity_in,
+                                             const torch::Tensor& given_source_rest) {
+  check_inputs(pose_in, identity_in);
+  torch::Tensor features;
+  const auto out = decode(pose_in, identity_in, features);
+  if (options_.output == OutputKind::kSkinned) return skin(pose_in, identity_in, features, out, given_source_rest);
+  GeneratorOutput result;
+  result.vertices = out;
+  return result;
+}
+
+void GeneratorImpl::check_inputs(const torch::Tensor& pose_in, const torch::Tensor& identity_in) const {
   if (pose_in.dim() != 4 || pose_in.size(3) != 3 || identity_in.dim() != 3 || identity_in.size(2) != 3 ||
       pose_in.size(0) != identity_in.size(0)) {
     throw InvalidInput("the generator takes a pose window [B, T, N, 3] and an identity [B, N, 3], got " +
                        internal::shape_string(pose_in) + " and " + internal::shape_string(identity_in));
   }
-  const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
+  const int64_t T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
   if (T != options_.window) {
     throw InvalidInput("the window has " + std::to_string(T) + " frames, the model was built for T = " +
                        std::to_string(options_.window));
@@ -242,11 +269,16 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
     throw InvalidInput("the pose has " + std::to_string(N) + " vertices, the model's template " +
                        std::to_string(options_.num_vertices));
   }
+}
+
+torch::Tensor GeneratorImpl::decode(const torch::Tensor& pose_in, const torch::Tensor& identity_in,
+                                    torch::Tensor& features) {
+  const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), Nid = identity_in.size(1);
   // Coordinates are halved before the network; the decoder's 2 tanh spans the result.
   const auto pose = 0.5 * pose_in;
   const auto frames = pose.reshape({B * T, N, 3}).transpose(1, 2);  // [B T, 3, N]
   const auto id = (0.5 * identity_in).transpose(1, 2).unsqueeze(1).expand({B, T, 3, Nid}).reshape({B * T, 3, Nid});
-  auto features = spatial_->forward(frames);  // [B T, W, N]
+  features = spatial_->forward(frames);  // [B T, W, N]
   if (options_.pose_pool == PosePool::kMax) features = std::get<0>(features.max(2, /*keepdim=*/true));  // [B T, W, 1]
   std::vector<torch::Tensor> parts;
   parts.push_back(features.expand({B * T, options_.width, Nid}));
@@ -266,31 +298,47 @@ GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const
   const auto decoded = options_.decoder == DecoderKind::kMlp ? mlp_decoder_->forward(z) : decoder_->forward(z, id);
   auto out = decoded.reshape({B, T, 3, Nid}).transpose(2, 3);  // [B, T, N_id, 3] metres
   if (options_.output == OutputKind::kDisplacement) out = out + pose_in;
-  if (options_.output != OutputKind::kSkinned) {
-    GeneratorOutput result;
-    result.vertices = out;
-    return result;
-  }
+  return out;
+}
 
-  // Skinned: the identity's rest posed by the head's rotations, plus the bounded residual.
+torch::Tensor GeneratorImpl::start_rotations(const torch::Tensor& pose_frames, const torch::Tensor& given_source_rest,
+                                             const std::vector<std::int64_t>& parents, torch::Tensor& source_rest) const {
+  if (options_.carry_source) {
+    // The source's own rest, then its parts' rotations against it (not the template's).
+    if (given_source_rest.defined()) {
+      const int64_t BT = pose_frames.size(0), N = pose_frames.size(1), T = options_.window;
+      if (given_source_rest.dim() != 3 || given_source_rest.size(0) * T != BT || given_source_rest.size(1) != N ||
+          given_source_rest.size(2) != 3) {
+        throw InvalidInput("the source rest for " + std::to_string(BT / T) + " windows of " + std::to_string(N) +
+                           " vertices is [" + std::to_string(BT / T) + ", " + std::to_string(N) + ", 3], got " +
+                           internal::shape_string(given_source_rest));
+      }
+      source_rest = given_source_rest.unsqueeze(1).expand({BT / T, T, N, 3}).reshape({BT, N, 3});
+    } else {
+      source_rest = fit_rest_shape(pose_frames, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+    }
+    return local_rotations(part_rotations(source_rest, pose_frames, rig_weights_, parents), parents);
+  }
+  if (options_.pose_estimate) {
+    return local_rotations(part_rotations(rig_rest_, pose_frames, rig_weights_, parents), parents);
+  }
+  return torch::eye(3, pose_frames.options()).expand({pose_frames.size(0), options_.num_joints, 3, 3});
+}
+
+GeneratorOutput GeneratorImpl::skin(const torch::Tensor& pose_in, const torch::Tensor& identity_in,
+                                    const torch::Tensor& features, const torch::Tensor& out,
+                                    const torch::Tensor& given_source_rest) {
+  // The identity's rest posed by the head's rotations, plus the bounded residual.
+  const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), J = options_.num_joints;
   const auto parents_tensor = rig_parents_.to(torch::kCPU).contiguous();
   const std::vector<std::int64_t> parents(parents_tensor.data_ptr<std::int64_t>(),
                                           parents_tensor.data_ptr<std::int64_t>() + parents_tensor.numel());
   if (rig_weights_.abs().sum().item<double>() == 0) {
     throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
   }
-  const int64_t J = options_.num_joints;
   const auto pose_frames = pose_in.reshape({B * T, N, 3});
-  torch::Tensor start, source_rest;
-  if (options_.carry_source) {
-    // The source's own rest, then its parts' rotations against it (not the template's).
-    source_rest = fit_rest_shape(pose_frames, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
-    start = local_rotations(part_rotations(source_rest, pose_frames, rig_weights_, parents), parents);
-  } else if (options_.pose_estimate) {
-    start = local_rotations(part_rotations(rig_rest_, pose_frames, rig_weights_, parents), parents);
-  } else {
-    start = torch::eye(3, pose_in.options()).expand({B * T, J, 3, 3});
-  }
+  torch::Tensor source_rest;
+  const auto start = start_rotations(pose_frames, given_source_rest, parents, source_rest);
   const auto code = std::get<0>(features.max(2)).reshape({B, T, options_.width});
   GeneratorOutput result;
   result.rotations = pose_head_->forward(code, start.reshape({B, T, J, 3, 3}));

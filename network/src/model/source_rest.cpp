@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -36,43 +38,103 @@ RigidPairs rigid_pairs(const torch::Tensor& rest_in, const torch::Tensor& weight
   return out;
 }
 
-torch::Tensor fit_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest, const torch::Tensor& basis_in,
-                             const RigidPairs& pairs, int rounds) {
-  torch::NoGradGuard no_grad;
-  const auto Y = frames.detach();
+namespace {
+
+void check_fit_inputs(const torch::Tensor& Y, const torch::Tensor& template_rest, const torch::Tensor& basis,
+                      const RigidPairs& pairs) {
   if (Y.dim() != 3 || Y.size(2) != 3 || template_rest.dim() != 2 || template_rest.size(0) != Y.size(1) ||
-      basis_in.dim() != 2 || basis_in.size(0) != 3 * Y.size(1) || pairs.index.dim() != 2 ||
+      basis.dim() != 2 || basis.size(0) != 3 * Y.size(1) || pairs.index.dim() != 2 ||
       pairs.index.size(0) != Y.size(1) || !pairs.weight.sizes().equals(pairs.index.sizes())) {
     throw InvalidInput("the rest shape fit takes frames [M, N, 3], a rest [N, 3], a basis [3 N, K] and pairs [N, Q], got " +
                        internal::shape_string(Y) + ", " + internal::shape_string(template_rest) + ", " +
-                       internal::shape_string(basis_in) + " and " + internal::shape_string(pairs.index));
+                       internal::shape_string(basis) + " and " + internal::shape_string(pairs.index));
   }
-  const int64_t M = Y.size(0), N = Y.size(1), K = basis_in.size(1), Q = pairs.index.size(1);
-  const auto first = torch::arange(N, pairs.index.options()).unsqueeze(1).expand({N, Q}).reshape({-1});
-  const auto second = pairs.index.reshape({-1});
-  const auto w = pairs.weight.reshape({-1});                                                 // [P]
-  const auto target = (Y.index_select(1, first) - Y.index_select(1, second)).norm(2, -1);    // [M, P]
-  const auto basis = basis_in.reshape({N, 3, K});
-  const auto Bp = basis.index_select(0, first) - basis.index_select(0, second);              // [P, 3, K]
-  const auto Bt = Bp.permute({2, 0, 1}).reshape({K, -1});                                    // [K, 3P]
-  const auto D0 = template_rest.index_select(0, first) - template_rest.index_select(0, second);        // [P, 3]
-  auto beta = torch::zeros({M, K}, Y.options());
-  const auto eye = torch::eye(K, Y.options());
+}
+
+// The rigid pair distances of a set of frames, and the Gauss-Newton normal equations of their fit
+// at given coefficients.
+class PairDistanceFit {
+ public:
+  PairDistanceFit(const torch::Tensor& template_rest, const torch::Tensor& basis_in, const RigidPairs& pairs) {
+    const int64_t N = template_rest.size(0), K = basis_in.size(1), Q = pairs.index.size(1);
+    first_ = torch::arange(N, pairs.index.options()).unsqueeze(1).expand({N, Q}).reshape({-1});
+    second_ = pairs.index.reshape({-1});
+    w_ = pairs.weight.reshape({-1});                                                        // [P]
+    const auto basis = basis_in.reshape({N, 3, K});
+    Bp_ = basis.index_select(0, first_) - basis.index_select(0, second_);                   // [P, 3, K]
+    Bt_ = Bp_.permute({2, 0, 1}).reshape({K, -1});                                          // [K, 3P]
+    D0_ = template_rest.index_select(0, first_) - template_rest.index_select(0, second_);   // [P, 3]
+  }
+
+  torch::Tensor distances(const torch::Tensor& Y) const {  // [M, N, 3] -> [M, P]
+    return (Y.index_select(1, first_) - Y.index_select(1, second_)).norm(2, -1);
+  }
+
+  // beta [M or 1, K] against target [M, P]: J^T J [M, K, K] and J^T r [M, K, 1].
+  std::pair<torch::Tensor, torch::Tensor> normal_equations(const torch::Tensor& beta, const torch::Tensor& target) const {
+    // Each pair's offset at the current shape, [M or 1, P, 3].
+    const auto D = D0_ + torch::matmul(beta, Bt_).reshape({beta.size(0), -1, 3});
+    const auto length = D.norm(2, -1).clamp_min(1e-9);                                    // [M or 1, P]
+    const auto residual = (length - target) * w_;                                         // [M, P]
+    const auto u = D / length.unsqueeze(-1) * w_.view({1, -1, 1});                         // [M or 1, P, 3]
+    // d length / d beta = u^T Bp, [M or 1, P, K].
+    const auto Jac = torch::matmul(u.unsqueeze(-2), Bp_).squeeze(-2);
+    const auto Jt = Jac.transpose(1, 2);
+    return {torch::matmul(Jt, Jac).expand({target.size(0), -1, -1}), torch::matmul(Jt, residual.unsqueeze(-1))};
+  }
+
+ private:
+  torch::Tensor first_, second_, w_, Bp_, Bt_, D0_;
+};
+
+// One Gauss-Newton step from the normal equations [M, K, K] and [M, K, 1]. A ridge of 1e-6 of the
+// mean curvature keeps a direction that no rigid pair sees at zero.
+torch::Tensor gauss_newton_step(const torch::Tensor& JtJ, const torch::Tensor& Jtr) {
+  const auto ridge = 1e-6 * JtJ.diagonal(0, 1, 2).mean(1).clamp_min(1e-12).view({-1, 1, 1});
+  return torch::linalg_solve(JtJ + ridge * torch::eye(JtJ.size(1), JtJ.options()), -Jtr).squeeze(-1);
+}
+
+}  // namespace
+
+torch::Tensor fit_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest, const torch::Tensor& basis,
+                             const RigidPairs& pairs, int rounds) {
+  torch::NoGradGuard no_grad;
+  const auto Y = frames.detach();
+  check_fit_inputs(Y, template_rest, basis, pairs);
+  const PairDistanceFit fit(template_rest, basis, pairs);
+  const auto target = fit.distances(Y);
+  auto beta = torch::zeros({Y.size(0), basis.size(1)}, Y.options());
   for (int round = 0; round < rounds; ++round) {
-    // Each pair's offset at the current shape, [M, P, 3].
-    const auto D = D0 + torch::matmul(beta, Bt).reshape({M, -1, 3});
-    const auto length = D.norm(2, -1).clamp_min(1e-9);                                     // [M, P]
-    const auto residual = (length - target) * w;                                           // [M, P]
-    const auto u = D / length.unsqueeze(-1) * w.view({1, -1, 1});                          // [M, P, 3]
-    // d length / d beta = u^T Bp, [M, P, K].
-    const auto Jac = torch::matmul(u.unsqueeze(-2), Bp).squeeze(-2);
-    const auto JtJ = torch::matmul(Jac.transpose(1, 2), Jac);
-    // A ridge of 1e-6 of the mean curvature keeps a direction that no rigid pair sees at zero.
-    const auto ridge = 1e-6 * JtJ.diagonal(0, 1, 2).mean(1).clamp_min(1e-12).view({M, 1, 1});
-    const auto step = torch::linalg_solve(JtJ + ridge * eye, -torch::matmul(Jac.transpose(1, 2), residual.unsqueeze(-1)));
-    beta = beta + step.squeeze(-1);
+    const auto [JtJ, Jtr] = fit.normal_equations(beta, target);
+    beta = beta + gauss_newton_step(JtJ, Jtr);
   }
-  return template_rest + torch::matmul(beta, basis_in.t()).reshape({M, N, 3});
+  return template_rest + torch::matmul(beta, basis.t()).reshape({Y.size(0), Y.size(1), 3});
+}
+
+torch::Tensor fit_shared_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest,
+                                    const torch::Tensor& basis, const RigidPairs& pairs, int rounds) {
+  torch::NoGradGuard no_grad;
+  const auto Y = frames.detach();
+  check_fit_inputs(Y, template_rest, basis, pairs);
+  if (Y.size(0) == 0) throw InvalidInput("the shared rest shape fit needs at least one frame");
+  const PairDistanceFit fit(template_rest, basis, pairs);
+  const int64_t M = Y.size(0), K = basis.size(1);
+  std::vector<torch::Tensor> targets;
+  for (int64_t lo = 0; lo < M; lo += kSharedFitChunk) {
+    targets.push_back(fit.distances(Y.narrow(0, lo, std::min(kSharedFitChunk, M - lo))));
+  }
+  auto beta = torch::zeros({1, K}, Y.options());
+  for (int round = 0; round < rounds; ++round) {
+    // One set of coefficients for every frame: the frames' normal equations add up.
+    auto JtJ = torch::zeros({1, K, K}, Y.options()), Jtr = torch::zeros({1, K, 1}, Y.options());
+    for (const auto& target : targets) {
+      const auto [a, b] = fit.normal_equations(beta, target);
+      JtJ += a.sum(0, true);
+      Jtr += b.sum(0, true);
+    }
+    beta = beta + gauss_newton_step(JtJ, Jtr);
+  }
+  return template_rest + torch::matmul(beta, basis.t()).reshape({Y.size(1), 3});
 }
 
 }  // namespace tstn::network

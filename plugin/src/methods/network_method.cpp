@@ -50,11 +50,14 @@ class NetworkMethod final : public TransferMethod {
     const auto start = std::chrono::steady_clock::now();
     network::InferenceOptions inference;
     inference.stride = options_.stride;
-    inference.smoothing = options_.smoothing;
     inference.device = options_.device;
+    if (options_.per_frame_rest) inference.source_rest = network::SourceRestEstimate::kFrame;
+    const auto& o = model_.info.network;
+    // Smoothing is per vertex: an identity of another topology (a pooled model's) gets none unless asked.
+    inference.smoothing = options_.smoothing.value_or(
+        identity.V.rows() == motion.num_vertices() ? network::default_smoothing(o, inference.source_rest) : 0.0);
     // Issue 31: meshes made on another body (the default procedural resolution, say) were refused
     // without the body the model wants.
-    const auto& o = model_.info.network;
     if (o.num_vertices > 0 && o.pose_pool == network::PosePool::kNone) {
       const bool motion_differs = motion.num_vertices() != o.num_vertices;
       if (motion_differs || identity.V.rows() != o.num_vertices) {

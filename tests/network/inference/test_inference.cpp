@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 
@@ -10,6 +11,7 @@
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/mesh/primitives.h"
 #include "tstn/network/inference/inference.h"
+#include "tstn/network/model/skinning_rig.h"
 
 namespace tstn::network {
 namespace {
@@ -277,6 +279,55 @@ TEST(Inference, SmoothingInTransferSequence) {
   const geometry::Vertices other = geometry::make_icosphere(0, 0.5).V;
   EXPECT_EQ(transfer_sequence(h, other, motion, raw).num_vertices(), 12);
   expect_error<InvalidInput>([&] { transfer_sequence(h, other, motion, smooth); }, {"12", "42", "smoothing at 0"});
+}
+
+// A carry_source model (the shipped ones): by default every window is given one estimate of the
+// source's rest, from the whole motion centred; SourceRestEstimate::kFrame gives each frame its own,
+// as in training. On one window each is the generator's forward with that rest.
+TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
+  Generator g = test::carry_source_generator(3);
+  const SkinningRig rig = test::ring_rig(24);
+  geometry::MeshSequence motion;
+  motion.F = geometry::Faces(1, 3);
+  motion.F.row(0) << 0, 1, 2;
+  std::vector<torch::Tensor> centred;
+  for (int t = 0; t < 3; ++t) {
+    // The rest moved along the shape basis, by a little more each frame (as soft tissue would),
+    // each part turned on its own, the whole carried.
+    geometry::Vertices V = rig.template_rest;
+    V(0, 0) += 0.03 + 0.01 * t;
+    V(1, 0) -= 0.02;
+    for (int p = 0; p < 3; ++p) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(0.2 * t + 0.3 * p, Eigen::Vector3d(0.3, 1.0, 0.2 * p).normalized())
+                                    .toRotationMatrix();
+      V.middleRows(24 * p, 24) = (V.middleRows(24 * p, 24) * R.transpose()).eval();
+    }
+    V.rowwise() += Eigen::RowVector3d(0.5 * t, -0.1, 0.2);
+    motion.push_back(V);
+    centred.push_back(to_tensor(geometry::Vertices(V.rowwise() - V.colwise().mean())));
+  }
+  const geometry::Vertices identity = rig.template_rest * 1.1;
+  const auto id = to_tensor(geometry::Vertices(identity.rowwise() - identity.colwise().mean())).unsqueeze(0);
+  const auto window = torch::stack(centred).unsqueeze(0);
+  torch::Tensor with_estimate, per_frame;
+  {
+    torch::NoGradGuard no_grad;
+    with_estimate = g->forward(window, id, g->estimate_source_rest(window[0]).unsqueeze(0))[0];
+    per_frame = g->forward(window, id)[0];
+  }
+  InferenceOptions frame_options;
+  frame_options.source_rest = SourceRestEstimate::kFrame;
+  const auto by_sequence = transfer_sequence(g, identity, motion), by_frame = transfer_sequence(g, identity, motion, frame_options);
+  ASSERT_EQ(by_sequence.num_frames(), 3);
+  double apart = 0;
+  for (int t = 0; t < 3; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean();
+    EXPECT_LT((by_sequence.frames[k].rowwise() - centroid - to_vertices(with_estimate[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
+    EXPECT_LT((by_frame.frames[k].rowwise() - centroid - to_vertices(per_frame[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
+    apart = std::max(apart, (by_sequence.frames[k] - by_frame.frames[k]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(apart, 1e-4);  // the frames' shapes differ, so the two estimates do
 }
 
 }  // namespace

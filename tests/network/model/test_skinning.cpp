@@ -7,6 +7,7 @@
 
 #include <torch/torch.h>
 
+#include "network_fixtures.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/modules.h"
 #include "tstn/network/model/skinning.h"
@@ -14,6 +15,10 @@
 
 namespace tstn::network {
 namespace {
+
+using test::carry_source_generator;
+using test::ring_rig;
+using test::skinned_options;
 
 torch::Tensor axis_angle(double x, double y, double z, torch::Dtype dtype = torch::kFloat64) {
   const double a = std::sqrt(x * x + y * y + z * z);
@@ -92,25 +97,6 @@ TEST(SkinVertices, RefusesParentsAfterTheirChildren) {
                InvalidInput);
 }
 
-// A small rig: three parts along y, each a jittered ring of vertices.
-SkinningRig ring_rig(int per_part) {
-  SkinningRig rig;
-  rig.parents = {-1, 0, 1};
-  const int N = 3 * per_part;
-  rig.template_rest.resize(N, 3);
-  rig.weights = Eigen::MatrixXd::Zero(N, 3);
-  rig.joint_regressor = Eigen::MatrixXd::Zero(3, N);
-  for (int p = 0; p < 3; ++p) {
-    for (int k = 0; k < per_part; ++k) {
-      const double a = 2 * M_PI * k / per_part;
-      const int v = p * per_part + k;
-      rig.template_rest.row(v) << (0.1 + 0.03 * (k % 3)) * std::cos(a), 0.4 * p + 0.1 * std::sin(3 * a), 0.08 * std::sin(a);
-      rig.weights(v, p) = 1.0;
-      rig.joint_regressor(p, v) = 1.0 / per_part;
-    }
-  }
-  return rig;
-}
 
 TEST(PartRotations, RecoversEachPartsRotation) {
   const SkinningRig rig = ring_rig(24);
@@ -142,22 +128,6 @@ TEST(PartRotations, APartWithoutWeightTakesItsParentsRotation) {
   EXPECT_LT((found[2] - G).abs().max().item<double>(), 1e-6);
 }
 
-NetworkOptions skinned_options(int N, int J, Temporal temporal, int window) {
-  NetworkOptions o;
-  o.num_vertices = N;
-  o.num_joints = J;
-  o.window = window;
-  o.width = 16;
-  o.temporal = temporal;
-  o.lstm_hidden = 16;
-  o.lstm_layers = 1;
-  o.pointwise_hidden = 8;
-  o.global_hidden = 16;
-  o.decoder = DecoderKind::kMlp;
-  o.output = OutputKind::kSkinned;
-  o.pooled_discriminator = true;
-  return o;
-}
 
 TEST(SkinnedGenerator, UntrainedItPosesTheIdentitysRestByItsRotations) {
   torch::manual_seed(1);
@@ -270,6 +240,60 @@ TEST(SkinnedGenerator, CarrySourceNeedsItsShapeBasisAndThePoseEstimate) {
   rig.shape_basis = Eigen::MatrixXd::Identity(216, 4);
   EXPECT_NO_THROW(g->set_rig(rig));
   EXPECT_EQ(g->rig().shape_basis.cols(), 4);
+}
+
+
+
+// A shape of the ring rig with each part turned on its own by frame t's angles and the whole carried,
+// centred on its centroid: [72, 3].
+torch::Tensor ring_frame(const torch::Tensor& shape, int t) {
+  std::vector<torch::Tensor> parts;
+  for (int p = 0; p < 3; ++p) {
+    const auto R = axis_angle(0.1 * t + 0.2 * p, 0.3 - 0.05 * t, 0.15 * p * t, torch::kFloat32);
+    parts.push_back(torch::matmul(shape.narrow(0, 24 * p, 24), R.t()) + torch::tensor({0.02f * t, 0.4f * p, 0.0f}));
+  }
+  const auto frame = torch::cat(parts, 0);
+  return frame - frame.mean(0, true);
+}
+
+TEST(SkinnedGenerator, CarrySourceTakesOneRestEstimateForTheWholeSequence) {
+  const SkinningRig rig = ring_rig(24);
+  const auto rest = torch::from_blob(const_cast<double*>(rig.template_rest.data()), {72, 3}, torch::kFloat64)
+                        .to(torch::kFloat32);
+  auto shape = rest.clone();
+  shape[0][0] += 0.03f;
+  shape[1][0] -= 0.02f;
+  std::vector<torch::Tensor> frames;
+  for (int t = 0; t < 9; ++t) frames.push_back(ring_frame(shape, t));
+  const auto motion = torch::stack(frames);  // [9, 72, 3]
+  const auto identity = ((rest - rest.mean(0, true)) * 1.1f).unsqueeze(0);
+  {
+    Generator g = carry_source_generator(1);
+    torch::NoGradGuard no_grad;
+    // The estimate from the whole motion is the shape that performs it, in the template's frame.
+    const auto estimate = g->estimate_source_rest(motion);
+    ASSERT_EQ(estimate.sizes(), (std::vector<int64_t>{72, 3}));
+    EXPECT_LT((estimate - shape).abs().max().item<float>(), 1e-4f);
+    // On one frame it is that frame's own estimate, so the forward is unchanged.
+    const auto one = motion.narrow(0, 4, 1).unsqueeze(0);  // [1, 1, 72, 3]
+    const auto own = g->forward(one, identity);
+    const auto given = g->forward(one, identity, g->estimate_source_rest(motion.narrow(0, 4, 1)).unsqueeze(0));
+    EXPECT_LT((own - given).abs().max().item<float>(), 1e-5f);
+    // A rest that is not the source's changes the answer: the given one is used.
+    auto wrong = rest.clone();
+    wrong.narrow(0, 0, 24).mul_(1.3f);
+    EXPECT_GT((g->forward(one, identity, wrong.unsqueeze(0)) - own).abs().max().item<float>(), 1e-3f);
+    // Refusals: a rest per window of another count or shape, frames of another vertex count, and a
+    // generator without carry_source.
+    EXPECT_THROW(g->forward(one, identity, torch::stack({shape, shape})), InvalidInput);
+    EXPECT_THROW(g->forward(one, identity, shape), InvalidInput);
+    EXPECT_THROW(g->estimate_source_rest(motion.narrow(1, 0, 70)), InvalidInput);
+    EXPECT_THROW(g->estimate_source_rest(motion.narrow(0, 0, 0)), InvalidInput);
+    Generator plain(skinned_options(72, 3, Temporal::kNone, 1));
+    plain->set_rig(rig);
+    EXPECT_THROW(plain->estimate_source_rest(motion), InvalidInput);
+  }
+
 }
 
 }  // namespace

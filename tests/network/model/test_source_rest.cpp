@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -55,10 +56,9 @@ TEST(RigidPairs, KeepOnlyPairsWithinOneRigidPart) {
   EXPECT_THROW(rigid_pairs(p.rest, p.weights, 120), InvalidInput);
 }
 
-TEST(FitRestShape, RecoversAShapeOfTheBasisFromPartsTurnedApart) {
-  const TwoParts p;
-  // A basis of three directions, orthonormal and free of translation: the parts stretched along
-  // an axis each, about their own centres.
+// A basis of three directions, orthonormal and free of translation: the parts stretched along an
+// axis each, about their own centres. [360, 3]
+torch::Tensor stretch_basis(const TwoParts& p) {
   auto raw = torch::zeros({120, 3, 3}, torch::kFloat64);
   const auto a = p.rest.narrow(0, 0, 60), b = p.rest.narrow(0, 60, 60);
   raw.narrow(0, 0, 60).select(1, 1).select(1, 0).copy_(a.select(1, 1) - a.select(1, 1).mean());
@@ -69,20 +69,31 @@ TEST(FitRestShape, RecoversAShapeOfTheBasisFromPartsTurnedApart) {
     auto column = flat.select(1, c).reshape({120, 3});
     column -= column.mean(0, true);
   }
-  const auto basis = std::get<0>(torch::linalg_qr(flat));  // [360, 3]
+  return std::get<0>(torch::linalg_qr(flat));
+}
+
+// `shape` with each part turned and moved on its own; the blended points between them belong to no
+// rigid pair, so where they go does not matter.
+torch::Tensor posed(const torch::Tensor& shape, const torch::Tensor& turn_a, const torch::Tensor& turn_b) {
+  auto f = shape.clone();
+  f.narrow(0, 0, 60).copy_(torch::matmul(shape.narrow(0, 0, 60), turn_a.t()) + 0.7);
+  f.narrow(0, 60, 60).copy_(torch::matmul(shape.narrow(0, 60, 60), turn_b.t()) - 0.2);
+  return f;
+}
+
+RigidPairs pairs_in_double(const TwoParts& p) {
+  const RigidPairs pairs = rigid_pairs(p.rest, p.weights, 6);
+  return {pairs.index, pairs.weight.to(torch::kFloat64)};
+}
+
+TEST(FitRestShape, RecoversAShapeOfTheBasisFromPartsTurnedApart) {
+  const TwoParts p;
+  const auto basis = stretch_basis(p);
   const auto beta = torch::tensor({0.4, -0.3, 0.5}, torch::kFloat64);
   const auto shape = p.rest + torch::matmul(basis, beta).reshape({120, 3});
-  // Two frames: each part of the shape turned and moved on its own; the blended points between
-  // them belong to no rigid pair, so where they go does not matter.
-  std::vector<torch::Tensor> frames;
-  for (const auto& turns : {std::pair{turn(0.3, 0.2, 0.9), turn(-1.1, 0.4, 0.2)}, std::pair{turn(2.0, 0.0, 0.1), turn(0.1, 0.1, 0.1)}}) {
-    auto f = shape.clone();
-    f.narrow(0, 0, 60).copy_(torch::matmul(shape.narrow(0, 0, 60), turns.first.t()) + 0.7);
-    f.narrow(0, 60, 60).copy_(torch::matmul(shape.narrow(0, 60, 60), turns.second.t()) - 0.2);
-    frames.push_back(f);
-  }
-  const RigidPairs pairs = rigid_pairs(p.rest, p.weights, 6);
-  const RigidPairs pairs64{pairs.index, pairs.weight.to(torch::kFloat64)};
+  std::vector<torch::Tensor> frames{posed(shape, turn(0.3, 0.2, 0.9), turn(-1.1, 0.4, 0.2)),
+                                    posed(shape, turn(2.0, 0.0, 0.1), turn(0.1, 0.1, 0.1))};
+  const RigidPairs pairs64 = pairs_in_double(p);
   const auto fitted = fit_rest_shape(torch::stack(frames), p.rest, basis, pairs64, 6);
   for (int m = 0; m < 2; ++m) EXPECT_LT((fitted[m] - shape).abs().max().item<double>(), 1e-6) << "frame " << m;
   // The template's own rest, posed rigidly, fits to the template.
@@ -100,6 +111,49 @@ TEST(FitRestShape, RecoversAShapeOfTheBasisFromPartsTurnedApart) {
   const auto hidden = (apart / apart.norm()).reshape({360, 1});
   const auto moved = fit_rest_shape((p.rest + 0.3 * hidden.reshape({120, 3})).unsqueeze(0), p.rest, hidden, pairs64, 6);
   EXPECT_LT((moved[0] - p.rest).abs().max().item<double>(), 1e-9);
+}
+
+TEST(FitSharedRestShape, RecoversOneShapeFromFramesAcrossChunks) {
+  const TwoParts p;
+  const auto basis = stretch_basis(p);
+  const auto shape = p.rest + torch::matmul(basis, torch::tensor({-0.2, 0.6, 0.3}, torch::kFloat64)).reshape({120, 3});
+  // More frames than one chunk holds, so that the sum runs over two.
+  const int64_t M = kSharedFitChunk + 5;
+  std::vector<torch::Tensor> frames;
+  for (int64_t m = 0; m < M; ++m) {
+    const double t = 0.15 * static_cast<double>(m);
+    frames.push_back(posed(shape, turn(0.3 + t, 0.2, 0.9 - t), turn(-1.1, 0.4 + t, 0.2)));
+  }
+  const RigidPairs pairs64 = pairs_in_double(p);
+  const auto fitted = fit_shared_rest_shape(torch::stack(frames), p.rest, basis, pairs64, 6);
+  ASSERT_EQ(fitted.sizes(), (std::vector<int64_t>{120, 3}));
+  EXPECT_LT((fitted - shape).abs().max().item<double>(), 1e-6);
+}
+
+TEST(FitSharedRestShape, EqualsTheOneFrameFitForOneFrameAndForItsCopies) {
+  const TwoParts p;
+  const auto basis = stretch_basis(p);
+  // A frame that no shape of the basis explains exactly (its parts also scaled), so that the fit
+  // is a least-squares compromise and the rounds matter.
+  auto frame = posed(p.rest + torch::matmul(basis, torch::tensor({0.5, 0.1, -0.4}, torch::kFloat64)).reshape({120, 3}),
+                     turn(0.2, 1.0, 0.0), turn(0.0, -0.5, 0.7));
+  frame.narrow(0, 0, 60).mul_(1.05);
+  const RigidPairs pairs64 = pairs_in_double(p);
+  const auto alone = fit_rest_shape(frame.unsqueeze(0), p.rest, basis, pairs64, 3)[0];
+  EXPECT_GT((alone - p.rest).abs().max().item<double>(), 1e-2);  // the fit did move
+  const auto one = fit_shared_rest_shape(frame.unsqueeze(0), p.rest, basis, pairs64, 3);
+  EXPECT_LT((one - alone).abs().max().item<double>(), 1e-12);
+  // Copies of the frame scale every normal equation alike (the ridge too), across both chunks.
+  const auto copies = fit_shared_rest_shape(frame.unsqueeze(0).expand({2 * kSharedFitChunk + 3, 120, 3}), p.rest,
+                                            basis, pairs64, 3);
+  EXPECT_LT((copies - alone).abs().max().item<double>(), 1e-9);
+  // Two different frames give neither one's fit.
+  const auto other = posed(p.rest, turn(0.4, 0.0, 0.1), turn(0.3, 0.3, 0.3));
+  const auto both = fit_shared_rest_shape(torch::stack({frame, other}), p.rest, basis, pairs64, 3);
+  EXPECT_GT((both - alone).abs().max().item<double>(), 1e-3);
+  EXPECT_GT((both - p.rest).abs().max().item<double>(), 1e-3);
+  EXPECT_THROW(fit_shared_rest_shape(frame.unsqueeze(0).narrow(0, 0, 0), p.rest, basis, pairs64), InvalidInput);
+  EXPECT_THROW(fit_shared_rest_shape(frame, p.rest, basis, pairs64), InvalidInput);
 }
 
 }  // namespace

@@ -313,7 +313,7 @@ TEST(Cli, GenerateTrainTransfer) {
   ASSERT_EQ(r.code, kSuccess) << r.err;
   const geometry::MeshSequence out = geometry::read_sequence((dir / "out").string());
   EXPECT_EQ(out.num_frames(), 6);
-  // --smooth (2 by default) reaches the network: the same frame count, and frames that differ from
+  // --smooth (2 by default for a model that is not carry-source, as this one) reaches the network: the same frame count, and frames that differ from
   // the raw ones.
   const Result unsmoothed = tstn({"transfer", "--model", model, "--identity-beta", "1,0,0,0,0,1", "--motion", "walk",
                                   "--frames", "6", "--smooth", "0", "--out", (dir / "raw").string(), "--threads", "1"});

@@ -8,6 +8,7 @@
 // not beat pose-copy has learnt nothing.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,10 @@ struct MethodOptions {
   std::string model;            // networks: checkpoint file (tstn: empty means the shipped model)
   std::string device = "cpu";   // networks: cpu, cuda, cuda:N or auto
   int stride = 0;               // networks: frames between windows (0: half a window)
-  double smoothing = 0.0;       // networks: the correction low-passed over frames (InferenceOptions)
+  // networks: the correction low-passed over frames (InferenceOptions); unset: the model's default
+  // (network::default_smoothing), none for an identity of another vertex count than the motion's.
+  std::optional<double> smoothing;
+  bool per_frame_rest = false;  // carry_source networks: the source's rest from each frame, not the motion
   // needs_body_parts: the template's body parts (BodyModel::part_labels and the skeleton's parents).
   std::vector<int> part_labels;
   std::vector<int> part_parents;

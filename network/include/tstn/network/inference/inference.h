@@ -13,6 +13,11 @@
 
 namespace tstn::network {
 
+// How a carry_source generator (options.h) estimates the source's own rest: once for the whole
+// motion, from frames spread over it (one body performs it), or from each frame alone, as in
+// training.
+enum class SourceRestEstimate { kSequence, kFrame };
+
 struct InferenceOptions {
   int stride = 0;            // frames between window starts; 0: half the window (at least 1)
   // Windows evaluated together; 0: one on the CPU, and on a GPU as many as keep the decoder's
@@ -27,7 +32,16 @@ struct InferenceOptions {
   // fast limb does not lag; what is removed is the correction's frame-to-frame jitter. Needs the
   // identity to have the motion's vertex count (the correction is per vertex).
   double smoothing = 0.0;
+  SourceRestEstimate source_rest = SourceRestEstimate::kSequence;  // ignored unless carry_source
 };
+
+// The smoothing (InferenceOptions::smoothing) a transfer takes when none is asked for. 2 frames for
+// a model that sees the source frame by frame: chosen on the training split of the cpu data
+// (docs/results.md), it lowered the velocity error and the RMSD of every such model measured there.
+// 0 for a carry_source model given one rest estimate for the whole motion (kSequence): it is smooth
+// already, and smoothing raised its velocity error on Val (0.46 to 0.58 mm/frame, docs/results.md).
+constexpr double kFrameModelSmoothing = 2.0;
+double default_smoothing(const NetworkOptions& network, SourceRestEstimate source_rest);
 
 // The correction `out - pose` (both [F, N, 3]) low-passed over frames as InferenceOptions::smoothing
 // describes, added back to `pose`. Throws tstn::InvalidInput for a negative or non-finite sigma.

@@ -7,6 +7,9 @@
 // Submodule names are the checkpoint format: never rename one.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <torch/nn/module.h>
 #include <torch/nn/modules/container/sequential.h>
 #include <torch/nn/modules/linear.h>
@@ -151,8 +154,18 @@ class GeneratorImpl : public torch::nn::Module {
   // N_id must equal N unless pose_pool=max. A skinned generator takes the identity at rest and
   // returns frames centred on their centroid. Throws tstn::InvalidInput for other shapes, and for
   // a skinned generator whose rig was never set.
-  torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& identity);
-  GeneratorOutput forward_parts(const torch::Tensor& pose, const torch::Tensor& identity);
+  torch::Tensor forward(const torch::Tensor& pose, const torch::Tensor& identity,
+                        const torch::Tensor& source_rest = {});
+  // carry_source: `source_rest` [B, N, 3], when given, is each window's source at rest (from
+  // estimate_source_rest), used for all its frames instead of each frame's own estimate. Ignored
+  // by other generators.
+  GeneratorOutput forward_parts(const torch::Tensor& pose, const torch::Tensor& identity,
+                                const torch::Tensor& source_rest = {});
+  // carry_source: the rest of the body that performs `frames` [F, N, 3] (metres), one shape for all
+  // of them (fit_shared_rest_shape on at most kSourceRestFrames frames spread evenly), [N, 3].
+  // Throws tstn::InvalidInput for other generators and shapes.
+  torch::Tensor estimate_source_rest(const torch::Tensor& frames) const;
+  static constexpr std::int64_t kSourceRestFrames = 64;
   const NetworkOptions& options() const { return options_; }
 
   // output=skinned: the body's rig, stored in the generator's buffers (and so in checkpoints).
@@ -162,6 +175,18 @@ class GeneratorImpl : public torch::nn::Module {
   SkinningRig rig() const;
 
  private:
+  // forward_parts in three steps: the checks on the inputs' shapes; the encoders and the decoder,
+  // [B, T, N_id, 3] (and E_s's features, [B T, W, N or 1]); for a skinned generator, the identity
+  // posed from them.
+  void check_inputs(const torch::Tensor& pose, const torch::Tensor& identity) const;
+  torch::Tensor decode(const torch::Tensor& pose, const torch::Tensor& identity, torch::Tensor& features);
+  GeneratorOutput skin(const torch::Tensor& pose, const torch::Tensor& identity, const torch::Tensor& features,
+                       const torch::Tensor& decoded, const torch::Tensor& given_source_rest);
+  // The rotations the pose head starts from, [B T, J, 3, 3], and for carry_source the source's rest
+  // [B T, N, 3] (given, or each frame's own).
+  torch::Tensor start_rotations(const torch::Tensor& pose_frames, const torch::Tensor& given_source_rest,
+                                const std::vector<std::int64_t>& parents, torch::Tensor& source_rest) const;
+
   NetworkOptions options_;
   PoseHead pose_head_{nullptr};
   torch::Tensor rig_weights_, rig_regressor_, rig_rest_, rig_parents_;

@@ -9,6 +9,8 @@
 //     MakeHuman (its weights blend widely), and unposing a frame with them put the rest 3 cm off.
 #pragma once
 
+#include <cstdint>
+
 #include <torch/types.h>
 
 namespace tstn::network {
@@ -27,5 +29,13 @@ RigidPairs rigid_pairs(const torch::Tensor& rest, const torch::Tensor& weights, 
 // rigid pair distances in least squares, `rounds` Gauss-Newton steps from zero. No gradient flows.
 torch::Tensor fit_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest, const torch::Tensor& basis,
                              const RigidPairs& pairs, int rounds = 4);
+
+// frames [M, N, 3] of one body -> its rest [N, 3]: as fit_rest_shape, with one set of coefficients
+// for all M frames (their normal equations summed), so that the estimate neither jitters from frame
+// to frame nor follows one pose's soft tissue. The frames are taken kSharedFitChunk at a time.
+// Throws tstn::InvalidInput for M = 0 and for the shapes fit_rest_shape refuses.
+constexpr std::int64_t kSharedFitChunk = 16;
+torch::Tensor fit_shared_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest,
+                                    const torch::Tensor& basis, const RigidPairs& pairs, int rounds = 4);
 
 }  // namespace tstn::network
