@@ -69,103 +69,106 @@ void hausdorff_figures(Report& report, const std::string& key, const std::string
   report.figure(key + "/value_m", exact);
 }
 
+// Vertex HDF on 6890-vertex sets: the evaluation's case (a prediction against its truth: two
+// builds in the same pose, a few centimetres apart) and two independent random clouds.
+void hausdorff_suite(Report& report, int warmup) {
+  std::ostream& out = report.text();
+  const auto body = geometry::load_body_model("procedural:7200", 6890);
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(10), b = Eigen::VectorXd::Zero(10);
+  a(5) = 0.3;
+  b(0) = -0.2;
+  const auto motion = geometry::load_motion("walk", *body);
+  const auto poses = geometry::body_poses(motion, *body, b);
+  const geometry::Vertices A = body->posed_vertices(a, poses[3]), B = body->posed_vertices(b, poses[3]);
+  out << "procedural body decimated to " << body->num_vertices() << " vertices\n";
+  hausdorff_figures(report, "vertex_hausdorff/two_builds", "two builds in one pose", A, B, warmup);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> d(0.0, 0.3);
+  geometry::Vertices R(A.rows(), 3), S(A.rows(), 3);
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    R.row(i) << d(rng), d(rng), d(rng);
+    S.row(i) << d(rng), d(rng), d(rng);
+  }
+  hausdorff_figures(report, "vertex_hausdorff/random_clouds", "two random clouds", R, S, warmup);
+  out << "anchors measured on another day, not in this run (docs/design.md): scipy directed_hausdorff both ways 67 ms, "
+         "cKDTree 8.8 ms\n";
+  for (double bound : {1e-3, 1e-4}) {
+    eval::SurfaceHausdorffResult r;
+    const Timing t = time_ms(warmup, 3, [&] {
+      r = eval::surface_hausdorff({A, body->faces()}, {B, body->faces()}, {bound});
+    });
+    out << "surface HDF (CGAL bounded error " << std::setprecision(4) << bound << " m): " << std::setprecision(2)
+        << describe(t, 2) << ", " << r.value << " m\n";
+    const std::string key = bound < 5e-4 ? "surface_hausdorff/bound_1e-4" : "surface_hausdorff/bound_1e-3";
+    report.figure(key + "/time", to_json(t));
+    report.figure(key + "/value_m", r.value);
+  }
+}
+
+// Deformation transfer and its contact-preserving extension on the MakeHuman body (13,380
+// vertices), or the procedural body at that size without the shared data.
+void transfer_baselines_suite(Report& report, const fs::path& data) {
+  std::ostream& out = report.text();
+  std::error_code ec;
+  const bool makehuman = fs::is_directory(data / "makehuman", ec);
+  const auto body = geometry::load_body_model(makehuman ? "makehuman:" + (data / "makehuman").string() : "procedural:13380");
+  const std::string name = makehuman ? "MakeHuman" : "procedural (no ../shared/data)";
+  Eigen::VectorXd source = Eigen::VectorXd::Zero(body->num_shape_parameters()), target = source;
+  target(0) = 0.8;
+  if (target.size() > 1) target(1) = -0.6;
+  const geometry::Mesh rest = body->rest_mesh(source);
+  const auto motion = geometry::load_motion(makehuman ? (data / "mocap" / "cmu" / "01_01.bvh").string() : "walk", *body);
+  const auto poses = geometry::body_poses(motion, *body, source);
+  const auto factor_start = Clock::now();
+  const geometry::DeformationTransferSolver dt(rest, body->rest_vertices(target));
+  const double factor_ms = ms_since(factor_start);
+  const int frames = std::min<int>(20, static_cast<int>(poses.size()));
+  std::vector<geometry::Vertices> posed;
+  for (int k = 0; k < frames; ++k) posed.push_back(body->posed_vertices(source, poses[static_cast<std::size_t>(k)]));
+  std::vector<double> per_frame;
+  for (const auto& p : posed) {
+    const auto s = Clock::now();
+    const geometry::Vertices v = dt.transfer(p);
+    per_frame.push_back(ms_since(s));
+    if (v.rows() != p.rows()) throw Error("deformation transfer lost vertices");
+  }
+  const Timing dt_frame = summarize_ms(per_frame, 0);
+  out << "deformation transfer, " << name << " body (" << body->num_vertices() << " vertices, " << dt.num_unknowns()
+      << " unknowns): factorisation " << factor_ms << " ms, " << describe(dt_frame, 2) << "/frame (target <= 50)\n";
+  report.figure("deformation_transfer/body", name);
+  report.figure("deformation_transfer/vertices", body->num_vertices());
+  report.figure("deformation_transfer/factorisation_ms", factor_ms);
+  report.figure("deformation_transfer/frame", to_json(dt_frame));
+  const geometry::ContactPreservingTransfer cpst(rest, body->rest_vertices(target),
+                                                 geometry::BodyParts(body->part_labels(), body->skeleton().parents,
+                                                                     body->faces()));
+  std::vector<double> cp;
+  int contacts = 0, before = 0, after = 0;
+  for (const auto& p : posed) {
+    const auto s = Clock::now();
+    const auto r = cpst.transfer(p);
+    cp.push_back(ms_since(s));
+    contacts += r.contacts;
+    before += r.penetrations_before;
+    after += r.penetrations_after;
+  }
+  const Timing cp_frame = summarize_ms(cp, 0);
+  report.figure("contact_preserving_transfer/frame", to_json(cp_frame));
+  report.figure("contact_preserving_transfer/contacts", contacts);
+  report.figure("contact_preserving_transfer/penetrating_before", before);
+  report.figure("contact_preserving_transfer/penetrating_after", after);
+  out << "contact-preserving transfer, same body: " << describe(cp_frame, 2) << "/frame; "
+      << contacts << " source contacts imposed, penetrating vertices " << before << " -> " << after
+      << " over the frames (the paper's CPST: 20 minutes a frame)\n";
+}
+
 }  // namespace
 
 int evaluation_suite(const po::variables_map& vm, CommandContext& context) {
   Report report(context.out, "evaluation", vm["json"].as<bool>());
-  std::ostream& out = report.text();
-  const int warmup = std::max(0, vm["warmup"].as<int>());
-  out << std::fixed << std::setprecision(2);
-  // Vertex HDF on 6890-vertex sets: the evaluation's case (a prediction against its truth: two
-  // builds in the same pose, a few centimetres apart) and two independent random clouds.
-  {
-    const auto body = geometry::load_body_model("procedural:7200", 6890);
-    Eigen::VectorXd a = Eigen::VectorXd::Zero(10), b = Eigen::VectorXd::Zero(10);
-    a(5) = 0.3;
-    b(0) = -0.2;
-    const auto motion = geometry::load_motion("walk", *body);
-    const auto poses = geometry::body_poses(motion, *body, b);
-    const geometry::Vertices A = body->posed_vertices(a, poses[3]), B = body->posed_vertices(b, poses[3]);
-    out << "procedural body decimated to " << body->num_vertices() << " vertices\n";
-    hausdorff_figures(report, "vertex_hausdorff/two_builds", "two builds in one pose", A, B, warmup);
-    std::mt19937 rng(1);
-    std::normal_distribution<double> d(0.0, 0.3);
-    geometry::Vertices R(A.rows(), 3), S(A.rows(), 3);
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      R.row(i) << d(rng), d(rng), d(rng);
-      S.row(i) << d(rng), d(rng), d(rng);
-    }
-    hausdorff_figures(report, "vertex_hausdorff/random_clouds", "two random clouds", R, S, warmup);
-    out << "anchors measured on another day, not in this run (docs/design.md): scipy directed_hausdorff both ways 67 ms, "
-           "cKDTree 8.8 ms\n";
-    for (double bound : {1e-3, 1e-4}) {
-      eval::SurfaceHausdorffResult r;
-      const Timing t = time_ms(warmup, 3, [&] {
-        r = eval::surface_hausdorff({A, body->faces()}, {B, body->faces()}, {bound});
-      });
-      out << "surface HDF (CGAL bounded error " << std::setprecision(4) << bound << " m): " << std::setprecision(2)
-          << describe(t, 2) << ", " << r.value << " m\n";
-      const std::string key = bound < 5e-4 ? "surface_hausdorff/bound_1e-4" : "surface_hausdorff/bound_1e-3";
-      report.figure(key + "/time", to_json(t));
-      report.figure(key + "/value_m", r.value);
-    }
-  }
-  // Deformation transfer and its contact-preserving extension on the MakeHuman body (13,380
-  // vertices), or the procedural body at that size without the shared data.
-  {
-    const fs::path data = vm["data"].as<std::string>();
-    std::error_code ec;
-    const bool makehuman = fs::is_directory(data / "makehuman", ec);
-    const auto body = geometry::load_body_model(makehuman ? "makehuman:" + (data / "makehuman").string() : "procedural:13380");
-    const std::string name = makehuman ? "MakeHuman" : "procedural (no ../shared/data)";
-    Eigen::VectorXd source = Eigen::VectorXd::Zero(body->num_shape_parameters()), target = source;
-    target(0) = 0.8;
-    if (target.size() > 1) target(1) = -0.6;
-    const geometry::Mesh rest = body->rest_mesh(source);
-    const auto motion = geometry::load_motion(makehuman ? (data / "mocap" / "cmu" / "01_01.bvh").string() : "walk", *body);
-    const auto poses = geometry::body_poses(motion, *body, source);
-    const auto factor_start = Clock::now();
-    const geometry::DeformationTransferSolver dt(rest, body->rest_vertices(target));
-    const double factor_ms = ms_since(factor_start);
-    const int frames = std::min<int>(20, static_cast<int>(poses.size()));
-    std::vector<geometry::Vertices> posed;
-    for (int k = 0; k < frames; ++k) posed.push_back(body->posed_vertices(source, poses[static_cast<std::size_t>(k)]));
-    std::vector<double> per_frame;
-    for (const auto& p : posed) {
-      const auto s = Clock::now();
-      const geometry::Vertices v = dt.transfer(p);
-      per_frame.push_back(ms_since(s));
-      if (v.rows() != p.rows()) throw Error("deformation transfer lost vertices");
-    }
-    const Timing dt_frame = summarize_ms(per_frame, 0);
-    out << "deformation transfer, " << name << " body (" << body->num_vertices() << " vertices, " << dt.num_unknowns()
-        << " unknowns): factorisation " << factor_ms << " ms, " << describe(dt_frame, 2) << "/frame (target <= 50)\n";
-    report.figure("deformation_transfer/body", name);
-    report.figure("deformation_transfer/vertices", body->num_vertices());
-    report.figure("deformation_transfer/factorisation_ms", factor_ms);
-    report.figure("deformation_transfer/frame", to_json(dt_frame));
-    const geometry::ContactPreservingTransfer cpst(rest, body->rest_vertices(target),
-                                                   geometry::BodyParts(body->part_labels(), body->skeleton().parents,
-                                                                       body->faces()));
-    std::vector<double> cp;
-    int contacts = 0, before = 0, after = 0;
-    for (const auto& p : posed) {
-      const auto s = Clock::now();
-      const auto r = cpst.transfer(p);
-      cp.push_back(ms_since(s));
-      contacts += r.contacts;
-      before += r.penetrations_before;
-      after += r.penetrations_after;
-    }
-    const Timing cp_frame = summarize_ms(cp, 0);
-    report.figure("contact_preserving_transfer/frame", to_json(cp_frame));
-    report.figure("contact_preserving_transfer/contacts", contacts);
-    report.figure("contact_preserving_transfer/penetrating_before", before);
-    report.figure("contact_preserving_transfer/penetrating_after", after);
-    out << "contact-preserving transfer, same body: " << describe(cp_frame, 2) << "/frame; "
-        << contacts << " source contacts imposed, penetrating vertices " << before << " -> " << after
-        << " over the frames (the paper's CPST: 20 minutes a frame)\n";
-  }
+  report.text() << std::fixed << std::setprecision(2);
+  hausdorff_suite(report, std::max(0, vm["warmup"].as<int>()));
+  transfer_baselines_suite(report, vm["data"].as<std::string>());
   report.finish();
   return kSuccess;
 }

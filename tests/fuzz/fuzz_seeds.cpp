@@ -17,16 +17,10 @@
 namespace fs = std::filesystem;
 using namespace tstn;
 
-int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: fuzz_seeds OUT\n";
-    return 2;
-  }
-  const fs::path out = argv[1];
-  for (const char* t : {"obj", "ply", "off", "stl", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info",
-                        "checkpoint_records"}) {
-    fs::create_directories(out / t);
-  }
+namespace {
+
+// OBJ, PLY (both encodings, with colours and a scalar), OFF and STL.
+void write_mesh_seeds(const fs::path& out) {
   const geometry::Mesh cube = geometry::make_cube(), sphere = geometry::make_icosphere(1);
   geometry::write_mesh(out / "obj" / "cube.obj", cube);
   test::write_text(out / "obj" / "groups.obj",
@@ -45,6 +39,10 @@ int main(int argc, char** argv) {
   test::write_text(out / "stl" / "tri.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                                              "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
   test::write_text(out / "off" / "coff.off", "COFF\n# comment\n4 2 0\n0 0 0 255 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2 9 9 9\n");
+}
+
+// PCD in its three encodings, and the shapes of issue 29's defect 13.
+void write_pcd_seeds(const fs::path& out) {
   const std::string pcd_header =
       "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"
       "COUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
@@ -68,6 +66,10 @@ int main(int argc, char** argv) {
                    wide + "DATA binary_compressed\n" + std::string(reinterpret_cast<const char*>(wide_sizes), 8) + lzf);
   test::write_text(out / "pcd" / "many_ascii.pcd",
                    "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 3000\nDATA ascii\n1 2 3\n4 5 6\n");
+}
+
+// Biovision, npy and npz.
+void write_motion_and_array_seeds(const fs::path& out) {
   const std::string hierarchy =
       "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
       "  JOINT LeftUpLeg\n  {\n    OFFSET 1 -1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
@@ -82,12 +84,19 @@ int main(int argc, char** argv) {
   test::write_text(out / "npy" / "i4.npy", test::npy_bytes(i));
   test::write_npz(out / "npz" / "stored.npz", {a, i}, false);
   test::write_npz(out / "npz" / "deflated.npz", {a, f}, true);
+}
+
+void write_manifest_seed(const fs::path& out) {
   // A real manifest, from a tiny generated dataset.
   const fs::path scratch = out / ".scratch";
   const geometry::DatasetPlanOptions plan = test::small_plan(2, 1, {"walk"}, 2);
   geometry::generate_dataset(geometry::plan_dataset(plan), scratch, {}, /*replace=*/true);
   fs::copy_file(scratch / "manifest.json", out / "manifest" / "manifest.json", fs::copy_options::overwrite_existing);
   fs::remove_all(scratch);
+}
+
+// Checkpoint metadata and record archives.
+void write_checkpoint_seeds(const fs::path& out) {
   network::CheckpointInfo info;
   info.network.num_vertices = 962;
   info.network.width = 128;
@@ -112,6 +121,25 @@ int main(int argc, char** argv) {
   far[1].offset = 4096;
   far[0].strides = {65536, 1};
   test::write_text(ck / "far.pt", test::checkpoint_zip(test::tensors_pickle(far), records));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: fuzz_seeds OUT\n";
+    return 2;
+  }
+  const fs::path out = argv[1];
+  for (const char* t : {"obj", "ply", "off", "stl", "pcd", "biovision", "npy", "npz", "manifest", "checkpoint_info",
+                        "checkpoint_records"}) {
+    fs::create_directories(out / t);
+  }
+  write_mesh_seeds(out);
+  write_pcd_seeds(out);
+  write_motion_and_array_seeds(out);
+  write_manifest_seed(out);
+  write_checkpoint_seeds(out);
   std::cout << "seeds in " << out.string() << "\n";
   return 0;
 }

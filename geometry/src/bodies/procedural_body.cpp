@@ -312,12 +312,11 @@ struct ShapedBody {
   JointPositions P;
 };
 
-ShapedBody shape_body(const Mesh& rest, const Vertices& normals, const SkinWeights& W,
-                      const std::vector<JointSpec>& J, double ground, const Eigen::VectorXd& beta_in) {
+// Each bone's shape for the parameters beta (any length up to kNumParameters; the rest are 0).
+std::vector<BoneShape> bone_shapes(const Eigen::VectorXd& beta_in) {
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(ProceduralBody::kNumParameters);
   beta.head(beta_in.size()) = beta_in;
   auto b = [&beta](int i) { return beta(i); };
-
   std::vector<BoneShape> bone(kNumJoints);
   const double H = 1.0 + 0.06 * b(ProceduralBody::kHeight);
   for (auto& s : bone) {
@@ -342,28 +341,41 @@ ShapedBody shape_body(const Mesh& rest, const Vertices& normals, const SkinWeigh
   }
   bone[kHead].along *= 1.0 + 0.08 * b(ProceduralBody::kHeadSize);
   bone[kHead].across *= 1.0 + 0.08 * b(ProceduralBody::kHeadSize);
+  return bone;
+}
 
-  // Bone frames and the linear map of each bone: lambda a a^T + diag(rho) (I - a a^T).
-  std::vector<Vec3> axis(kNumJoints);
-  std::vector<double> length(kNumJoints);
-  std::vector<Eigen::Matrix3d> M(kNumJoints);
+// Each bone's frame (unit axis and length at rest) and linear map lambda a a^T + diag(rho) (I - a a^T).
+struct BoneMaps {
+  std::vector<Vec3> axis;
+  std::vector<double> length;
+  std::vector<Eigen::Matrix3d> M;
+};
+
+BoneMaps bone_maps(const std::vector<JointSpec>& J, const std::vector<BoneShape>& bone) {
+  BoneMaps out{std::vector<Vec3>(kNumJoints), std::vector<double>(kNumJoints), std::vector<Eigen::Matrix3d>(kNumJoints)};
   for (int j = 0; j < kNumJoints; ++j) {
     const Vec3 d = J[j].tail - J[j].position;
-    length[j] = d.norm();
-    axis[j] = d / length[j];
-    const Eigen::Matrix3d along = axis[j] * axis[j].transpose();
-    M[j] = bone[j].along * along +
-           bone[j].across.asDiagonal() * (Eigen::Matrix3d::Identity() - along);
+    out.length[j] = d.norm();
+    out.axis[j] = d / out.length[j];
+    const Eigen::Matrix3d along = out.axis[j] * out.axis[j].transpose();
+    out.M[j] = bone[j].along * along + bone[j].across.asDiagonal() * (Eigen::Matrix3d::Identity() - along);
   }
+  return out;
+}
+
+ShapedBody shape_body(const Mesh& rest, const Vertices& normals, const SkinWeights& W,
+                      const std::vector<JointSpec>& J, double ground, const Eigen::VectorXd& beta_in) {
+  const std::vector<BoneShape> bone = bone_shapes(beta_in);
+  const BoneMaps maps = bone_maps(J, bone);
   JointPositions P(kNumJoints, 3);
   P.row(0) = J[0].position.transpose();
   for (int j = 1; j < kNumJoints; ++j) {
     const int p = J[j].parent;
-    P.row(j) = P.row(p) + (M[p] * (J[j].position - J[p].position)).transpose();
+    P.row(j) = P.row(p) + (maps.M[p] * (J[j].position - J[p].position)).transpose();
   }
 
-  const double belly = std::max(-1.0, b(ProceduralBody::kBelly));
-  const double chest = std::max(-1.0, b(ProceduralBody::kChest));
+  const double belly = beta_in.size() > ProceduralBody::kBelly ? std::max(-1.0, beta_in(ProceduralBody::kBelly)) : 0.0;
+  const double chest = beta_in.size() > ProceduralBody::kChest ? std::max(-1.0, beta_in(ProceduralBody::kChest)) : 0.0;
   Vertices V(rest.V.rows(), 3);
   for (Eigen::Index v = 0; v < rest.V.rows(); ++v) {
     Vec3 u = rest.V.row(v).transpose();
@@ -379,10 +391,10 @@ ShapedBody shape_body(const Mesh& rest, const Vertices& normals, const SkinWeigh
     for (SkinWeights::InnerIterator it(W, v); it; ++it) {
       const int j = static_cast<int>(it.col());
       const Vec3 r = u - J[j].position;
-      Vec3 mapped = M[j] * r;
+      Vec3 mapped = maps.M[j] * r;
       if (bone[j].bulge != 0.0) {
-        const double s = std::clamp(r.dot(axis[j]) / length[j], 0.0, 1.0);
-        const Vec3 radial = mapped - mapped.dot(axis[j]) * axis[j];
+        const double s = std::clamp(r.dot(maps.axis[j]) / maps.length[j], 0.0, 1.0);
+        const Vec3 radial = mapped - mapped.dot(maps.axis[j]) * maps.axis[j];
         mapped += bone[j].bulge * std::sin(M_PI * s) * radial;
       }
       out += it.value() * (P.row(j).transpose() + mapped);

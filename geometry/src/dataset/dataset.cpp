@@ -336,6 +336,87 @@ void assign_performers(DatasetSpec& spec, int per_motion) {
   }
 }
 
+// The identities, train00 ... then val00 ..., each with a shape drawn from the body's range.
+void add_identities(DatasetSpec& spec, const DatasetPlanOptions& options, std::mt19937_64& g) {
+  for (int k = 0; k < options.train_identities + options.validation_identities; ++k) {
+    IdentitySpec i;
+    const bool train = k < options.train_identities;
+    char name[32];
+    std::snprintf(name, sizeof(name), "%s%02d", train ? "train" : "val", train ? k : k - options.train_identities);
+    i.name = name;
+    i.split = train ? Split::kTrain : Split::kValidation;
+    i.beta = sample_shape(options.body, g);
+    spec.identities.push_back(std::move(i));
+  }
+}
+
+// The motion sources sorted by kind: procedural clip names, random:SEED motions, and mocap files
+// (folders expanded into their .bvh files).
+struct MotionSources {
+  std::vector<std::string> clips, randoms, files;
+};
+
+MotionSources sort_motion_sources(const std::vector<std::string>& given) {
+  MotionSources out;
+  const auto& names = procedural_clip_names();
+  const std::vector<std::string>& sources = given.empty() ? names : given;
+  for (const auto& s : sources) {
+    if (std::find(names.begin(), names.end(), s) != names.end()) {
+      out.clips.push_back(s);
+      continue;
+    }
+    if (random_motion_seed(s)) {
+      out.randoms.push_back(s);
+      continue;
+    }
+    std::error_code ec;
+    if (fs::is_directory(s, ec)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(s)) {
+        if (e.is_regular_file() && internal::lower_extension(e.path()) == ".bvh") found.push_back(e.path().string());
+      }
+      if (found.empty()) throw InvalidInput("the folder holds no .bvh files", {s});
+      out.files.insert(out.files.end(), found.begin(), found.end());
+    } else if (const std::string ext = internal::lower_extension(s); ext == ".bvh" || ext == ".npz") {
+      out.files.push_back(s);
+    } else {
+      throw InvalidInput("unknown motion source '" + s + "'", {},
+                         "give procedural clip names, random:SEED, .bvh or AMASS .npz files, or folders of .bvh files");
+    }
+  }
+  std::sort(out.files.begin(), out.files.end());
+  return out;
+}
+
+// The motions of each kind into their splits: a clip trains and its faster form validates; a random
+// motion or a file validates one in three, or, with validation subjects, files of those subjects
+// validate (one capture once, whatever its naming) and random motions train.
+void add_motions(DatasetSpec& spec, const DatasetPlanOptions& options, const MotionSources& sources) {
+  for (const auto& c : sources.clips) {
+    spec.motions.push_back({c, Split::kTrain, c, 1.0, 0, {}});
+    spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps)), {}});
+  }
+  for (std::size_t k = 0; k < sources.randoms.size(); ++k) {
+    std::string name = sources.randoms[k];
+    std::replace(name.begin(), name.end(), ':', '-');
+    const bool validation = options.validation_subjects.empty() && k % 3 == 1;
+    spec.motions.push_back({name, validation ? Split::kValidation : Split::kTrain, sources.randoms[k], 1.0, 0, {}});
+  }
+  const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));
+  std::set<std::pair<int, int>> captures;
+  for (std::size_t k = 0; k < sources.files.size(); ++k) {
+    const std::string& file = sources.files[k];
+    Split split = (k % 3 == 1) ? Split::kValidation : Split::kTrain;
+    if (!options.validation_subjects.empty()) {
+      const auto capture = subject_and_trial(file);
+      if (!captures.insert(capture).second) continue;  // the same capture in another convention
+      const auto& v = options.validation_subjects;
+      split = std::find(v.begin(), v.end(), capture.first) != v.end() ? Split::kValidation : Split::kTrain;
+    }
+    spec.motions.push_back({motion_name(file), split, file, 1.0, skip, {}});
+  }
+}
+
 }  // namespace
 
 bool performs(const IdentitySpec& identity, const MotionSpec& motion) {
@@ -360,71 +441,8 @@ DatasetSpec plan_dataset(const DatasetPlanOptions& options) {
   spec.dynamics = options.dynamics;
   spec.seed = options.seed;
   std::mt19937_64 g(options.seed);
-  for (int k = 0; k < options.train_identities + options.validation_identities; ++k) {
-    IdentitySpec i;
-    const bool train = k < options.train_identities;
-    char name[32];
-    std::snprintf(name, sizeof(name), "%s%02d", train ? "train" : "val", train ? k : k - options.train_identities);
-    i.name = name;
-    i.split = train ? Split::kTrain : Split::kValidation;
-    i.beta = sample_shape(options.body, g);
-    spec.identities.push_back(std::move(i));
-  }
-
-  // Expand folders into their .bvh files.
-  std::vector<std::string> clips, files;
-  const auto& names = procedural_clip_names();
-  std::vector<std::string> sources = options.motions;
-  if (sources.empty()) sources = names;
-  std::vector<std::string> randoms;
-  for (const auto& s : sources) {
-    if (std::find(names.begin(), names.end(), s) != names.end()) {
-      clips.push_back(s);
-      continue;
-    }
-    if (random_motion_seed(s)) {
-      randoms.push_back(s);
-      continue;
-    }
-    std::error_code ec;
-    if (fs::is_directory(s, ec)) {
-      std::vector<std::string> found;
-      for (const auto& e : fs::directory_iterator(s)) {
-        if (e.is_regular_file() && internal::lower_extension(e.path()) == ".bvh") found.push_back(e.path().string());
-      }
-      if (found.empty()) throw InvalidInput("the folder holds no .bvh files", {s});
-      files.insert(files.end(), found.begin(), found.end());
-    } else if (const std::string ext = internal::lower_extension(s); ext == ".bvh" || ext == ".npz") {
-      files.push_back(s);
-    } else {
-      throw InvalidInput("unknown motion source '" + s + "'", {},
-                         "give procedural clip names, random:SEED, .bvh or AMASS .npz files, or folders of .bvh files");
-    }
-  }
-  for (const auto& c : clips) {
-    spec.motions.push_back({c, Split::kTrain, c, 1.0, 0, {}});
-    spec.motions.push_back({c + "-fast", Split::kValidation, c, 1.2, static_cast<int>(std::lround(0.5 * options.fps)), {}});
-  }
-  for (std::size_t k = 0; k < randoms.size(); ++k) {
-    std::string name = randoms[k];
-    std::replace(name.begin(), name.end(), ':', '-');
-    // With validation subjects, Val is those subjects' mocap alone: random motions train.
-    const bool validation = options.validation_subjects.empty() && k % 3 == 1;
-    spec.motions.push_back({name, validation ? Split::kValidation : Split::kTrain, randoms[k], 1.0, 0, {}});
-  }
-  std::sort(files.begin(), files.end());
-  const int skip = static_cast<int>(std::lround(options.skip_seconds * options.fps));
-  std::set<std::pair<int, int>> captures;
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    Split split = (k % 3 == 1) ? Split::kValidation : Split::kTrain;
-    if (!options.validation_subjects.empty()) {
-      const auto capture = subject_and_trial(files[k]);
-      if (!captures.insert(capture).second) continue;  // the same capture in another convention
-      const auto& v = options.validation_subjects;
-      split = std::find(v.begin(), v.end(), capture.first) != v.end() ? Split::kValidation : Split::kTrain;
-    }
-    spec.motions.push_back({motion_name(files[k]), split, files[k], 1.0, skip, {}});
-  }
+  add_identities(spec, options, g);
+  add_motions(spec, options, sort_motion_sources(options.motions));
   if (options.performers_per_motion > 0) assign_performers(spec, options.performers_per_motion);
   std::map<std::string, int> seen;
   for (auto& m : spec.motions) {

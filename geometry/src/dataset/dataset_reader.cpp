@@ -12,6 +12,8 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
+#include <string>
 
 #include "tstn/geometry/core/error.h"
 #include "dataset_format.h"
@@ -89,6 +91,85 @@ void check_finite(const Mapping& file, Eigen::Index vertices, bool sequence) {
   }
 }
 
+// What the manifest says of the files: the template's vertex count, and each file's size and
+// checksum by its path relative to the folder. Throws tstn::ModelError for a damaged manifest.
+struct ManifestFiles {
+  Eigen::Index vertices = 0;
+  std::map<std::string, std::size_t> sizes;
+  std::map<std::string, std::string> checksums;  // relative path -> fnv1a64
+};
+
+ManifestFiles read_manifest_files(const fs::path& manifest_path) {
+  const std::string mfile = manifest_path.string();
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(internal::read_file(manifest_path));  // read_dataset_spec parsed it once
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelError(std::string("the manifest is not valid JSON: ") + e.what(), {mfile}, "regenerate the dataset");
+  }
+  ManifestFiles out;
+  try {
+    out.vertices = static_cast<Eigen::Index>(
+        internal::whole_number(manifest.at("vertices"), "vertices", 3, std::numeric_limits<int32_t>::max(), mfile));
+    for (auto it = manifest.at("files").begin(); it != manifest.at("files").end(); ++it) {
+      if (!internal::is_dataset_file(it.key())) {
+        throw ModelError("the manifest lists the file \"" + internal::printable(it.key().substr(0, 120)) +
+                             "\", which is not a dataset file name (faces.i32, rest/NAME.f32, seq/NAME.f32)",
+                         {mfile}, "the manifest is damaged or hostile; regenerate the dataset with tstn generate");
+      }
+      out.sizes[it.key()] = static_cast<std::size_t>(internal::whole_number(
+          it.value().at("bytes"), "files." + it.key() + ".bytes", 0, std::numeric_limits<std::int64_t>::max(), mfile));
+      out.checksums[it.key()] = it.value().at("fnv1a64").get<std::string>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelError(std::string("the manifest's vertices or files entry is malformed: ") + e.what(), {mfile});
+  } catch (const InvalidInput& e) {  // a number out of range: the dataset is damaged
+    throw ModelError(e.reason(), e.where(), e.hint());
+  }
+  // Every size below divides by a frame's bytes: a template of no vertices is refused here.
+  if (out.vertices < 3 || out.vertices > std::numeric_limits<int32_t>::max()) {
+    throw ModelError("the manifest says the template has " + std::to_string(out.vertices) + " vertices", {mfile},
+                     "the dataset is damaged; regenerate it with tstn generate");
+  }
+  return out;
+}
+
+// The sub-folders themselves must not lead elsewhere.
+void check_subfolders(const fs::path& folder) {
+  for (const char* sub : {"rest", "seq"}) {
+    std::error_code ec;
+    const auto status = fs::symlink_status(folder / sub, ec);
+    if (fs::exists(status) && !fs::is_directory(status)) {
+      throw IoError("is not a folder (a link or a file)", {(folder / sub).string()},
+                    "a dataset's rest/ and seq/ are folders inside it; regenerate the dataset");
+    }
+  }
+}
+
+// A file the manifest lists, mapped, of the size it gives.
+std::unique_ptr<Mapping> open_checked(const fs::path& folder, const ManifestFiles& files, const std::string& relative) {
+  const auto it = files.sizes.find(relative);
+  if (it == files.sizes.end()) throw ModelError("the manifest lists no file " + relative, {(folder / "manifest.json").string()});
+  auto m = std::make_unique<Mapping>(folder / relative);
+  if (m->size() != it->second) {
+    throw ModelError("the file has " + std::to_string(m->size()) + " bytes, the manifest says " +
+                         std::to_string(it->second), {(folder / relative).string()},
+                     "the dataset is damaged or incomplete; regenerate it with tstn generate");
+  }
+  return m;
+}
+
+// faces.i32: #F x 3 int32, every index within the template's vertices.
+Faces read_faces(const Mapping& faces, Eigen::Index vertices) {
+  if (faces.size() % (3 * sizeof(int32_t)) != 0) throw ModelError("faces.i32 is not #F x 3 int32", {faces.path().string()});
+  Faces F(static_cast<Eigen::Index>(faces.size() / (3 * sizeof(int32_t))), 3);
+  std::memcpy(F.data(), faces.bytes(), faces.size());
+  if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= vertices)) {
+    throw ModelError("a face index is outside the " + std::to_string(vertices) + " vertices", {faces.path().string()});
+  }
+  return F;
+}
+
 }  // namespace
 
 struct DatasetReader::Data {
@@ -113,67 +194,13 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
                   "a dataset's files are regular files inside its folder; regenerate it");
   }
   d.spec = read_dataset_spec(manifest_path);
-  const std::string mfile = manifest_path.string();
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(internal::read_file(manifest_path));  // read_dataset_spec parsed it once
-  } catch (const nlohmann::json::exception& e) {
-    throw ModelError(std::string("the manifest is not valid JSON: ") + e.what(), {mfile}, "regenerate the dataset");
-  }
-  std::map<std::string, std::size_t> sizes;
-  try {
-    d.vertices = static_cast<Eigen::Index>(
-        internal::whole_number(manifest.at("vertices"), "vertices", 3, std::numeric_limits<int32_t>::max(), mfile));
-    for (auto it = manifest.at("files").begin(); it != manifest.at("files").end(); ++it) {
-      if (!internal::is_dataset_file(it.key())) {
-        throw ModelError("the manifest lists the file \"" + internal::printable(it.key().substr(0, 120)) +
-                             "\", which is not a dataset file name (faces.i32, rest/NAME.f32, seq/NAME.f32)",
-                         {mfile}, "the manifest is damaged or hostile; regenerate the dataset with tstn generate");
-      }
-      sizes[it.key()] = static_cast<std::size_t>(internal::whole_number(
-          it.value().at("bytes"), "files." + it.key() + ".bytes", 0, std::numeric_limits<std::int64_t>::max(), mfile));
-      d.checksums[it.key()] = it.value().at("fnv1a64").get<std::string>();
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw ModelError(std::string("the manifest's vertices or files entry is malformed: ") + e.what(), {mfile});
-  } catch (const InvalidInput& e) {  // a number out of range: the dataset is damaged
-    throw ModelError(e.reason(), e.where(), e.hint());
-  }
-  // Every size below divides by a frame's bytes: a template of no vertices is refused here.
-  if (d.vertices < 3 || d.vertices > std::numeric_limits<int32_t>::max()) {
-    throw ModelError("the manifest says the template has " + std::to_string(d.vertices) + " vertices", {mfile},
-                     "the dataset is damaged; regenerate it with tstn generate");
-  }
-  // The sub-folders themselves must not lead elsewhere.
-  for (const char* sub : {"rest", "seq"}) {
-    std::error_code ec;
-    const auto status = fs::symlink_status(folder / sub, ec);
-    if (fs::exists(status) && !fs::is_directory(status)) {
-      throw IoError("is not a folder (a link or a file)", {(folder / sub).string()},
-                    "a dataset's rest/ and seq/ are folders inside it; regenerate the dataset");
-    }
-  }
-  auto open_checked = [&](const std::string& relative) {
-    const auto it = sizes.find(relative);
-    if (it == sizes.end()) throw ModelError("the manifest lists no file " + relative, {mfile});
-    auto m = std::make_unique<Mapping>(folder / relative);
-    if (m->size() != it->second) {
-      throw ModelError("the file has " + std::to_string(m->size()) + " bytes, the manifest says " +
-                           std::to_string(it->second), {(folder / relative).string()},
-                       "the dataset is damaged or incomplete; regenerate it with tstn generate");
-    }
-    return m;
-  };
-  const auto faces = open_checked("faces.i32");
-  if (faces->size() % (3 * sizeof(int32_t)) != 0) throw ModelError("faces.i32 is not #F x 3 int32", {faces->path().string()});
-  d.faces.resize(static_cast<Eigen::Index>(faces->size() / (3 * sizeof(int32_t))), 3);
-  std::memcpy(d.faces.data(), faces->bytes(), faces->size());
-  if (d.faces.size() > 0 && (d.faces.minCoeff() < 0 || d.faces.maxCoeff() >= d.vertices)) {
-    throw ModelError("a face index is outside the " + std::to_string(d.vertices) + " vertices", {faces->path().string()});
-  }
+  ManifestFiles files = read_manifest_files(manifest_path);
+  d.vertices = files.vertices;
+  check_subfolders(folder);
+  d.faces = read_faces(*open_checked(folder, files, "faces.i32"), d.vertices);
   const std::size_t frame_bytes = static_cast<std::size_t>(d.vertices) * 3 * sizeof(float);
   for (const auto& identity : d.spec.identities) {
-    d.rests.push_back(open_checked(internal::rest_file(identity)));
+    d.rests.push_back(open_checked(folder, files, internal::rest_file(identity)));
     if (d.rests.back()->size() != frame_bytes) {
       throw ModelError("the rest mesh is not " + std::to_string(d.vertices) + " x 3 floats", {d.rests.back()->path().string()});
     }
@@ -184,7 +211,7 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
   for (std::size_t i = 0; i < d.spec.identities.size(); ++i) {
     for (std::size_t m = 0; m < d.spec.motions.size(); ++m) {
       if (!performs(d.spec.identities[i], d.spec.motions[m])) continue;
-      auto map = open_checked(internal::sequence_file(d.spec.identities[i], d.spec.motions[m]));
+      auto map = open_checked(folder, files, internal::sequence_file(d.spec.identities[i], d.spec.motions[m]));
       if (map->size() % frame_bytes != 0 || map->size() == 0) {
         throw ModelError("the sequence is not a whole number of frames", {map->path().string()});
       }
@@ -199,6 +226,7 @@ DatasetReader::DatasetReader(const fs::path& folder) : data_(std::make_unique<Da
       d.seqs.emplace(std::make_pair(static_cast<int>(i), static_cast<int>(m)), std::move(map));
     }
   }
+  d.checksums = std::move(files.checksums);
 }
 
 DatasetReader::~DatasetReader() = default;

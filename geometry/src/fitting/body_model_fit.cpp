@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tstn/geometry/core/log.h"
 #include "tstn/geometry/core/median.h"
@@ -162,20 +163,156 @@ Problem build_problem(const Vertices& Y, const Faces& F, const Scan& scan, const
 
 // Parameters of a step: [log scale, rotation (3), translation (3), beta..., joint 1..J-1 (3 each)].
 struct Layout {
+  static constexpr int kScale = 0, kRotation = 1, kTranslation = 4, kBody = 7;
   int shape = 0, joints = 0;
-  int size() const { return 7 + shape + 3 * joints; }
+  int size() const { return kBody + shape + 3 * joints; }
+  int beta(int k) const { return kBody + k; }
+  int joint(int j) const { return kBody + shape + 3 * j; }  // joint j + 1's first component
 };
 
 State stepped(const State& s, const Eigen::VectorXd& d, const Layout& L, const Eigen::Vector3d& pivot) {
   State n = s;
-  const double grow = std::exp(d(0));
-  const Eigen::Matrix3d turn = exp_so3(d.segment<3>(1));
+  const double grow = std::exp(d(Layout::kScale));
+  const Eigen::Matrix3d turn = exp_so3(d.segment<3>(Layout::kRotation));
   n.placement.scale = s.placement.scale * grow;
   n.placement.rotation = turn * s.placement.rotation;
-  n.placement.translation = grow * (turn * (s.placement.translation - pivot)) + pivot + d.segment<3>(4);
-  for (int k = 0; k < L.shape; ++k) n.beta(k) += d(7 + k);
-  for (int j = 0; j < L.joints; ++j) n.phi[static_cast<std::size_t>(j + 1)] += d.segment<3>(7 + L.shape + 3 * j);
+  n.placement.translation = grow * (turn * (s.placement.translation - pivot)) + pivot + d.segment<3>(Layout::kTranslation);
+  for (int k = 0; k < L.shape; ++k) n.beta(k) += d(L.beta(k));
+  for (int j = 0; j < L.joints; ++j) n.phi[static_cast<std::size_t>(j + 1)] += d.segment<3>(L.joint(j));
   return n;
+}
+
+// The state that `start` gives: its shape (as many coefficients as the body has), its pose (the
+// root's rotation kept as given), its placement.
+State initial_state(const BodyModel& body, const BodyFitStart& start) {
+  const int J = body.skeleton().size();
+  State s;
+  s.beta = Eigen::VectorXd::Zero(body.num_shape_parameters());
+  const Eigen::Index given = std::min(s.beta.size(), start.beta.size());
+  if (given > 0) s.beta.head(given) = start.beta.head(given);
+  s.phi.assign(static_cast<std::size_t>(J), Eigen::Vector3d::Zero());
+  if (static_cast<int>(start.pose.rotations.size()) == J) {
+    s.root = start.pose.rotations[0];
+    for (int j = 1; j < J; ++j) s.phi[static_cast<std::size_t>(j)] = log_so3(start.pose.rotations[static_cast<std::size_t>(j)]);
+  }
+  s.placement = start.placement;
+  return s;
+}
+
+// dY/dparameter for every placed vertex Y (the body's vertices X placed by s): the placement's in
+// closed form, about `pivot`; the body's by forward differences through the skinning.
+std::vector<Vertices> vertex_jacobian(Skinner& skin, const State& s, const Vertices& X, const Vertices& Y,
+                                      const Layout& L, const Eigen::Vector3d& pivot) {
+  const int P = L.size();
+  std::vector<Vertices> dY(static_cast<std::size_t>(P));
+  const Vertices rel = Y.rowwise() - pivot.transpose();
+  dY[Layout::kScale] = rel;
+  for (int k = 0; k < 3; ++k) {
+    Vertices d(Y.rows(), 3);
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+    for (Eigen::Index i = 0; i < Y.rows(); ++i) d.row(i) = e.cross(rel.row(i).transpose()).transpose();
+    dY[static_cast<std::size_t>(Layout::kRotation + k)] = d;
+    Vertices t = Vertices::Zero(Y.rows(), 3);
+    t.col(k).setOnes();
+    dY[static_cast<std::size_t>(Layout::kTranslation + k)] = t;
+  }
+  const Eigen::Matrix3d sR = s.placement.scale * s.placement.rotation;
+  for (int q = Layout::kBody; q < P; ++q) {
+    const bool shape = q < L.joint(0);
+    const double h = shape ? 1e-3 : 1e-4;
+    State moved = s;
+    if (shape) moved.beta(q - Layout::kBody) += h;
+    else moved.phi[static_cast<std::size_t>(1 + (q - L.joint(0)) / 3)]((q - L.joint(0)) % 3) += h;
+    dY[static_cast<std::size_t>(q)] = ((skin(moved) - X) / h) * sR.transpose();
+  }
+  return dY;
+}
+
+// The Gauss-Newton normal equations H d = -g of the problem's rows at Y, divided by the pairs'
+// total weight (the energy is their weighted mean).
+void normal_equations(const Problem& p, const Vertices& Y, const std::vector<Vertices>& dY, Eigen::MatrixXd& H,
+                      Eigen::VectorXd& g) {
+  const int P = static_cast<int>(dY.size());
+  H = Eigen::MatrixXd::Zero(P, P);
+  g = Eigen::VectorXd::Zero(P);
+  Eigen::VectorXd jr(P);
+  for (const Row& r : p.rows) {
+    for (int q = 0; q < P; ++q) {
+      const Vertices& D = dY[static_cast<std::size_t>(q)];
+      double v = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        if (r.b[k] != 0.0) v += r.b[k] * r.n.dot(D.row(r.v[k]).transpose());
+      }
+      jr(q) = r.sw * v;
+    }
+    H.selfadjointView<Eigen::Lower>().rankUpdate(jr);
+    g += jr * row_value(r, Y);
+  }
+  H = H.selfadjointView<Eigen::Lower>();
+  const double norm = 1.0 / std::max(p.weight_sum, 1e-12);
+  H *= norm;
+  g *= norm;
+}
+
+// The priors' curvature and gradient (prior_energy's) added to the normal equations.
+void add_priors(const State& s, const Layout& L, const BodyFitOptions& o, const std::vector<double>& joint_prior,
+                Eigen::MatrixXd& H, Eigen::VectorXd& g) {
+  H(Layout::kScale, Layout::kScale) += o.scale_prior;
+  g(Layout::kScale) += o.scale_prior * std::log(s.placement.scale);
+  for (int k = 0; k < L.shape; ++k) {
+    H(L.beta(k), L.beta(k)) += o.shape_prior;
+    g(L.beta(k)) += o.shape_prior * s.beta(k);
+  }
+  for (int j = 0; j < L.joints; ++j) {
+    const double w = joint_prior[static_cast<std::size_t>(j + 1)];
+    for (int c = 0; c < 3; ++c) {
+      H(L.joint(j) + c, L.joint(j) + c) += w;
+      g(L.joint(j) + c) += w * s.phi[static_cast<std::size_t>(j + 1)](c);
+    }
+  }
+}
+
+// What the optimisation carries from step to step.
+struct Iterate {
+  State s;
+  Vertices X, Y;         // the body's vertices for s, and placed
+  double lambda = 1e-3;  // Levenberg-Marquardt damping
+};
+
+// Levenberg-Marquardt: up to six damped steps of H d = -g, the first that lowers the energy taken
+// (the damping then falls), each refused one raising the damping. False when none lowered it.
+bool damped_step(Iterate& at, Skinner& skin, const Problem& p, const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                 const Layout& L, const Eigen::Vector3d& pivot, const BodyFitOptions& o,
+                 const std::vector<double>& joint_prior, double& e0) {
+  e0 = energy(p, at.Y, at.s, o, joint_prior);
+  for (int tries = 0; tries < 6; ++tries) {
+    // Marquardt's scaling by the curvature, with a floor: a joint few vertices follow (a finger)
+    // has almost none, and would otherwise take long steps that the energy then refuses, which
+    // drives the damping of every parameter up.
+    Eigen::MatrixXd A = H;
+    const double curvature_floor = 1e-3 * H.diagonal().mean();
+    for (int q = 0; q < L.size(); ++q) A(q, q) += at.lambda * std::max(H(q, q), curvature_floor) + 1e-12;
+    Eigen::VectorXd d = -A.ldlt().solve(g);
+    if (!d.allFinite()) return false;
+    // A trust region per joint: a joint that few vertices follow (a toe) has little curvature, so
+    // the damping barely holds it, and one long step can fold it into its neighbour.
+    for (int j = 0; j < L.joints; ++j) {
+      auto step = d.segment<3>(L.joint(j));
+      if (step.norm() > kMaxJointStep) step *= kMaxJointStep / step.norm();
+    }
+    const State trial = stepped(at.s, d, L, pivot);
+    const Vertices Xt = skin(trial);
+    const Vertices Yt = trial.placement.apply(Xt);
+    if (energy(p, Yt, trial, o, joint_prior) < e0) {
+      at.s = trial;
+      at.X = Xt;
+      at.Y = Yt;
+      at.lambda = std::max(1e-7, at.lambda / 3.0);
+      return true;
+    }
+    at.lambda *= 10.0;
+  }
+  return false;
 }
 
 }  // namespace
@@ -200,138 +337,47 @@ double symmetric_fit_score(const Mesh& placed, const Scan& scan, const SurfaceSe
 BodyFit fit_body_model(const BodyModel& body, const Scan& scan, const SurfaceSearch& search, const BodyFitStart& start,
                        const BodyFitOptions& o) {
   const int J = body.skeleton().size();
-  State s;
-  s.beta = Eigen::VectorXd::Zero(body.num_shape_parameters());
-  if (start.beta.size() > 0) s.beta.head(std::min(s.beta.size(), start.beta.size())) = start.beta.head(std::min(s.beta.size(), start.beta.size()));
-  s.phi.assign(static_cast<std::size_t>(J), Eigen::Vector3d::Zero());
-  if (static_cast<int>(start.pose.rotations.size()) == J) {
-    s.root = start.pose.rotations[0];
-    for (int j = 1; j < J; ++j) s.phi[static_cast<std::size_t>(j)] = log_so3(start.pose.rotations[static_cast<std::size_t>(j)]);
-  }
-  s.placement = start.placement;
   const Faces& F = body.faces();
   const std::vector<double> joint_prior = joint_priors(body.skeleton(), o);
   Skinner skin{body, {}, {}, {}};
-  const auto tmpl = internal::even_samples(body.rest_vertices(s.beta), o.template_samples);
+  Iterate at;
+  at.s = initial_state(body, start);
+  const auto tmpl = internal::even_samples(body.rest_vertices(at.s.beta), o.template_samples);
   const auto pts = internal::even_samples(scan.points, o.scan_samples);
-
-  Vertices X = skin(s);
-  Vertices Y = s.placement.apply(X);
-  double lambda = 1e-3;
+  at.X = skin(at.s);
+  at.Y = at.s.placement.apply(at.X);
   int it = 0;
   for (; it < o.iterations; ++it) {
     Layout L;
     if (it >= o.rigid_iterations) {
-      L.shape = o.fit_shape ? static_cast<int>(s.beta.size()) : 0;
+      L.shape = o.fit_shape ? static_cast<int>(at.s.beta.size()) : 0;
       L.joints = o.fit_pose ? J - 1 : 0;
     }
     if (it == o.rigid_iterations && o.fit_pose && o.search_limbs) {
-      const Pose searched = search_limbs(body, s.beta, s.pose(), s.placement, scan);
-      for (int j = 1; j < J; ++j) s.phi[static_cast<std::size_t>(j)] = log_so3(searched.rotations[static_cast<std::size_t>(j)]);
-      X = skin(s);
-      Y = s.placement.apply(X);
+      const Pose searched = search_limbs(body, at.s.beta, at.s.pose(), at.s.placement, scan);
+      for (int j = 1; j < J; ++j) at.s.phi[static_cast<std::size_t>(j)] = log_so3(searched.rotations[static_cast<std::size_t>(j)]);
+      at.X = skin(at.s);
+      at.Y = at.s.placement.apply(at.X);
     }
     const double floor = std::max(o.min_sigma, o.start_sigma * std::pow(o.sigma_decay, it));
-    const Problem p = build_problem(Y, F, scan, search, tmpl, pts, o, floor);
+    const Problem p = build_problem(at.Y, F, scan, search, tmpl, pts, o, floor);
     if (p.rows.empty()) break;
-    const Eigen::Vector3d pivot = Y.colwise().mean().transpose();
-    // dY/dparameter for every vertex: the placement's in closed form, the body's by forward
-    // differences through the skinning.
-    const int P = L.size();
-    std::vector<Vertices> dY(static_cast<std::size_t>(P));
-    const Vertices rel = Y.rowwise() - pivot.transpose();
-    dY[0] = rel;
-    for (int k = 0; k < 3; ++k) {
-      Vertices d(Y.rows(), 3);
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-      for (Eigen::Index i = 0; i < Y.rows(); ++i) d.row(i) = e.cross(rel.row(i).transpose()).transpose();
-      dY[static_cast<std::size_t>(1 + k)] = d;
-      Vertices t = Vertices::Zero(Y.rows(), 3);
-      t.col(k).setOnes();
-      dY[static_cast<std::size_t>(4 + k)] = t;
-    }
-    const Eigen::Matrix3d sR = s.placement.scale * s.placement.rotation;
-    for (int q = 7; q < P; ++q) {
-      const bool shape = q < 7 + L.shape;
-      const double h = shape ? 1e-3 : 1e-4;
-      Eigen::VectorXd d = Eigen::VectorXd::Zero(P);
-      d(q) = h;
-      State moved = s;
-      if (shape) moved.beta(q - 7) += h;
-      else moved.phi[static_cast<std::size_t>(1 + (q - 7 - L.shape) / 3)]((q - 7 - L.shape) % 3) += h;
-      dY[static_cast<std::size_t>(q)] = ((skin(moved) - X) / h) * sR.transpose();
-    }
-    // Normal equations of the rows, plus the priors' curvature and gradient.
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(P, P);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(P);
-    Eigen::VectorXd jr(P);
-    for (const Row& r : p.rows) {
-      for (int q = 0; q < P; ++q) {
-        const Vertices& D = dY[static_cast<std::size_t>(q)];
-        double v = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          if (r.b[k] != 0.0) v += r.b[k] * r.n.dot(D.row(r.v[k]).transpose());
-        }
-        jr(q) = r.sw * v;
-      }
-      H.selfadjointView<Eigen::Lower>().rankUpdate(jr);
-      g += jr * row_value(r, Y);
-    }
-    H = H.selfadjointView<Eigen::Lower>();
-    const double norm = 1.0 / std::max(p.weight_sum, 1e-12);
-    H *= norm;
-    g *= norm;
-    H(0, 0) += o.scale_prior;
-    g(0) += o.scale_prior * std::log(s.placement.scale);
-    for (int k = 0; k < L.shape; ++k) {
-      H(7 + k, 7 + k) += o.shape_prior;
-      g(7 + k) += o.shape_prior * s.beta(k);
-    }
-    for (int j = 0; j < L.joints; ++j) {
-      for (int c = 0; c < 3; ++c) {
-        const int q = 7 + L.shape + 3 * j + c;
-        H(q, q) += joint_prior[static_cast<std::size_t>(j + 1)];
-        g(q) += joint_prior[static_cast<std::size_t>(j + 1)] * s.phi[static_cast<std::size_t>(j + 1)](c);
-      }
-    }
-    const double e0 = energy(p, Y, s, o, joint_prior);
-    bool accepted = false;
-    for (int tries = 0; tries < 6 && !accepted; ++tries) {
-      // Marquardt's scaling by the curvature, with a floor: a joint few vertices follow (a finger)
-      // has almost none, and would otherwise take long steps that the energy then refuses, which
-      // drives the damping of every parameter up.
-      Eigen::MatrixXd A = H;
-      const double floor = 1e-3 * H.diagonal().mean();
-      for (int q = 0; q < P; ++q) A(q, q) += lambda * std::max(H(q, q), floor) + 1e-12;
-      Eigen::VectorXd d = -A.ldlt().solve(g);
-      if (!d.allFinite()) break;
-      // A trust region per joint: a joint that few vertices follow (a toe) has little curvature, so
-      // the damping barely holds it, and one long step can fold it into its neighbour.
-      for (int j = 0; j < L.joints; ++j) {
-        auto step = d.segment<3>(7 + L.shape + 3 * j);
-        if (step.norm() > kMaxJointStep) step *= kMaxJointStep / step.norm();
-      }
-      const State trial = stepped(s, d, L, pivot);
-      const Vertices Xt = skin(trial);
-      const Vertices Yt = trial.placement.apply(Xt);
-      if (energy(p, Yt, trial, o, joint_prior) < e0) {
-        s = trial;
-        X = Xt;
-        Y = Yt;
-        lambda = std::max(1e-7, lambda / 3.0);
-        accepted = true;
-      } else {
-        lambda *= 10.0;
-      }
-    }
-    log::debug("body fit step ", it, ": energy ", e0, accepted ? "" : " (no step lowered it)", ", damping ", lambda, ", scale ", s.placement.scale);
+    const Eigen::Vector3d pivot = at.Y.colwise().mean().transpose();
+    Eigen::MatrixXd H;
+    Eigen::VectorXd g;
+    normal_equations(p, at.Y, vertex_jacobian(skin, at.s, at.X, at.Y, L, pivot), H, g);
+    add_priors(at.s, L, o, joint_prior, H, g);
+    double e0 = 0.0;
+    const bool accepted = damped_step(at, skin, p, H, g, L, pivot, o, joint_prior, e0);
+    log::debug("body fit step ", it, ": energy ", e0, accepted ? "" : " (no step lowered it)", ", damping ", at.lambda,
+               ", scale ", at.s.placement.scale);
     if (!accepted && it >= o.rigid_iterations) break;
   }
   BodyFit fit;
-  fit.placement = s.placement;
-  fit.beta = s.beta;
-  fit.pose = s.pose();
-  fit.vertices = s.placement.apply(body.posed_vertices(s.beta, fit.pose));
+  fit.placement = at.s.placement;
+  fit.beta = at.s.beta;
+  fit.pose = at.s.pose();
+  fit.vertices = at.s.placement.apply(body.posed_vertices(at.s.beta, fit.pose));
   fit.score = symmetric_fit_score(Mesh{fit.vertices, F}, scan, search, std::max(o.template_samples, o.scan_samples));
   fit.iterations = it;
   return fit;

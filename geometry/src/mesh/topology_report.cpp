@@ -26,18 +26,9 @@ struct HalfEdge {
   }
 };
 
-}  // namespace
-
-TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
-  TopologyReport r;
-  r.vertices = num_vertices;
-  r.faces = F.rows();
-  // Corner and face indices are 32-bit below (half-edges, disjoint sets): 3 x #F must fit.
-  if (F.rows() > static_cast<Eigen::Index>(std::numeric_limits<std::uint32_t>::max() / 3)) {
-    throw InvalidInput("the mesh has " + std::to_string(F.rows()) + " faces, more than the topology report handles (" +
-                       std::to_string(std::numeric_limits<std::uint32_t>::max() / 3) + ")");
-  }
-
+// The half-edges of F (sorted, so that an edge's faces lie together), counting degenerate faces
+// and unreferenced vertices into r.
+std::vector<HalfEdge> sorted_half_edges(const Faces& F, Eigen::Index num_vertices, TopologyReport& r) {
   std::vector<char> referenced(static_cast<std::size_t>(num_vertices), 0);
   std::vector<HalfEdge> half;
   half.reserve(static_cast<std::size_t>(F.rows()) * 3);
@@ -55,6 +46,46 @@ TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
   r.unreferenced_vertices =
       num_vertices - static_cast<Eigen::Index>(std::count(referenced.begin(), referenced.end(), 1));
   std::sort(half.begin(), half.end());
+  return half;
+}
+
+// The vertices with more than one fan: the distinct corner sets among each vertex's corners,
+// gathered vertex by vertex into one flat array (offsets by vertex) rather than a vector per vertex.
+Eigen::Index count_nonmanifold_vertices(const Faces& F, Eigen::Index num_vertices, internal::UnionFind& corners) {
+  std::vector<std::uint32_t> offset(static_cast<std::size_t>(num_vertices) + 1, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) ++offset[static_cast<std::size_t>(F(f, k)) + 1];
+  }
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::uint32_t> sets(offset.back()), fill(offset.begin(), offset.end() - 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      sets[fill[static_cast<std::size_t>(F(f, k))]++] = static_cast<std::uint32_t>(corners.find(static_cast<std::size_t>(f * 3 + k)));
+    }
+  }
+  std::vector<std::uint32_t>().swap(fill);
+  Eigen::Index count = 0;
+  for (std::size_t v = 0; v + 1 < offset.size(); ++v) {
+    const auto first = sets.begin() + offset[v], last = sets.begin() + offset[v + 1];
+    std::sort(first, last);
+    if (std::unique(first, last) - first > 1) ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
+  TopologyReport r;
+  r.vertices = num_vertices;
+  r.faces = F.rows();
+  // Corner and face indices are 32-bit below (half-edges, disjoint sets): 3 x #F must fit.
+  if (F.rows() > static_cast<Eigen::Index>(std::numeric_limits<std::uint32_t>::max() / 3)) {
+    throw InvalidInput("the mesh has " + std::to_string(F.rows()) + " faces, more than the topology report handles (" +
+                       std::to_string(std::numeric_limits<std::uint32_t>::max() / 3) + ")");
+  }
+
+  std::vector<HalfEdge> half = sorted_half_edges(F, num_vertices, r);
 
   // Corners (f, k) are united across every two-face edge at both shared endpoints: afterwards the
   // corners of a vertex form one set per fan, and a manifold vertex has exactly one fan.
@@ -85,25 +116,7 @@ TopologyReport topology_report(const Faces& F, Eigen::Index num_vertices) {
   }
   std::vector<HalfEdge>().swap(half);  // freed before the fans are gathered
 
-  // Count fans per vertex: the distinct corner sets among its corners, gathered vertex by vertex
-  // into one flat array (offsets by vertex) rather than a vector per vertex.
-  std::vector<std::uint32_t> offset(static_cast<std::size_t>(num_vertices) + 1, 0);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) ++offset[static_cast<std::size_t>(F(f, k)) + 1];
-  }
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::uint32_t> sets(offset.back()), fill(offset.begin(), offset.end() - 1);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      sets[fill[static_cast<std::size_t>(F(f, k))]++] = static_cast<std::uint32_t>(corners.find(static_cast<std::size_t>(f * 3 + k)));
-    }
-  }
-  std::vector<std::uint32_t>().swap(fill);
-  for (std::size_t v = 0; v + 1 < offset.size(); ++v) {
-    const auto first = sets.begin() + offset[v], last = sets.begin() + offset[v + 1];
-    std::sort(first, last);
-    if (std::unique(first, last) - first > 1) ++r.nonmanifold_vertices;
-  }
+  r.nonmanifold_vertices = count_nonmanifold_vertices(F, num_vertices, corners);
 
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     if (face_sets.find(static_cast<std::size_t>(f)) == static_cast<std::size_t>(f)) ++r.components;

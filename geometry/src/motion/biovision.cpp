@@ -159,22 +159,9 @@ Eigen::Quaterniond axis_rotation(Channel c, double degrees) {
   }
 }
 
-}  // namespace
-
-Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOptions& options) {
-  return parse_biovision(internal::read_file(path), path.string(), options);
-}
-
-Motion parse_biovision(std::string_view text, const std::string& file, const BiovisionReadOptions& options) {
-  Tokens tokens(text, file);
-  Motion m;
-  m.source = file;
-  m.offsets.resize(0, 3);
-  std::vector<BvhJoint> joints;
-  tokens.expect("HIERARCHY");
-  tokens.expect("ROOT");
-  parse_joint(tokens, -1, options.metres_per_unit, m, joints, 0);
-  if (tokens.peek() == "ROOT") tokens.fail("a second ROOT is not supported");
+// The MOTION header: the frame count and the frame time (sets m.fps), checked against what
+// motion capture writes and against the memory its poses would take. Returns the frame count.
+long parse_motion_header(Tokens& tokens, std::size_t text_size, Motion& m) {
   tokens.expect("MOTION");
   tokens.expect("Frames:");
   const double frames = tokens.number("the frame count");
@@ -201,7 +188,7 @@ Motion parse_biovision(std::string_view text, const std::string& file, const Bio
   // refused before any is made.
   const double pose_bytes =
       frames * (static_cast<double>(m.skeleton.size()) * sizeof(Eigen::Quaterniond) + sizeof(Pose) + 16.0);
-  const double bound = 4.0 * static_cast<double>(text.size()) + 64.0 * 1024 * 1024;
+  const double bound = 4.0 * static_cast<double>(text_size) + 64.0 * 1024 * 1024;
   if (pose_bytes > bound) {
     const auto mb = [](double bytes) { return std::to_string(static_cast<long>(std::ceil(bytes / (1024 * 1024)))); };
     tokens.fail("the file's " + std::to_string(static_cast<long>(frames)) + " frames of " +
@@ -210,15 +197,61 @@ Motion parse_biovision(std::string_view text, const std::string& file, const Bio
                 "its values are far shorter than motion capture writes: the file is damaged or machine-made; "
                 "write it with the usual precision, or cut it into shorter clips");
   }
+  return static_cast<long>(frames);
+}
 
+// One frame's values, one line of them: each joint's rotation channels composed in listed order,
+// the root's position channels as the pose's translation from its rest offset.
+Pose parse_frame(Tokens& tokens, const std::vector<BvhJoint>& joints, const Motion& m, double metres_per_unit,
+                 bool& warned) {
+  const Eigen::Vector3d root_rest = m.offsets.row(0).transpose();
+  Pose pose = Pose::identity(m.skeleton.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d position = j == 0 ? root_rest : Eigen::Vector3d::Zero();
+    for (Channel c : joints[j].channels) {
+      const double v = tokens.number("a channel value");
+      switch (c) {
+        case Channel::kXpos: position.x() = metres_per_unit * v; break;
+        case Channel::kYpos: position.y() = metres_per_unit * v; break;
+        case Channel::kZpos: position.z() = metres_per_unit * v; break;
+        default: q = q * axis_rotation(c, v); break;  // channels compose in listed order
+      }
+    }
+    pose.rotations[j] = q;
+    if (j == 0) {
+      pose.translation = position - root_rest;
+    } else if (!warned && position != Eigen::Vector3d::Zero()) {
+      log::debug(m.source, ": position channels of non-root joints are ignored");
+      warned = true;
+    }
+  }
+  return pose;
+}
+
+}  // namespace
+
+Motion read_biovision(const std::filesystem::path& path, const BiovisionReadOptions& options) {
+  return parse_biovision(internal::read_file(path), path.string(), options);
+}
+
+Motion parse_biovision(std::string_view text, const std::string& file, const BiovisionReadOptions& options) {
+  Tokens tokens(text, file);
+  Motion m;
+  m.source = file;
+  m.offsets.resize(0, 3);
+  std::vector<BvhJoint> joints;
+  tokens.expect("HIERARCHY");
+  tokens.expect("ROOT");
+  parse_joint(tokens, -1, options.metres_per_unit, m, joints, 0);
+  if (tokens.peek() == "ROOT") tokens.fail("a second ROOT is not supported");
+  const long frames = parse_motion_header(tokens, text.size(), m);
   std::size_t channels = 0;
   for (const auto& j : joints) channels += j.channels.size();
-  const Eigen::Vector3d root_rest = m.offsets.row(0).transpose();
   bool warned = false;
-  for (long t = 0; t < static_cast<long>(frames); ++t) {
+  for (long t = 0; t < frames; ++t) {
     if (tokens.done()) {
-      throw InvalidInput("the file ends after " + std::to_string(t) + " of " +
-                             std::to_string(static_cast<long>(frames)) + " frames",
+      throw InvalidInput("the file ends after " + std::to_string(t) + " of " + std::to_string(frames) + " frames",
                          {file, tokens.line()}, "the file is truncated");
     }
     const std::size_t on_line = tokens.tokens_left_on_line();
@@ -226,31 +259,10 @@ Motion parse_biovision(std::string_view text, const std::string& file, const Bio
       tokens.fail("frame " + std::to_string(t) + " has " + std::to_string(on_line) +
                   " values, the hierarchy has " + std::to_string(channels) + " channels");
     }
-    Pose pose = Pose::identity(m.skeleton.size());
-    for (std::size_t j = 0; j < joints.size(); ++j) {
-      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-      Eigen::Vector3d position = j == 0 ? root_rest : Eigen::Vector3d::Zero();
-      for (Channel c : joints[j].channels) {
-        const double v = tokens.number("a channel value");
-        switch (c) {
-          case Channel::kXpos: position.x() = options.metres_per_unit * v; break;
-          case Channel::kYpos: position.y() = options.metres_per_unit * v; break;
-          case Channel::kZpos: position.z() = options.metres_per_unit * v; break;
-          default: q = q * axis_rotation(c, v); break;  // channels compose in listed order
-        }
-      }
-      pose.rotations[j] = q;
-      if (j == 0) {
-        pose.translation = position - root_rest;
-      } else if (!warned && position != Eigen::Vector3d::Zero()) {
-        log::debug(file, ": position channels of non-root joints are ignored");
-        warned = true;
-      }
-    }
-    m.frames.push_back(std::move(pose));
+    m.frames.push_back(parse_frame(tokens, joints, m, options.metres_per_unit, warned));
   }
   if (!tokens.done()) {
-    tokens.fail("there is more data than the " + std::to_string(static_cast<long>(frames)) +
+    tokens.fail("there is more data than the " + std::to_string(frames) +
                 " frames the header states");
   }
   m.validate();

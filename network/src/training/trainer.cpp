@@ -139,7 +139,7 @@ void Trainer::require_finite(const char* what, double value) const {
   }
 }
 
-StepLosses Trainer::step() {
+std::array<torch::Tensor, 3> Trainer::next_batch() const {
   const std::size_t n = source_->size(geometry::Split::kTrain);
   std::vector<torch::Tensor> poses, identities, targets;
   const std::uint64_t first = group_ ? static_cast<std::uint64_t>(group_->rank()) * static_cast<std::uint64_t>(options_.batch) : 0;
@@ -149,37 +149,32 @@ StepLosses Trainer::step() {
     identities.push_back(e.identity);
     targets.push_back(e.target);
   }
-  const auto pose = stack(poses, device_), identity = stack(identities, device_), target = stack(targets, device_);
-  for (const auto* t : {&pose, &identity, &target}) {
-    if (!torch::isfinite(*t).all().item<bool>()) {
+  std::array<torch::Tensor, 3> batch{stack(poses, device_), stack(identities, device_), stack(targets, device_)};
+  for (const auto& t : batch) {
+    if (!torch::isfinite(t).all().item<bool>()) {
       throw InvalidInput("the windows of training step " + std::to_string(step_ + 1) + " hold NaN or infinite coordinates",
                          {}, "the data is damaged: check it (DatasetReader::verify) or regenerate it");
     }
   }
-  const int64_t B = pose.size(0), T = pose.size(1), N = pose.size(2);
-  StepLosses out;
-  out.learning_rate = learning_rate_at(options_, step_);
-  set_rate(*g_optimizer_, out.learning_rate);
-  set_rate(*d_optimizer_, out.learning_rate);
-  generator_->train();
-  discriminator_->train();
-  const bool adversarial = options_.weights.adversarial > 0;
-  // One forward of G serves both updates: D's step sees it detached, G's losses see it with its
-  // graph. G's parameters do not change between the two, so this is the paper's D step (which runs
-  // G a second time without gradients) at one forward less: a quarter of a width-1024 step.
-  g_optimizer_->zero_grad();
-  const auto pred = generator_->forward(pose, identity);
-  if (adversarial) {
-    d_optimizer_->zero_grad();
-    const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
-                                         discriminator_->forward(pred.detach().reshape({B * T, N, 3})));
-    out.discriminator = loss.item<double>();
-    require_finite("D's loss", out.discriminator);
-    loss.backward();
-    if (group_) group_->average_gradients(discriminator_->parameters());
-    if (options_.clip_norm > 0) torch::nn::utils::clip_grad_norm_(discriminator_->parameters(), options_.clip_norm);
-    d_optimizer_->step();
-  }
+  return batch;
+}
+
+void Trainer::discriminator_step(const torch::Tensor& target, const torch::Tensor& pred, StepLosses& out) {
+  const int64_t B = pred.size(0), T = pred.size(1), N = pred.size(2);
+  d_optimizer_->zero_grad();
+  const auto loss = discriminator_loss(discriminator_->forward(target.reshape({B * T, N, 3})),
+                                       discriminator_->forward(pred.detach().reshape({B * T, N, 3})));
+  out.discriminator = loss.item<double>();
+  require_finite("D's loss", out.discriminator);
+  loss.backward();
+  if (group_) group_->average_gradients(discriminator_->parameters());
+  if (options_.clip_norm > 0) torch::nn::utils::clip_grad_norm_(discriminator_->parameters(), options_.clip_norm);
+  d_optimizer_->step();
+}
+
+torch::Tensor Trainer::generator_loss(const torch::Tensor& pred, const torch::Tensor& target,
+                                      const torch::Tensor& identity, StepLosses& out) {
+  const int64_t B = pred.size(0), T = pred.size(1), N = pred.size(2);
   torch::Tensor total = torch::zeros({}, pred.options());
   const LossWeights& w = options_.weights;
   if (w.reconstruction > 0) {
@@ -203,11 +198,29 @@ StepLosses Trainer::step() {
     out.extrinsic = l.item<double>();
     total = total + w.extrinsic * l;
   }
-  if (adversarial) {
+  if (w.adversarial > 0) {
     const auto l = generator_adversarial_loss(discriminator_->forward(pred.reshape({B * T, N, 3})));
     out.adversarial = l.item<double>();
     total = total + w.adversarial * l;
   }
+  return total;
+}
+
+StepLosses Trainer::step() {
+  const auto [pose, identity, target] = next_batch();
+  StepLosses out;
+  out.learning_rate = learning_rate_at(options_, step_);
+  set_rate(*g_optimizer_, out.learning_rate);
+  set_rate(*d_optimizer_, out.learning_rate);
+  generator_->train();
+  discriminator_->train();
+  // One forward of G serves both updates: D's step sees it detached, G's losses see it with its
+  // graph. G's parameters do not change between the two, so this is the paper's D step (which runs
+  // G a second time without gradients) at one forward less: a quarter of a width-1024 step.
+  g_optimizer_->zero_grad();
+  const auto pred = generator_->forward(pose, identity);
+  if (options_.weights.adversarial > 0) discriminator_step(target, pred, out);
+  const auto total = generator_loss(pred, target, identity, out);
   out.generator_total = total.item<double>();
   require_finite("G's loss", out.generator_total);  // before the step: the model stays as it was
   total.backward();

@@ -1,10 +1,11 @@
-// Training as the paper does it (docs/design.md, Training): Adam (lr 1e-3, betas 0.9, 0.999) for G and
+// Training as the paper does it (docs/design.md, Network, Training): Adam (lr 1e-3, betas 0.9, 0.999) for G and
 // D, D and G updated alternately, consecutive-frame windows, a validation pass per epoch. Every
 // step's examples and random subsets derive from (seed, step) alone, so a resumed run takes the
 // same steps as an uninterrupted one. Checkpoints (module, optimiser, metadata) are written
 // atomically and refused with a clear message when they do not match.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -114,6 +115,13 @@ class Trainer {
   // parameters and buffers and both optimisers' Adam state.
   std::string training_checksum() const;
   void require_finite(const char* what, double value) const;
+  // step() in three parts: this rank's batch of windows (pose, identity, target), checked finite;
+  // D's update on the truth against G's prediction, detached; G's weighted losses (each recorded
+  // in `out`) summed.
+  std::array<torch::Tensor, 3> next_batch() const;
+  void discriminator_step(const torch::Tensor& target, const torch::Tensor& pred, StepLosses& out);
+  torch::Tensor generator_loss(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& identity,
+                               StepLosses& out);
 
   NetworkOptions network_;
   TrainOptions options_;
