@@ -13,7 +13,7 @@
 # in all, then 18 minutes of evaluation. Each training's output goes to runs/NAME.log.
 # tiny: the same pipeline in a minute on the procedural body, for CI (tests/CMakeLists.txt).
 #
-# Every configuration but "paper" and "skinned" uses the recipe of issue 15 (docs/results.md):
+# Every configuration but "paper" and "skinned" uses the recipe (docs/results.md, "How the recipe was chosen"):
 # global codes, an MLP decoder, a displacement output, warm-up, cosine decay and clipping, L_rec plus
 # L_vel at weight 30. "paper" is the paper's configuration (SPAdaIN decoder, absolute output, every
 # loss) at the same budget, so that each change is measured against it. "skinned" is the structured

@@ -1,7 +1,8 @@
 // tstn fit: the body's template fitted to a scan of any topology (a mesh or a point cloud), written
 // in the template's own vertex order, with a report of how well it explains the scan. Exit 0 for a
 // good fit; 1 for one the report flags poor (the files are written all the same, so that the heat
-// map shows where; --accept-poor makes it 0); 2 for bad arguments or input.
+// map shows where; --accept-poor makes it 0) and for input it cannot use (a scan it cannot read, say);
+// 2 for bad arguments.
 #include <iomanip>
 #include <sstream>
 

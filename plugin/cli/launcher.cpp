@@ -21,7 +21,7 @@ int launch_local_workers(int nproc, const std::vector<std::string>& args, std::o
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw Error("cannot find this executable to start the workers (/proc/self/exe)");
+  if (ec) throw IoError("cannot find this executable to start the workers (/proc/self/exe)");
   // A fresh rendezvous file: c10d's FileStore must not find an earlier run's.
   std::random_device random;
   const fs::path folder = fs::temp_directory_path() / ("tstn-rendezvous-" + std::to_string(getpid()) + "-" +
@@ -43,7 +43,7 @@ int launch_local_workers(int nproc, const std::vector<std::string>& args, std::o
     pid_t pid = 0;
     if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, c.data(), environ) != 0) {
       for (pid_t p : pids) kill(p, SIGTERM);
-      throw Error(std::string("cannot start worker ") + std::to_string(rank) + ": " + std::strerror(errno));
+      throw IoError(std::string("cannot start worker ") + std::to_string(rank) + ": " + std::strerror(errno));
     }
     pids.push_back(pid);
   }

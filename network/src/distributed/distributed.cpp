@@ -43,7 +43,7 @@ struct GlooProcessGroup::State {
     }
   }
   [[noreturn]] void lost(const char* what, const std::string& detail) const {
-    throw Error("rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) + ": " + what +
+    throw IoError("rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) + ": " + what +
                     " failed: another rank is gone or did not answer within " +
                     std::to_string(static_cast<int>(options.timeout_seconds)) + " s (" + detail + ")",
                 {}, "the last checkpoint written by rank 0 is complete; restart every rank with --resume");
@@ -89,12 +89,12 @@ GlooProcessGroup::GlooProcessGroup(const DistributedOptions& options) : state_(s
     s.group = c10::make_intrusive<c10d::ProcessGroupGloo>(c10::make_intrusive<c10d::PrefixStore>("tstn", s.store),
                                                           options.rank, options.world_size, gloo);
   } catch (const c10::Error& e) {
-    throw Error("rank " + std::to_string(options.rank) + " could not join the " + std::to_string(options.world_size) +
+    throw IoError("rank " + std::to_string(options.rank) + " could not join the " + std::to_string(options.world_size) +
                     "-rank group at " + where(options) + " within " +
                     std::to_string(static_cast<int>(options.timeout_seconds)) + " s: " + e.what_without_backtrace(),
                 {}, "start every rank with the same --world-size and rendezvous, or raise --timeout");
   } catch (const std::exception& e) {
-    throw Error("rank " + std::to_string(options.rank) + " could not join the group at " + where(options) + ": " +
+    throw IoError("rank " + std::to_string(options.rank) + " could not join the group at " + where(options) + ": " +
                 e.what());
   }
 }

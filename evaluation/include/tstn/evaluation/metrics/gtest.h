@@ -3,7 +3,7 @@
 //   EXPECT_SEQUENCE_NEAR(a, b, tolerance)  a, b  geometry::MeshSequence
 // pass when the worst-frame vertex Hausdorff distance and RMSD are within `tolerance` metres, and
 // fail with the figures and the worst frame. ASSERT_ forms stop the test. Header-only; include it
-// after <gtest/gtest.h> and link tstn::eval.
+// after <gtest/gtest.h> and link tstn::evaluation_metrics.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -48,8 +48,8 @@ struct Penetration {
   Eigen::Vector3d normal;          // the surface's outward normal there (interpolated)
 };
 
-// Vertices lying inside the body behind another part's surface, up to max_depth (metres) deep; a
-// CGAL AABB tree over the pose's triangles finds the candidate faces. The side is judged against
+// Vertices lying inside the body behind another part's surface, up to max_depth (metres) deep; one
+// CGAL AABB tree per body part over the pose's triangles finds the candidate faces. The side is judged against
 // the interpolated vertex normal at the closest point.
 std::vector<Penetration> find_penetrations(const Vertices& V, const BodyParts& parts, double max_depth = 0.03);
 

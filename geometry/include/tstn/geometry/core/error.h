@@ -35,7 +35,8 @@ class InvalidInput : public Error {
   using Error::Error;
 };
 
-// A file could not be opened, read or written.
+// A file could not be opened, read or written; a connection or a process (data-parallel ranks,
+// their workers) could not be made, or was lost.
 class IoError : public Error {
   using Error::Error;
 };

@@ -1,4 +1,4 @@
-// Datasets of identities x motions (docs/design.md, Dataset). Every identity performs every motion of
+// Datasets of identities x motions (docs/design.md, "Data flow"). Every identity performs every motion of
 // its split, or of a motion with listed performers only those identities do; the ground truth for
 // (identity A moving in motion m, identity B) is B's sequence of m, for two performers of m.
 // On disk, a folder holds:

@@ -28,7 +28,7 @@ struct DistributedOptions {
 // The c10d process group over Gloo, joined at construction.
 class GlooProcessGroup final : public ProcessGroup {
  public:
-  // Joins the group. Throws tstn::InvalidInput for bad options and tstn::Error naming the
+  // Joins the group. Throws tstn::InvalidInput for bad options and tstn::IoError naming the
   // rendezvous when the other ranks do not all join within the timeout.
   explicit GlooProcessGroup(const DistributedOptions& options);
   ~GlooProcessGroup() override;
