@@ -17,6 +17,7 @@
 #include "input.h"
 #include "progress.h"
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "tstn/geometry/dataset/dataset_reader.h"
 #include "tstn/geometry/fitting/synthetic_scan.h"
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
@@ -505,6 +506,54 @@ TEST(Cli, RenderAContactSheet) {
   EXPECT_TRUE(contains(out_of_range.err, "frame 9 is out of range")) << out_of_range.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
   EXPECT_EQ(tstn({"render", a, "--frames", "1,x", "--out", (dir / "y.png").string()}).code, kBadArguments);
+}
+
+// tstn export: the named identity's rest and the named (identity, motion) sequence, as the dataset
+// holds them; --list names every identity and motion with its split; a wrong name lists the names.
+TEST(Cli, ExportWritesTheNamedSequenceAndRest) {
+  TempDir dir;
+  const std::string data = (dir / "data").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+1", "--frames", "5", "--motions", "walk",
+                  "wave", "--out", data, "-q"}).code,
+            kSuccess);
+  const geometry::DatasetReader reader(data);
+  const Result list = tstn({"export", data, "--list"});
+  ASSERT_EQ(list.code, kSuccess) << list.err;
+  for (const auto& i : reader.spec().identities) EXPECT_TRUE(contains(list.out, "identity " + i.name + " (")) << list.out;
+  for (const auto& m : reader.spec().motions) EXPECT_TRUE(contains(list.out, "motion " + m.name + " (")) << list.out;
+  // The second identity and the second motion of its split, so that a first-entry default cannot pass.
+  int wave = -1;
+  for (int m = 0; m < reader.num_motions(); ++m) {
+    if (reader.spec().motions[static_cast<std::size_t>(m)].name == "wave") wave = m;
+  }
+  ASSERT_GE(wave, 0);
+  const Result seq = tstn({"export", data, "--identity", "train01", "--motion", "wave", "--out", (dir / "seq.npz").string()});
+  ASSERT_EQ(seq.code, kSuccess) << seq.err;
+  const geometry::MeshSequence got = geometry::read_sequence((dir / "seq.npz").string());
+  const geometry::MeshSequence want = reader.sequence(1, wave), other = reader.sequence(0, wave);
+  ASSERT_EQ(got.num_frames(), want.num_frames());
+  EXPECT_EQ(got.F, want.F);
+  for (int f = 0; f < got.num_frames(); ++f) {
+    const auto k = static_cast<std::size_t>(f);
+    EXPECT_LT((got.frames[k] - want.frames[k]).cwiseAbs().maxCoeff(), 1e-6) << f;
+    EXPECT_GT((got.frames[k] - other.frames[k]).cwiseAbs().maxCoeff(), 1e-3) << f;  // train00 is another body
+  }
+  const Result rest = tstn({"export", data, "--identity", "train01", "--out", (dir / "rest.ply").string()});
+  ASSERT_EQ(rest.code, kSuccess) << rest.err;
+  const geometry::Mesh rest_mesh = geometry::read_mesh((dir / "rest.ply").string());
+  EXPECT_LT((rest_mesh.V - reader.rest_mesh(1).V).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(rest_mesh.F, reader.faces());
+  // A wrong name is refused with the names there are, and nothing is written.
+  const Result wrong = tstn({"export", data, "--identity", "train07", "--out", (dir / "x.ply").string()});
+  EXPECT_EQ(wrong.code, kFailure);
+  EXPECT_TRUE(contains(wrong.err, "no identity 'train07'")) << wrong.err;
+  EXPECT_TRUE(contains(wrong.err, "train00, train01, val00")) << wrong.err;
+  const Result no_motion = tstn({"export", data, "--identity", "train00", "--motion", "jump", "--out", (dir / "y").string()});
+  EXPECT_EQ(no_motion.code, kFailure);
+  EXPECT_TRUE(contains(no_motion.err, "no motion 'jump'")) << no_motion.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.ply"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "y"));
+  EXPECT_EQ(tstn({"export", data, "--identity", "train00"}).code, kBadArguments);  // no --out
 }
 
 TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
