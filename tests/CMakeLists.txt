@@ -6,8 +6,15 @@ include(GoogleTest)
 
 set(TSTN_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
 
+# Labels (ctest -L), each with one meaning; the README's test command runs every label:
+#   unit         one subject's GoogleTest suite, in process, seconds a test;
+#   integration  the tstn binary or a script across modules (the CLI, install, protocol, bench);
+#   heavy        a test of a minute or more (fits, trainings, kill and resume, an install build);
+#   plus a subject label where a script has one (install, protocol, reliability, bench, distributed).
+# `ctest -L unit` is the quick pass while editing; `ctest -LE heavy` leaves out the slow ones.
+#
 # tstn_test(<subject folder> LIBS ... [LABELS ...]): every test_*.cpp of tests/<folder>/ as the
-# executable test_<folder with _ for />.
+# executable test_<folder with _ for />, labelled `unit` unless LABELS says otherwise.
 function(tstn_test folder)
   cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
   string(REPLACE "/" "_" name "test_${folder}")
@@ -17,7 +24,10 @@ function(tstn_test folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}" TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set(labels unit ${ARG_LABELS})
+  set(labels unit)
+  if(ARG_LABELS)
+    set(labels ${ARG_LABELS})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -39,7 +49,7 @@ tstn_test(geometry/bodies LIBS tstn::geometry_bodies tstn::geometry_motion ZLIB:
 tstn_test(geometry/motion LIBS tstn::geometry_motion ZLIB::ZLIB)
 tstn_test(geometry/dataset LIBS tstn::geometry_dataset)
 tstn_test(geometry/baselines LIBS tstn::geometry_baselines)
-tstn_test(geometry/fitting LIBS tstn::geometry_fitting tstn::geometry_motion)
+tstn_test(geometry/fitting LIBS tstn::geometry_fitting tstn::geometry_motion LABELS heavy)
 tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
 tstn_test(evaluation/report LIBS tstn::evaluation_report PNG::PNG)
 tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
@@ -52,37 +62,37 @@ if(TSTN_SANITIZE)
 endif()
 tstn_test(network/session LIBS tstn::network_session nlohmann_json::nlohmann_json)
 tstn_test(network/dataset LIBS tstn::network_dataset LABELS heavy)
-tstn_test(network/distributed LIBS tstn::network_training nlohmann_json::nlohmann_json LABELS distributed)
+tstn_test(network/distributed LIBS tstn::network_training nlohmann_json::nlohmann_json LABELS integration distributed)
 target_compile_definitions(test_network_distributed PRIVATE TSTN_BINARY="$<TARGET_FILE:tstn>")
 add_dependencies(test_network_distributed tstn)
 tstn_test(plugin/methods LIBS tstn::methods tstn::network_training)
-tstn_test(plugin/cli LIBS tstn::cli)
+tstn_test(plugin/cli LIBS tstn::cli LABELS integration)
 tstn_test(plugin/adapters LIBS tstn::cgal tstn::pcl)
 
 # cmake --install, then the examples built against the installed package and run.
 add_test(NAME install.examples
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
-set_tests_properties(install.examples PROPERTIES LABELS "unit;install" TIMEOUT 1200)
+set_tests_properties(install.examples PROPERTIES LABELS "integration;heavy;install" TIMEOUT 1200)
 
 # A miniature of the benchmark protocol (docs/benchmark.md), so that its pipeline cannot silently break.
 add_test(NAME protocol.tiny
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_protocol.sh ${CMAKE_CURRENT_BINARY_DIR}/protocol-tiny $<TARGET_FILE:tstn>)
-set_tests_properties(protocol.tiny PROPERTIES LABELS "unit;protocol" TIMEOUT 900)
+set_tests_properties(protocol.tiny PROPERTIES LABELS "integration;heavy;protocol" TIMEOUT 900)
 
 # kill -9 at random points of a training run, then --resume: the same log as an uninterrupted run.
 add_test(NAME reliability.kill_resume
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_kill_resume.sh ${CMAKE_CURRENT_BINARY_DIR}/kill-resume $<TARGET_FILE:tstn>)
-set_tests_properties(reliability.kill_resume PROPERTIES LABELS "unit;reliability" TIMEOUT 600)
+set_tests_properties(reliability.kill_resume PROPERTIES LABELS "integration;heavy;reliability" TIMEOUT 600)
 
 # Each reader's peak memory on large valid files and on issue 29's hostile ones, against the bound of
 # docs/reliability.md (4 x the file's size + 64 MB), and the exit status each must give.
 add_test(NAME reliability.reader_memory
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/reader_memory.sh ${PROJECT_BINARY_DIR} 0.5 --check)
-set_tests_properties(reliability.reader_memory PROPERTIES LABELS "unit;reliability" TIMEOUT 600)
+set_tests_properties(reliability.reader_memory PROPERTIES LABELS "integration;reliability" TIMEOUT 600)
 
 # The installed binary's exit codes, as a shell sees them.
 add_test(NAME cli.version COMMAND tstn --version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS unit)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^tstn [0-9]+\\.[0-9]+\\.[0-9]+" LABELS integration)
 add_test(NAME cli.bad_option_exits_2
   COMMAND sh -c "\"$0\" info --no-such-option x.obj; test $? -eq 2" $<TARGET_FILE:tstn>)
 add_test(NAME cli.missing_file_exits_1
@@ -92,17 +102,17 @@ add_test(NAME cli.demo COMMAND tstn demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo 
 # front's error or overview (issue 30: a PASS_REGULAR_EXPRESSION ignored the exit status).
 add_test(NAME cli.bench_forwards
   COMMAND bash -c "out=$(\"$0\" bench --help) && grep -q 'bodies|network|evaluation|distributed|transfer|startup|fitting' <<< \"$out\"" $<TARGET_FILE:tstn>)
-set_tests_properties(cli.bench_forwards PROPERTIES LABELS unit)
+set_tests_properties(cli.bench_forwards PROPERTIES LABELS integration)
 # The bench suites' JSON, the PyTorch twin's architecture check and the transfer suite, at toy sizes.
 add_test(NAME bench.suites
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_bench.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/bench-test)
-set_tests_properties(bench.suites PROPERTIES LABELS "unit;bench" TIMEOUT 600)
-set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS unit)
+set_tests_properties(bench.suites PROPERTIES LABELS "integration;bench" TIMEOUT 600)
+set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PROPERTIES LABELS integration)
 # The light front: no libtorch for the light commands, the others through tstn-full with their exit
 # codes, and a clear error when tstn-full is missing.
 add_test(NAME cli.front
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_front.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/front-test)
-set_tests_properties(cli.front PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(cli.front PROPERTIES LABELS integration TIMEOUT 300)
 # The .glb through Khronos's glTF-Validator and the .npz through numpy.
 add_test(NAME cli.formats
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_formats.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/formats-test)
