@@ -46,8 +46,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("smooth", po::value<double>(),
        "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off; default: 0 "
-       "for carry-source models such as the shipped ones, 2 for others, 0 for an identity with another vertex "
-       "count than the motion's)")
+       "for carry-source models such as the shipped ones, 2 for others and with --per-frame-rest, 0 for an "
+       "identity with another vertex count than the motion's)")
       ("per-frame-rest", "carry-source networks: estimate the source's rest from each frame alone, as in training "
        "(default: once, from frames spread over the whole motion)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")

@@ -127,7 +127,8 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   const int per_batch = windows_per_batch(o, Nid, options);
   torch::Tensor source_rest;  // [N, 3], or undefined: each frame's own
   if (o.carry_source && options.source_rest == SourceRestEstimate::kSequence) {
-    source_rest = generator->estimate_source_rest(frames.slice(0, 0, F).to(device));
+    // On the CPU: the estimate moves only the frames it picks to the model's device.
+    source_rest = generator->estimate_source_rest(frames.slice(0, 0, F));
   }
   for (std::size_t b = 0; b < starts.size(); b += static_cast<std::size_t>(per_batch)) {
     std::vector<torch::Tensor> batch;

@@ -227,6 +227,9 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
 
 torch::Tensor GeneratorImpl::estimate_source_rest(const torch::Tensor& frames) const {
   if (!options_.carry_source) throw InvalidInput("only a carry_source generator estimates the source's rest");
+  if (rig_weights_.abs().sum().item<double>() == 0) {
+    throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
+  }
   if (frames.dim() != 3 || frames.size(0) == 0 || frames.size(1) != options_.num_vertices || frames.size(2) != 3) {
     throw InvalidInput("the source rest estimate takes frames [F, " + std::to_string(options_.num_vertices) +
                        ", 3], got " + internal::shape_string(frames));
@@ -313,7 +316,7 @@ torch::Tensor GeneratorImpl::start_rotations(const torch::Tensor& pose_frames, c
                            " vertices is [" + std::to_string(BT / T) + ", " + std::to_string(N) + ", 3], got " +
                            internal::shape_string(given_source_rest));
       }
-      source_rest = given_source_rest.unsqueeze(1).expand({BT / T, T, N, 3}).reshape({BT, N, 3});
+      source_rest = given_source_rest.to(pose_frames.options()).unsqueeze(1).expand({BT / T, T, N, 3}).reshape({BT, N, 3});
     } else {
       source_rest = fit_rest_shape(pose_frames, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
     }

@@ -45,6 +45,7 @@ eval::ProtocolMethod protocol_method(const MethodSpec& spec, const eval::Evaluat
   if (spec.spec == kTruth) return column;  // no transfer: the truth itself
   options.part_labels = protocol.part_labels();
   options.part_parents = protocol.part_parents();
+  if (!options.smoothing) options.smoothing = 0.0;  // the tables measure networks unsmoothed unless asked
   // Shared by the two callables: created and prepared once, at the column's start.
   auto method = std::make_shared<TransferMethod::Ptr>();
   column.prepare = [method, spec, options] {

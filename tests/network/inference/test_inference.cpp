@@ -328,6 +328,27 @@ TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
     apart = std::max(apart, (by_sequence.frames[k] - by_frame.frames[k]).cwiseAbs().maxCoeff());
   }
   EXPECT_GT(apart, 1e-4);  // the frames' shapes differ, so the two estimates do
+  // A motion shorter than the window is padded with its last frame; the estimate is of its own
+  // frames, not of the padding.
+  geometry::MeshSequence two;
+  two.F = motion.F;
+  two.push_back(motion.frames[0]);
+  two.push_back(motion.frames[1]);
+  const auto padded = torch::stack({centred[0], centred[1], centred[1]}).unsqueeze(0);
+  torch::Tensor own, with_padding;
+  {
+    torch::NoGradGuard no_grad;
+    own = g->forward(padded, id, g->estimate_source_rest(torch::stack({centred[0], centred[1]})).unsqueeze(0))[0];
+    with_padding = g->forward(padded, id, g->estimate_source_rest(padded[0]).unsqueeze(0))[0];
+  }
+  const auto short_out = transfer_sequence(g, identity, two);
+  ASSERT_EQ(short_out.num_frames(), 2);
+  for (int t = 0; t < 2; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean();
+    EXPECT_LT((short_out.frames[k].rowwise() - centroid - to_vertices(own[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
+  }
+  EXPECT_GT((own - with_padding).abs().max().item<float>(), 1e-4f);
 }
 
 }  // namespace

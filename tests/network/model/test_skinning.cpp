@@ -12,6 +12,7 @@
 #include "tstn/network/model/modules.h"
 #include "tstn/network/model/skinning.h"
 #include "tstn/network/model/skinning_rig.h"
+#include "tstn/network/model/source_rest.h"
 
 namespace tstn::network {
 namespace {
@@ -274,6 +275,12 @@ TEST(SkinnedGenerator, CarrySourceTakesOneRestEstimateForTheWholeSequence) {
     const auto estimate = g->estimate_source_rest(motion);
     ASSERT_EQ(estimate.sizes(), (std::vector<int64_t>{72, 3}));
     EXPECT_LT((estimate - shape).abs().max().item<float>(), 1e-4f);
+    // Up to 64 frames, every one counts: it is the shared fit over them all.
+    const auto rig_rest = torch::from_blob(const_cast<double*>(rig.template_rest.data()), {72, 3}, torch::kFloat64)
+                              .to(torch::kFloat32);
+    const RigidPairs pairs = rigid_pairs(rig_rest, torch::eye(3).repeat_interleave(24, 0), 8);
+    EXPECT_LT((estimate - fit_shared_rest_shape(motion, rig_rest, torch::eye(216).narrow(1, 0, 4), pairs)).abs().max().item<float>(),
+              1e-6f);
     // On one frame it is that frame's own estimate, so the forward is unchanged.
     const auto one = motion.narrow(0, 4, 1).unsqueeze(0);  // [1, 1, 72, 3]
     const auto own = g->forward(one, identity);

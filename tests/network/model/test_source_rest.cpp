@@ -152,6 +152,15 @@ TEST(FitSharedRestShape, EqualsTheOneFrameFitForOneFrameAndForItsCopies) {
   const auto both = fit_shared_rest_shape(torch::stack({frame, other}), p.rest, basis, pairs64, 3);
   EXPECT_GT((both - alone).abs().max().item<double>(), 1e-3);
   EXPECT_GT((both - p.rest).abs().max().item<double>(), 1e-3);
+  // Every chunk counts once, wherever a frame falls: one other frame after a chunk of copies, or
+  // before them, gives the same fit, and not the copies' alone.
+  std::vector<torch::Tensor> after(static_cast<std::size_t>(kSharedFitChunk), frame), before{other};
+  after.push_back(other);
+  before.insert(before.end(), static_cast<std::size_t>(kSharedFitChunk), frame);
+  const auto last = fit_shared_rest_shape(torch::stack(after), p.rest, basis, pairs64, 3);
+  const auto first = fit_shared_rest_shape(torch::stack(before), p.rest, basis, pairs64, 3);
+  EXPECT_LT((last - first).abs().max().item<double>(), 1e-9);
+  EXPECT_GT((last - alone).abs().max().item<double>(), 1e-5);
   EXPECT_THROW(fit_shared_rest_shape(frame.unsqueeze(0).narrow(0, 0, 0), p.rest, basis, pairs64), InvalidInput);
   EXPECT_THROW(fit_shared_rest_shape(frame, p.rest, basis, pairs64), InvalidInput);
 }

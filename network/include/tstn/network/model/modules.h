@@ -175,7 +175,7 @@ class GeneratorImpl : public torch::nn::Module {
   SkinningRig rig() const;
 
  private:
-  // forward_parts in three steps: the checks on the inputs' shapes; the encoders and the decoder,
+  // forward_parts in steps: the checks on the inputs' shapes; the encoders and the decoder,
   // [B, T, N_id, 3] (and E_s's features, [B T, W, N or 1]); for a skinned generator, the identity
   // posed from them.
   void check_inputs(const torch::Tensor& pose, const torch::Tensor& identity) const;
