@@ -5,6 +5,11 @@
 include(GoogleTest)
 
 set(TSTN_SHARED_DATA_DEFAULT "${PROJECT_SOURCE_DIR}/../shared/data")
+# The two paths the tests need, compiled into this one source alone (support/test_paths.h).
+add_library(tstn_test_paths STATIC support/test_paths.cpp)
+target_link_libraries(tstn_test_paths PRIVATE tstn_cxx tstn_warnings)
+target_compile_definitions(tstn_test_paths PRIVATE
+  TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}" TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Labels (ctest -L), each with one meaning; the README's test command runs every label:
 #   unit         one subject's GoogleTest suite, in process, seconds a test;
@@ -20,10 +25,8 @@ function(tstn_test folder)
   string(REPLACE "/" "_" name "test_${folder}")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tstn_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} tstn_test_paths GTest::gtest GTest::gtest_main tstn_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_definitions(${name} PRIVATE
-    TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}" TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(labels unit)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})

@@ -29,11 +29,9 @@ foreach(target ${tstn_fuzz_targets})
 endforeach()
 
 add_executable(fuzz_seeds fuzz_seeds.cpp)
-target_link_libraries(fuzz_seeds PRIVATE tstn::geometry_dataset ZLIB::ZLIB GTest::gtest tstn_warnings)
+target_link_libraries(fuzz_seeds PRIVATE tstn::geometry_dataset tstn_test_paths ZLIB::ZLIB GTest::gtest tstn_warnings)
 target_include_directories(fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/network/include)
 target_sources(fuzz_seeds PRIVATE ${fuzz_checkpoint_info_sources})
-target_compile_definitions(fuzz_seeds PRIVATE TSTN_SHARED_DATA_DEFAULT="${TSTN_SHARED_DATA_DEFAULT}"
-  TSTN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The seeds of fuzz_checkpoint are small models that the network library itself writes.
 add_executable(fuzz_checkpoint_seeds fuzz_checkpoint_seeds.cpp)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.h"
 #include "tstn/geometry/core/error.h"
 
 namespace tstn::test {
@@ -61,7 +62,7 @@ inline std::string read_text(const std::filesystem::path& path) {
 // ../shared/data beside the repository, or $TSTN_SHARED_DATA; nullopt when it is absent.
 inline std::optional<std::filesystem::path> shared_data() {
   const char* env = std::getenv("TSTN_SHARED_DATA");
-  const std::filesystem::path p = env ? env : TSTN_SHARED_DATA_DEFAULT;
+  const std::filesystem::path p = env ? env : shared_data_default();
   std::error_code ec;
   if (std::filesystem::is_directory(p, ec)) return p;
   return std::nullopt;
@@ -78,12 +79,12 @@ inline bool under_ci() {
 #define TSTN_REQUIRE_SHARED_DATA(var)                                                      \
   const auto var##_opt = ::tstn::test::shared_data();                                      \
   if (!var##_opt && ::tstn::test::under_ci()) {                                            \
-    FAIL() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT                    \
-              ") under TSTN_CI=1, where it is always beside the clone";                   \
+    FAIL() << "shared data folder not found (" << ::tstn::test::shared_data_default()     \
+           << ") under TSTN_CI=1, where it is always beside the clone";                   \
   }                                                                                        \
   if (!var##_opt) {                                                                        \
-    GTEST_SKIP() << "shared data folder not found (" TSTN_SHARED_DATA_DEFAULT               \
-                    "); set TSTN_SHARED_DATA to run this test";                            \
+    GTEST_SKIP() << "shared data folder not found (" << ::tstn::test::shared_data_default() \
+                 << "); set TSTN_SHARED_DATA to run this test";                            \
   }                                                                                        \
   const std::filesystem::path var = *var##_opt
 

@@ -172,7 +172,7 @@ TEST(Cli, NoMessageAUserCanCauseIsAnInternalError) {
   test::write_text(dir / "huge.jsonl", "{\"epoch\": 1.7e308, \"val_rmsd\": 1}\n{\"epoch\": -1.7e308, \"val_rmsd\": 2}\n");
   ASSERT_EQ(::mkfifo((dir / "fifo.jsonl").c_str(), 0600), 0);
   test::write_text(dir / "map.txt", "pelvis Hips\nl_hip \x01\xff\n");
-  const std::string model = test::read_text(std::filesystem::path(TSTN_SOURCE_DIR) / "data" / "models" / "tstn-procedural.pt");
+  const std::string model = test::read_text(std::filesystem::path(test::source_dir()) / "data" / "models" / "tstn-procedural.pt");
   test::write_text(dir / "cut.pt", model.substr(0, model.size() - 1000));
   const std::string png = (dir / "p.png").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -356,7 +356,7 @@ TEST(Cli, GenerateTrainTransfer) {
 // The shipped model was trained on a procedural template built by an earlier build: the body built
 // now must have exactly its triangles, or out-of-the-box transfer breaks.
 TEST(ShippedModel, MatchesTheProceduralTemplateBuiltToday) {
-  const std::filesystem::path path = std::filesystem::path(TSTN_SOURCE_DIR) / "data" / "models" / "tstn-procedural.pt";
+  const std::filesystem::path path = std::filesystem::path(test::source_dir()) / "data" / "models" / "tstn-procedural.pt";
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const network::LoadedModel model = network::load_model(path);
   ASSERT_FALSE(model.info.body.empty());
@@ -557,7 +557,7 @@ TEST(Cli, ExportWritesTheNamedSequenceAndRest) {
 }
 
 TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
-  const std::filesystem::path docs = std::filesystem::path(TSTN_SOURCE_DIR) / "docs" / "cli";
+  const std::filesystem::path docs = std::filesystem::path(test::source_dir()) / "docs" / "cli";
   const std::string index = test::read_text(docs / "README.md");
   for (const Command& c : commands()) {
     SCOPED_TRACE(c.name);
