@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "fitting_body.h"
 #include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/fitting/fit_template.h"
@@ -20,14 +21,7 @@ namespace tstn::geometry {
 namespace {
 using test::expect_error;
 
-const ProceduralBody& body() {
-  static const ProceduralBody b([] {
-    ProceduralBodyOptions o;
-    o.target_vertices = 1500;
-    return o;
-  }());
-  return b;
-}
+const ProceduralBody& body() { return test::fitting_body(); }
 
 struct Truth {
   Eigen::VectorXd beta;

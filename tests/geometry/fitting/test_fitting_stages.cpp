@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "fitting_body.h"
 #include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/fitting/body_model_fit.h"
 #include "tstn/geometry/fitting/initial_alignment.h"
@@ -19,14 +20,7 @@
 namespace tstn::geometry {
 namespace {
 
-const ProceduralBody& body() {
-  static const ProceduralBody b([] {
-    ProceduralBodyOptions o;
-    o.target_vertices = 1500;
-    return o;
-  }());
-  return b;
-}
+const ProceduralBody& body() { return test::fitting_body(); }
 
 double rmsd(const Vertices& a, const Vertices& b) { return std::sqrt((a - b).rowwise().squaredNorm().mean()); }
 
