@@ -109,6 +109,17 @@ int run(const po::variables_map& vm, CommandContext& context) {
   };
 
   const eval::EvaluationProtocol protocol(vm["data"].as<std::string>(), options);
+  // Issue 31: a split without a triple filled its column with n/a and said nothing.
+  for (std::size_t k = 0; k < options.splits.size(); ++k) {
+    if (!protocol.triples(k).empty()) continue;
+    int identities = 0;
+    for (const auto& i : protocol.dataset().spec().identities) identities += i.split == options.splits[k];
+    const std::string split = geometry::split_name(options.splits[k]);
+    context.err << "evaluate: the " << split << " split has no (source, target, motion) triple: a triple needs two "
+                << "identities that perform one motion, and it has " << identities << " identit"
+                << (identities == 1 ? "y" : "ies") << "; its columns say n/a. Generate the dataset with "
+                << "--identities TRAIN+VAL, each at least 2, or leave it out with --splits.\n";
+  }
   const eval::EvaluationResult table = evaluate_table(protocol, vm["title"].as<std::string>(), methods);
   std::optional<eval::EvaluationResult> ablation_table;
   if (!ablation.empty()) ablation_table = evaluate_table(protocol, "Ablation", ablation);

@@ -33,7 +33,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("identity-beta", po::value<std::string>(), "or: the identity's shape parameters on the body, at rest")
       ("fit", "fit the body's template to --identity first: a scan of any topology, mesh or point cloud (tstn fit)")
       ("motion", po::value<std::string>()->required(),
-       "a mesh sequence (folder, pattern, list), or a procedural clip, .bvh or AMASS .npz posed on the body")
+       "a mesh sequence (folder, pattern, list, .npz), or a procedural clip (walk, run, ...), random:SEED, .bvh or "
+       "AMASS .npz posed on the body")
       ("joint-map", po::value<std::string>(), "mocap: 'BODY_JOINT SOURCE_JOINT' lines over the guessed joint map")
       ("source-rest", po::value<std::string>(), "dt, cpst: the moving body's rest mesh (default: the body's, from --source-beta)")
       ("source-beta", po::value<std::string>()->default_value(""), "shape of the body that performs a clip or mocap")
@@ -193,7 +194,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
 }  // namespace
 
 Command transfer_command() {
-  return {"transfer", "give an identity the motion of a sequence (network, dt or cpst)", describe, run,
+  return {"transfer", "give an identity the motion of a sequence (any method of --method)", describe, run,
           "--identity MESH|--identity SCAN --fit|--identity-beta B --motion SEQ|CLIP|BVH --out DIR [--method NAME]"};
 }
 

@@ -556,6 +556,25 @@ TEST(Cli, ExportWritesTheNamedSequenceAndRest) {
   EXPECT_EQ(tstn({"export", data, "--identity", "train00"}).code, kBadArguments);  // no --out
 }
 
+// Issue 31: a split with no triple (one Val identity, as the README's --identities 2+1 dataset has)
+// is named with the reason, not left as columns of n/a alone.
+TEST(Cli, EvaluateSaysWhyASplitHasNoTriple) {
+  TempDir dir;
+  const std::string data = (dir / "data").string();
+  ASSERT_EQ(tstn({"generate", "--body", "procedural:600", "--identities", "2+1", "--frames", "4", "--motions", "walk",
+                  "--out", data, "-q"}).code,
+            kSuccess);
+  const Result r = tstn({"evaluate", "--data", data, "--pairs", "1", "dt"});
+  EXPECT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.err, "split has no (source, target, motion) triple")) << r.err;
+  EXPECT_TRUE(contains(r.err, "it has 1 identity;")) << r.err;
+  EXPECT_EQ(r.err.find("train split has no"), std::string::npos) << r.err;  // Train has its pair
+  EXPECT_TRUE(contains(r.out, "n/a")) << r.out;
+  const Result train_only = tstn({"evaluate", "--data", data, "--pairs", "1", "--splits", "train", "dt"});
+  EXPECT_EQ(train_only.code, kSuccess) << train_only.err;
+  EXPECT_FALSE(contains(train_only.err, "has no (source, target, motion) triple")) << train_only.err;
+}
+
 TEST(Docs, EveryCommandHasAPageThatNamesEachOption) {
   const std::filesystem::path docs = std::filesystem::path(test::source_dir()) / "docs" / "cli";
   const std::string index = test::read_text(docs / "README.md");
