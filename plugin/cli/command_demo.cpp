@@ -1,7 +1,7 @@
 // tstn demo: the main path on built-in defaults, with no data on the machine: the procedural body,
 // a small dataset of identities x procedural motions with soft-tissue dynamics, one sequence
 // exported as meshes, a rendered preview, and, with the shipped model, a shape transfer scored
-// against the ground truth.
+// against the ground truth and drawn beside it (transfer.png).
 #include <filesystem>
 #include <optional>
 
@@ -112,6 +112,21 @@ void transfer_step(const geometry::DatasetReader& reader, const geometry::Datase
   o << "  transfer:  " << transferred << " with " << model_path.string() << "\n"
     << "             RMSD to the ground truth " << rmsd_cm(result) << " cm; identity copied " << rmsd_cm(copy)
     << " cm; pose copied " << rmsd_cm(motion) << " cm\n";
+  // A contact sheet of the transfer: the first, middle and last frames, each a row of the pose
+  // source, the transfer and the ground truth.
+  std::vector<std::vector<eval::RenderItem>> rows;
+  const int last = result.num_frames() - 1;
+  for (const int f : {0, last / 2, last}) {
+    const auto k = static_cast<std::size_t>(f);
+    rows.push_back({{{motion.frames[k], motion.F}, {}}, {{result.frames[k], result.F}, {}}, {{truth.frames[k], truth.F}, {}}});
+  }
+  eval::RenderOptions render;
+  render.width = 1200;
+  render.height = 400;
+  const std::filesystem::path sheet = out / "transfer.png";
+  eval::write_png(sheet, eval::render_rows(rows, render));
+  o << "  render:    " << sheet.string() << " (frames 0, " << last / 2 << " and " << last
+    << ": the pose source, the transfer, the ground truth)\n";
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {

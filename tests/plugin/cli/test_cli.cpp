@@ -398,6 +398,23 @@ TEST(Cli, DemoRunsOnBuiltInDefaults) {
   EXPECT_EQ(geometry::read_sequence((dir / "demo" / "train00_jump").string()).num_frames(), 6);
   EXPECT_TRUE(std::filesystem::exists(dir / "demo" / "identities.png"));
   EXPECT_EQ(tstn({"demo", "--frames", "0"}).code, kBadArguments);
+  // On the shipped model's body the transfer runs and is drawn beside the truth (issue 31: the
+  // demo promised renders and wrote only the identities).
+  const Result shipped = tstn({"demo", "--out", (dir / "shipped").string(), "--frames", "6"});
+  ASSERT_EQ(shipped.code, kSuccess) << shipped.err;
+  EXPECT_TRUE(contains(shipped.out, "RMSD to the ground truth")) << shipped.out;
+  const std::string png = test::read_text(dir / "shipped" / "transfer.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // IHDR: width 1200, height 3 rows of 400, big-endian at bytes 16 and 20.
+  const auto be32 = [&png](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 1200u);
+  EXPECT_EQ(be32(20), 1200u);
 }
 
 TEST(Cli, CompareExitsByTolerance) {
