@@ -136,7 +136,15 @@ class PickleScan {
     n->items = std::move(items);
     push(std::move(n));
   }
-  void put(std::uint64_t key) { memo_[key] = top(); }
+  // libtorch's unpickler reserves room for twice a new key's memo entries: a LONG_BINPUT of a key
+  // near 2^31 had it ask for 4 GiB (found by fuzz_checkpoint). Pickles number their entries from 0
+  // up, so a key past the entries stored so far is refused.
+  void put(std::uint64_t key) {
+    if (key > memo_.size()) {
+      fail("stores memo entry " + std::to_string(key) + " after only " + std::to_string(memo_.size()) + " entries");
+    }
+    memo_[key] = top();
+  }
   void get(std::uint64_t key) {
     const auto it = memo_.find(key);
     if (it == memo_.end()) fail("fetches memo entry " + std::to_string(key) + ", which was never stored");

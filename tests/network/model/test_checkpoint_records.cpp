@@ -130,6 +130,14 @@ TEST(CheckpointRecords, MalformedPicklesAndArchivesAreRefused) {
                            {"memo entry 7"});
   expect_error<ModelError>([&] { check_checkpoint_records(checkpoint_zip("\x80\x02t.", good_records()), "m.pt"); },
                            {"no MARK"});
+  // A LONG_BINPUT of a far key: libtorch reserves twice the key's entries (fuzz_checkpoint found a
+  // 4 GiB request). Keys numbered from 0 up pass: an empty tuple stored as 0, then as 1.
+  expect_error<ModelError>(
+      [&] { check_checkpoint_records(checkpoint_zip(std::string("\x80\x02)r\x00\x00\x00\x10.", 9), good_records()), "m.pt"); },
+      {"memo entry 268435456", "after only 0 entries"});
+  expect_error<ModelError>(
+      [&] { check_checkpoint_records(checkpoint_zip(std::string("\x80\x02)q\x00q\x01q\x03.", 10), good_records()), "m.pt"); },
+      {"memo entry 3 after only 2 entries"});
   // A compressed record (a zip bomb's way in), and bytes that are no zip at all.
   std::vector<ZipOut> records = good_records();
   records[0].deflated = true;
