@@ -227,19 +227,22 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
 
 torch::Tensor GeneratorImpl::estimate_source_rest(const torch::Tensor& frames) const {
   if (!options_.carry_source) throw InvalidInput("only a carry_source generator estimates the source's rest");
-  if (rig_weights_.abs().sum().item<double>() == 0) {
-    throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
-  }
+  require_rig();
   if (frames.dim() != 3 || frames.size(0) == 0 || frames.size(1) != options_.num_vertices || frames.size(2) != 3) {
     throw InvalidInput("the source rest estimate takes frames [F, " + std::to_string(options_.num_vertices) +
                        ", 3], got " + internal::shape_string(frames));
   }
   const int64_t F = frames.size(0), M = std::min(F, kSourceRestFrames);
-  // Frames 0, ..., F - 1 spread evenly: the first and the last, and M - 2 between.
-  const auto picked = M == 1 ? torch::zeros({1}, torch::kInt64)
-                             : torch::round(torch::linspace(0, static_cast<double>(F - 1), M, torch::kFloat64)).to(torch::kInt64);
+  // Frames 0, ..., F - 1 spread evenly: the first and the last, and M - 2 between (frame 0 alone for M = 1).
+  const auto picked = torch::round(torch::linspace(0, static_cast<double>(F - 1), M, torch::kFloat64)).to(torch::kInt64);
   const auto Y = frames.index_select(0, picked.to(frames.device())).to(rig_rest_.device(), rig_rest_.scalar_type());
   return fit_shared_rest_shape(Y, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+}
+
+void GeneratorImpl::require_rig() const {
+  if (rig_weights_.abs().sum().item<double>() == 0) {
+    throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
+  }
 }
 
 GeneratorOutput GeneratorImpl::forward_parts(const torch::Tensor& pose_in, const torch::Tensor& identity_in,
@@ -336,9 +339,7 @@ GeneratorOutput GeneratorImpl::skin(const torch::Tensor& pose_in, const torch::T
   const auto parents_tensor = rig_parents_.to(torch::kCPU).contiguous();
   const std::vector<std::int64_t> parents(parents_tensor.data_ptr<std::int64_t>(),
                                           parents_tensor.data_ptr<std::int64_t>() + parents_tensor.numel());
-  if (rig_weights_.abs().sum().item<double>() == 0) {
-    throw InvalidInput("this skinned generator has no rig", {}, "set_rig() with its body's rig before using it");
-  }
+  require_rig();
   const auto pose_frames = pose_in.reshape({B * T, N, 3});
   torch::Tensor source_rest;
   const auto start = start_rotations(pose_frames, given_source_rest, parents, source_rest);

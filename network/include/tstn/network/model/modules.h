@@ -179,6 +179,7 @@ class GeneratorImpl : public torch::nn::Module {
   // [B, T, N_id, 3] (and E_s's features, [B T, W, N or 1]); for a skinned generator, the identity
   // posed from them.
   void check_inputs(const torch::Tensor& pose, const torch::Tensor& identity) const;
+  void require_rig() const;  // throws tstn::InvalidInput for a skinned generator whose rig was never set
   torch::Tensor decode(const torch::Tensor& pose, const torch::Tensor& identity, torch::Tensor& features);
   GeneratorOutput skin(const torch::Tensor& pose, const torch::Tensor& identity, const torch::Tensor& features,
                        const torch::Tensor& decoded, const torch::Tensor& given_source_rest);
