@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -42,7 +43,9 @@ void add_fit_options(boost::program_options::options_description& options) {
   options.add_options()
       ("scan-scale", po::value<double>()->default_value(1.0), "multiplies the scan's coordinates (0.001: a scan in millimetres)")
       ("up", po::value<std::string>()->default_value("auto"), "the scan's up direction: auto, x, y, z, -x, -y, -z or X,Y,Z")
-      ("no-refine", "stop after the body-model fit (no non-rigid ICP)");
+      ("no-refine", "stop after the body-model fit (no non-rigid ICP)")
+      ("partial-scan", "the scan shows part of the body (one side, a torso): the body off the scan does not make "
+       "the fit poor");
 }
 
 Eigen::Vector3d up_from(const std::string& text) {
@@ -73,6 +76,7 @@ geometry::FitTemplateOptions fit_options_from(const boost::program_options::vari
   geometry::FitTemplateOptions o;
   o.alignment.up = up_from(vm["up"].as<std::string>());
   o.refine = !vm.count("no-refine");
+  if (vm.count("partial-scan")) o.report.poor_template_mean = std::numeric_limits<double>::infinity();
   return o;
 }
 

@@ -10,6 +10,10 @@ Vertices BodyModel::posed_vertices(const Eigen::VectorXd& beta, const Pose& pose
   return linear_blend_skinning(rest_vertices(beta), skeleton(), joints(beta), skin_weights(), pose);
 }
 
+std::vector<BodyModel::ShapeRange> BodyModel::shape_parameter_ranges() const {
+  return std::vector<ShapeRange>(static_cast<std::size_t>(num_shape_parameters()));
+}
+
 void BodyModel::check_beta(const Eigen::VectorXd& beta) const {
   if (beta.size() > num_shape_parameters()) {
     throw InvalidInput("the " + name() + " body has " + std::to_string(num_shape_parameters()) +

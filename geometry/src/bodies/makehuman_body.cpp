@@ -373,6 +373,12 @@ std::vector<std::string> MakeHumanBody::shape_parameter_names() const {
   return {"gender", "age", "muscle", "weight", "height", "proportions", "african", "asian", "caucasian"};
 }
 
+std::vector<BodyModel::ShapeRange> MakeHumanBody::shape_parameter_ranges() const {
+  std::vector<ShapeRange> ranges(kNumParameters, ShapeRange{-0.5, 0.5});
+  for (int race : {kAfrican, kAsian, kCaucasian}) ranges[static_cast<std::size_t>(race)] = {-1.0 / 3, 2.0 / 3};
+  return ranges;
+}
+
 Vertices MakeHumanBody::shaped_base(const MakeHumanMacro& macro) const { return data_->shaped(macro); }
 
 Vertices MakeHumanBody::rest_vertices(const Eigen::VectorXd& beta) const {

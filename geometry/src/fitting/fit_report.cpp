@@ -63,8 +63,31 @@ FitReport fit_report(const Mesh& fitted, const Scan& scan, const SurfaceSearch& 
     out << "only " << 100.0 * r.coverage << " % of the scan lies within " << centimetres(o.coverage_tolerance)
         << " of the fitted body (limit " << 100.0 * o.poor_coverage << " %)";
     r.problem = out.str();
+  } else if (r.template_to_scan.mean > o.poor_template_mean) {
+    r.poor = true;
+    r.problem = "the fitted body lies " + centimetres(r.template_to_scan.mean) + " from the scan on average (limit " +
+                centimetres(o.poor_template_mean) + "): the scan is not of a whole body, or the body does not fit it";
   }
   return r;
+}
+
+void judge_shape(const BodyModel& body, const Eigen::VectorXd& beta, const FitReportOptions& o, FitReport& r) {
+  if (r.poor) return;
+  const auto names = body.shape_parameter_names();
+  const auto ranges = body.shape_parameter_ranges();
+  for (Eigen::Index k = 0; k < beta.size() && k < static_cast<Eigen::Index>(ranges.size()); ++k) {
+    const BodyModel::ShapeRange& range = ranges[static_cast<std::size_t>(k)];
+    const double margin = o.shape_margin * (range.hi - range.lo);
+    if (beta(k) >= range.lo - margin && beta(k) <= range.hi + margin) continue;
+    std::ostringstream out;
+    out.precision(3);
+    out << "the fitted shape's " << names[static_cast<std::size_t>(k)] << " is " << beta(k) << ", outside the "
+        << body.name() << " body's range [" << range.lo << ", " << range.hi
+        << "]: no person of this body's kind explains the scan";
+    r.poor = true;
+    r.problem = out.str();
+    return;
+  }
 }
 
 }  // namespace tstn::geometry

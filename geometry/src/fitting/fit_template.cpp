@@ -149,6 +149,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
 
   const auto t3 = std::chrono::steady_clock::now();
   r.report = fit_report(r.fitted, scan, search, o.report);
+  judge_shape(body, r.beta, o.report, r.report);
   r.seconds.report = seconds_since(t3);
   r.seconds.total = seconds_since(t0);
   if (r.report.poor) log::warn("fit of ", scan.name, " is poor: ", r.report.problem);

@@ -128,6 +128,28 @@ TEST(MakeHumanBody, JointsSitInsideTheShapedBody) {
   }
 }
 
+// The ranges a fit is judged by (judge_shape) are where the model stops changing: past an end the
+// mesh is the end's, just inside it differs.
+TEST(MakeHumanBody, ShapeRangesEndWhereTheShapeStopsChanging) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  const MakeHumanBody& b = body(data);
+  const auto ranges = b.shape_parameter_ranges();
+  ASSERT_EQ(static_cast<int>(ranges.size()), b.num_shape_parameters());
+  const auto names = b.shape_parameter_names();
+  for (int k = 0; k < b.num_shape_parameters(); ++k) {
+    SCOPED_TRACE(names[static_cast<std::size_t>(k)]);
+    const bool race = k >= 6;  // a race's weight has a floor at 0 and is renormalised above
+    Eigen::VectorXd at = Eigen::VectorXd::Zero(b.num_shape_parameters()), past = at, inside = at;
+    const double end = race ? ranges[k].lo : ranges[k].hi, out = race ? -0.2 : 0.2;
+    at(k) = end;
+    past(k) = end + out;
+    inside(k) = end - 0.25 * out;
+    const Vertices mesh_at = b.rest_vertices(at);
+    EXPECT_LT((b.rest_vertices(past) - mesh_at).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GT((b.rest_vertices(inside) - mesh_at).cwiseAbs().maxCoeff(), 1e-4);
+  }
+}
+
 TEST(MakeHumanBody, IdentityPoseGivesTheRestShapeAndShapesDiffer) {
   TSTN_REQUIRE_SHARED_DATA(data);
   const MakeHumanBody& b = body(data);

@@ -149,6 +149,42 @@ TEST(FitTemplate, ABoxIsFlaggedPoorNotPassedOff) {
   EXPECT_NE(r.report.problem.find("from the fitted body"), std::string::npos) << r.report.problem;
 }
 
+// A line covers every point the template puts on it: only the other direction, the body off the
+// scan, tells (issue 28: 1,000 points on a 1.7 m line once fitted as a needle, "poor: false").
+TEST(FitTemplate, ALineIsFlaggedPoorNotPassedOff) {
+  Vertices line = Vertices::Zero(1000, 3);
+  line.col(1) = Eigen::VectorXd::LinSpaced(1000, 0.0, 1.7);
+  const FitTemplateResult r = fit_template(body(), make_scan(line, Vertices(), "line"));
+  EXPECT_TRUE(r.report.poor);
+  EXPECT_NE(r.report.problem.find("from the scan on average"), std::string::npos) << r.report.problem;
+  EXPECT_GT(r.report.template_to_scan.mean, FitReportOptions{}.poor_template_mean);
+}
+
+TEST(FitReport, AShapeOutsideTheBodysRangeIsPoor) {
+  const auto ranges = body().shape_parameter_ranges();
+  ASSERT_EQ(static_cast<int>(ranges.size()), body().num_shape_parameters());
+  const FitReportOptions options;
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(body().num_shape_parameters());
+  beta(5) = ranges[5].lo;  // at the edge: a person
+  FitReport good;
+  judge_shape(body(), beta, options, good);
+  EXPECT_FALSE(good.poor) << good.problem;
+
+  beta(5) = -8.5;  // the needle's girth
+  FitReport needle;
+  judge_shape(body(), beta, options, needle);
+  EXPECT_TRUE(needle.poor);
+  EXPECT_NE(needle.problem.find("girth is -8.5"), std::string::npos) << needle.problem;
+  EXPECT_NE(needle.problem.find("[-3, 3]"), std::string::npos) << needle.problem;
+
+  // A report already poor keeps its first reason.
+  FitReport box;
+  box.poor = true;
+  box.problem = "the box's";
+  judge_shape(body(), beta, options, box);
+  EXPECT_EQ(box.problem, "the box's");
+}
+
 TEST(FitTemplate, BadScansGetClearErrors) {
   expect_error<InvalidInput>([] { fit_template(body(), Scan{}); }, {"0 points", "too few"});
   expect_error<InvalidInput>([] { make_scan(Mesh{}, "empty.ply"); }, {"empty.ply", "no vertices"});

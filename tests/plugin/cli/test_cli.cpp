@@ -759,6 +759,28 @@ TEST(Cli, FitWritesTheTemplateOnTheScanAndReportsIt) {
   EXPECT_TRUE(nlohmann::json::parse(json.out).at("poor").get<bool>());
 }
 
+// A line is no body, whether or not the scan may be partial: the template lies off it, and the
+// needle it would take has a girth no person has (issue 28).
+TEST(Cli, FitFlagsALinePoorEvenAsAPartialScan) {
+  TempDir dir;
+  std::ostringstream ply;
+  ply << "ply\nformat ascii 1.0\nelement vertex 1000\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  for (int i = 0; i < 1000; ++i) ply << "0 " << 1.7 * i / 999.0 << " 0\n";
+  test::write_text(dir / "line.ply", ply.str());
+  const std::vector<std::string> fit = {"fit", "--body", "procedural:600", "--scan", (dir / "line.ply").string(),
+                                        "--out", (dir / "fit.ply").string()};
+  const Result whole = tstn(fit);
+  EXPECT_EQ(whole.code, kFailure);
+  EXPECT_TRUE(contains(whole.out, "POOR FIT: the fitted body lies")) << whole.out;
+  std::vector<std::string> partial = fit;
+  partial.insert(partial.end(), {"--partial-scan", "--json", "--accept-poor"});
+  const Result part = tstn(partial);
+  EXPECT_EQ(part.code, kSuccess);
+  const auto report = nlohmann::json::parse(part.out);
+  EXPECT_TRUE(report.at("poor").get<bool>());
+  EXPECT_TRUE(contains(report.at("problem").get<std::string>(), "outside the procedural body's range")) << part.out;
+}
+
 TEST(Cli, FitRefusesWhatItCannotFit) {
   TempDir dir;
   KnownScan k = known_scan();

@@ -34,6 +34,13 @@ class BodyModel {
   // Names of the shape parameters, one per entry of beta.
   virtual std::vector<std::string> shape_parameter_names() const = 0;
   int num_shape_parameters() const { return static_cast<int>(shape_parameter_names().size()); }
+  // The range of each shape parameter that makes a person: a fit that ends outside it explains the
+  // scan with a shape no person has (a needle fitted to a line). The default is [-3, 3], three
+  // standard deviations of a statistical model and twice the procedural body's sampled range.
+  struct ShapeRange {
+    double lo = -3.0, hi = 3.0;
+  };
+  virtual std::vector<ShapeRange> shape_parameter_ranges() const;
 
   // The shaped rest mesh and its joints. beta may be shorter than num_shape_parameters(); missing
   // entries are 0 (the mean shape). Throws tstn::InvalidInput when it is longer.

@@ -54,6 +54,8 @@ class MakeHumanBody final : public BodyModel {
   const SkinWeights& skin_weights() const override;
   const std::vector<int>& part_labels() const override;
   std::vector<std::string> shape_parameter_names() const override;
+  // Where macro_from_beta clamps: the sliders' [0, 1] and the races' weights from 0 to 1.
+  std::vector<ShapeRange> shape_parameter_ranges() const override;
   Vertices rest_vertices(const Eigen::VectorXd& beta) const override;
   JointPositions joints(const Eigen::VectorXd& beta) const override;
 

@@ -38,6 +38,7 @@ class DecimatedBody final : public BodyModel {
   const SkinWeights& skin_weights() const override { return weights_; }
   const std::vector<int>& part_labels() const override { return labels_; }
   std::vector<std::string> shape_parameter_names() const override { return source_->shape_parameter_names(); }
+  std::vector<ShapeRange> shape_parameter_ranges() const override { return source_->shape_parameter_ranges(); }
   Vertices rest_vertices(const Eigen::VectorXd& beta) const override;
   JointPositions joints(const Eigen::VectorXd& beta) const override { return source_->joints(beta); }
   // The source's posed mesh, mapped: pose blend shapes and all carry over exactly.
