@@ -14,13 +14,15 @@ void describe(po::options_description& options, po::positional_options_descripti
   add_body_options(options);
   options.add_options()
       ("motion", po::value<std::string>()->default_value("walk"),
-       "walk, run, jump, squat, wave, kick, turn, or a .bvh or AMASS .npz file")
+       "walk, run, jump, squat, wave, kick, turn (on any body), random:SEED, or a .bvh or AMASS .npz file")
       ("joint-map", po::value<std::string>(),
        "mocap: a file of 'BODY_JOINT SOURCE_JOINT' lines over the joint map guessed from names")
       ("fps", po::value<double>()->default_value(30.0), "output frame rate")
       ("seconds", po::value<double>()->default_value(2.0), "length of a procedural clip")
       ("frames", po::value<int>()->default_value(0), "keep at most this many frames (0: all)")
       ("first-frame", po::value<int>()->default_value(0), "skip the frames before this one")
+      ("keep-reference-frame", "BVH: keep frame 0 when it is a reference pose held before the take (CMU's T-pose; "
+       "dropped by default, with a note)")
       ("dynamics", "add soft-tissue secondary motion")
       ("dynamics-seed", po::value<std::uint64_t>()->default_value(1), "seed of the soft-tissue variation")
       ("out,o", po::value<std::string>()->required(), "output folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
@@ -36,6 +38,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   options.seconds = vm["seconds"].as<double>();
   options.max_frames = vm["frames"].as<int>();
   options.first_frame = vm["first-frame"].as<int>();
+  options.keep_reference_frame = vm.count("keep-reference-frame") > 0;
   if (vm.count("joint-map")) options.joint_map = geometry::read_joint_map(vm["joint-map"].as<std::string>());
   const geometry::Motion motion = geometry::load_motion(vm["motion"].as<std::string>(), *body, options);
   geometry::MeshSequence seq =

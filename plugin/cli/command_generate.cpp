@@ -39,6 +39,8 @@ void describe(po::options_description& options, po::positional_options_descripti
        "identities performing each motion, taken in turn (0: every identity of its split)")
       ("fps", po::value<double>()->default_value(30.0), "frame rate")
       ("skip", po::value<double>()->default_value(0.0), "mocap: seconds skipped at the start of each file")
+      ("keep-reference-frame", "BVH: keep frame 0 when it is a reference pose held before the take (CMU's T-pose; "
+       "dropped by default, with a note)")
       ("no-dynamics", "leave out the soft-tissue secondary motion")
       ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the identities and dynamics")
       ("manifest", po::value<std::string>(), "regenerate from this manifest.json (other options are ignored)")
@@ -65,6 +67,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     plan.frames_per_motion = vm["frames"].as<int>();
     plan.fps = vm["fps"].as<double>();
     plan.skip_seconds = vm["skip"].as<double>();
+    plan.keep_reference_frame = vm.count("keep-reference-frame") > 0;
     plan.performers_per_motion = vm["performers"].as<int>();
     plan.validation_subjects = subjects_from(vm, "validation-subjects");
     plan.dynamics = !vm.count("no-dynamics");

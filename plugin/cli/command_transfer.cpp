@@ -36,6 +36,8 @@ void describe(po::options_description& options, po::positional_options_descripti
        "a mesh sequence (folder, pattern, list, .npz), or a procedural clip (walk, run, ...), random:SEED, .bvh or "
        "AMASS .npz posed on the body")
       ("joint-map", po::value<std::string>(), "mocap: 'BODY_JOINT SOURCE_JOINT' lines over the guessed joint map")
+      ("keep-reference-frame", "BVH: keep frame 0 when it is a reference pose held before the take (CMU's T-pose; "
+       "dropped by default, with a note)")
       ("source-rest", po::value<std::string>(), "dt, cpst: the moving body's rest mesh (default: the body's, from --source-beta)")
       ("source-beta", po::value<std::string>()->default_value(""), "shape of the body that performs a clip or mocap")
       ("body", po::value<std::string>(), "the body for clips, mocap and cpst's body parts (default: the model's)")
@@ -153,6 +155,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   geometry::MotionSourceOptions motion_options;
   motion_options.max_frames = vm["frames"].as<int>();
   motion_options.seconds = vm["seconds"].as<double>();
+  motion_options.keep_reference_frame = vm.count("keep-reference-frame") > 0;
   if (vm.count("joint-map")) motion_options.joint_map = geometry::read_joint_map(vm["joint-map"].as<std::string>());
   const geometry::MeshSequence motion = geometry::load_motion_sequence(
       source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); }, source_beta,

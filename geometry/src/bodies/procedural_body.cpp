@@ -270,11 +270,7 @@ ProceduralBody::ProceduralBody(const ProceduralBodyOptions& options) : data_(std
   }
   Data& d = *data_;
   d.joints = joint_specs();
-  for (int j = 0; j < kNumJoints; ++j) {
-    d.skeleton.names.emplace_back(kJointNames[j]);
-    d.skeleton.parents.push_back(d.joints[static_cast<std::size_t>(j)].parent);
-  }
-  d.skeleton.validate("procedural body");
+  d.skeleton = procedural_skeleton();
   const std::vector<Primitive> prims = primitives(d.joints);
   double edge = 0.0;
   d.rest = template_mesh(prims, options.target_vertices, edge);
@@ -285,6 +281,24 @@ ProceduralBody::ProceduralBody(const ProceduralBodyOptions& options) : data_(std
 }
 
 ProceduralBody::~ProceduralBody() = default;
+
+Skeleton procedural_skeleton() {
+  const std::vector<JointSpec> joints = joint_specs();
+  Skeleton skeleton;
+  for (int j = 0; j < kNumJoints; ++j) {
+    skeleton.names.emplace_back(kJointNames[j]);
+    skeleton.parents.push_back(joints[static_cast<std::size_t>(j)].parent);
+  }
+  skeleton.validate("procedural body");
+  return skeleton;
+}
+
+JointPositions procedural_rest_joints() {
+  const std::vector<JointSpec> joints = joint_specs();
+  JointPositions P(kNumJoints, 3);
+  for (int j = 0; j < kNumJoints; ++j) P.row(j) = joints[static_cast<std::size_t>(j)].position.transpose();
+  return P;
+}
 
 const Skeleton& ProceduralBody::skeleton() const { return data_->skeleton; }
 const Faces& ProceduralBody::faces() const { return data_->rest.F; }

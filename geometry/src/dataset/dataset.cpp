@@ -169,7 +169,8 @@ nlohmann::json spec_to_json(const DatasetSpec& spec) {
   j["motions"] = nlohmann::ordered_json::array();
   for (const auto& m : spec.motions) {
     nlohmann::ordered_json e = {{"name", m.name}, {"split", split_name(m.split)}, {"source", m.source},
-                                {"speed", m.speed}, {"first_frame", m.first_frame}};
+                                {"speed", m.speed}, {"first_frame", m.first_frame},
+                                {"keep_reference_frame", m.keep_reference_frame}};
     if (!m.performers.empty()) e["performers"] = m.performers;
     j["motions"].push_back(e);
   }
@@ -226,6 +227,7 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
       m.source = e.at("source").get<std::string>();
       m.speed = finite_number(e.at("speed"), key + ".speed", 1e-3, 1e3, file);
       m.first_frame = static_cast<int>(whole_number(e.at("first_frame"), key + ".first_frame", 0, kMaxCount, file));
+      m.keep_reference_frame = !e.contains("keep_reference_frame") || e.at("keep_reference_frame").get<bool>();
       if (e.contains("performers")) m.performers = e.at("performers").get<std::vector<std::string>>();
       spec.motions.push_back(std::move(m));
     }
@@ -413,7 +415,7 @@ void add_motions(DatasetSpec& spec, const DatasetPlanOptions& options, const Mot
       const auto& v = options.validation_subjects;
       split = std::find(v.begin(), v.end(), capture.first) != v.end() ? Split::kValidation : Split::kTrain;
     }
-    spec.motions.push_back({motion_name(file), split, file, 1.0, skip, {}});
+    spec.motions.push_back({motion_name(file), split, file, 1.0, skip, {}, options.keep_reference_frame});
   }
 }
 
@@ -566,6 +568,7 @@ MeshSequence pose_sequence(const DatasetSpec& spec, const MotionSpec& m, const B
     o.fps = spec.fps;
     o.speed = m.speed;
     o.first_frame = m.first_frame;
+    o.keep_reference_frame = m.keep_reference_frame;
     o.max_frames = spec.frames_per_motion;
     if (spec.frames_per_motion > 0) o.seconds = (m.first_frame + spec.frames_per_motion) / spec.fps;
     it = motions.emplace(m.name, load_motion(m.source, body, o)).first;

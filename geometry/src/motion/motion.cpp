@@ -1,7 +1,9 @@
 #include "tstn/geometry/motion/motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tstn/geometry/core/error.h"
 
@@ -46,6 +48,32 @@ void Motion::validate() const {
     for (const auto& q : p.rotations) finite = finite && q.coeffs().allFinite();
     if (!finite) throw InvalidInput("frame has a NaN or infinite value", {source, -1, t});
   }
+}
+
+namespace {
+
+// The largest turn of any joint between two frames, in degrees.
+double largest_turn_degrees(const Pose& a, const Pose& b) {
+  double most = 0.0;
+  for (std::size_t j = 0; j < a.rotations.size() && j < b.rotations.size(); ++j) {
+    most = std::max(most, a.rotations[j].angularDistance(b.rotations[j]));
+  }
+  return most * 180.0 / M_PI;
+}
+
+}  // namespace
+
+double leading_reference_frame_degrees(const Motion& motion) {
+  const int n = motion.num_frames();
+  if (n < 3) return 0.0;
+  const double first = largest_turn_degrees(motion.frames[0], motion.frames[1]);
+  std::vector<double> next;
+  for (int t = 1; t + 1 < n && t <= 10; ++t) {
+    next.push_back(largest_turn_degrees(motion.frames[static_cast<std::size_t>(t)], motion.frames[static_cast<std::size_t>(t + 1)]));
+  }
+  std::nth_element(next.begin(), next.begin() + static_cast<std::ptrdiff_t>(next.size() / 2), next.end());
+  const double typical = next[next.size() / 2];
+  return first > 20.0 && first > 5.0 * typical ? first : 0.0;
 }
 
 Motion resample(const Motion& motion, double fps, long max_frames) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tstn/geometry/bodies/procedural_body.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/motion/amass.h"
 #include "tstn/geometry/motion/biovision.h"
@@ -39,7 +41,12 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
   Motion m;
   const auto& clips = procedural_clip_names();
   if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
-    m = procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip_options(options));
+    // On the procedural body the clip is made on its own joints; any other body gets it on the
+    // procedural skeleton, which body_poses retargets as it does mocap.
+    const Skeleton own = procedural_skeleton();
+    const bool procedural = body.skeleton().names == own.names && body.skeleton().parents == own.parents;
+    m = procedural ? procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip_options(options))
+                   : procedural_clip(source, own, procedural_rest_joints(), clip_options(options));
   } else if (const auto seed = random_motion_seed(source)) {
     m = random_motion(*seed, clip_options(options));
   } else {
@@ -58,6 +65,11 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
                          "use a procedural clip (" + known + "random:SEED), a .bvh file or an AMASS .npz");
     } else {
       Motion raw = read_biovision(source);
+      if (const double degrees = leading_reference_frame_degrees(raw); degrees > 0 && !options.keep_reference_frame) {
+        raw.frames.erase(raw.frames.begin());
+        log::info(source, ": dropped frame 0, a reference pose held before the take (a joint turns ",
+                  static_cast<int>(std::lround(degrees)), " degrees from it to frame 1); --keep-reference-frame keeps it");
+      }
       const double unit = options.bvh_unit > 0 ? options.bvh_unit : detect_metres_per_unit(raw);
       m = resample(scale_motion(std::move(raw), unit), options.fps, sample_limit(options));
     }

@@ -240,6 +240,26 @@ TEST(Dataset, RegenerationFromTheManifestIsBitIdentical) {
   }
 }
 
+// A new dataset drops a BVH file's reference frame unless told to keep it, and says which in its
+// manifest; a manifest from before the choice existed kept it, and reads so, so that its frames
+// regenerate as they were made.
+TEST(Dataset, TheManifestSaysWhetherTheReferenceFrameWasKept) {
+  TempDir dir;
+  fs::copy(tiny_dataset(), dir / "ds", fs::copy_options::recursive);
+  const fs::path file = dir / "ds" / "manifest.json";
+  nlohmann::json manifest = nlohmann::json::parse(test::read_text(file));
+  auto& motions = manifest["spec"]["motions"];
+  ASSERT_GE(motions.size(), 2u);
+  EXPECT_FALSE(motions[0].at("keep_reference_frame").get<bool>());
+  motions[0].erase("keep_reference_frame");
+  motions[1]["keep_reference_frame"] = true;
+  test::write_text(file, manifest.dump(1));
+  const DatasetSpec spec = read_dataset_spec(dir / "ds");
+  EXPECT_TRUE(spec.motions[0].keep_reference_frame);
+  EXPECT_TRUE(spec.motions[1].keep_reference_frame);
+  for (std::size_t k = 2; k < spec.motions.size(); ++k) EXPECT_FALSE(spec.motions[k].keep_reference_frame);
+}
+
 // Issue 29, defect 26: a NaN in a frame file whose checksum was made to match was reported by
 // evaluation as "set A has NaN" and by export as the output mesh's fault, with no dataset file.
 TEST(Dataset, ANonFiniteFrameIsReportedWithTheFileAndFrame) {

@@ -369,5 +369,54 @@ TEST(Retarget, EverySharedClipMovesTheMakeHumanBodyPlausiblyWithoutAMap) {
   expect_plausible(makehuman, shared_clips(data));
 }
 
+// Issue 31, item 9: procedural clips ran on the procedural body alone. On MakeHuman each comes on
+// the procedural skeleton and is retargeted: the limbs point where the clip's limbs point, frame by
+// frame, and the body moves plausibly.
+TEST(Retarget, ProceduralClipsDriveTheMakeHumanBodyLimbForLimb) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  const MakeHumanBody makehuman(data / "makehuman");
+  const JointPositions P = makehuman.joints(Eigen::VectorXd());
+  const SkeletonAnchors to = find_anchors(makehuman.skeleton()), from = find_anchors(procedural_skeleton());
+  EXPECT_LT((procedural_rest_joints() - body().joints(Eigen::VectorXd())).cwiseAbs().maxCoeff(), 1e-12);
+  for (const std::string& name : procedural_clip_names()) {
+    SCOPED_TRACE(name);
+    const Motion clip = load_motion(name, makehuman);
+    ASSERT_EQ(clip.skeleton.names, procedural_skeleton().names);
+    const std::vector<Pose> poses = body_poses(clip, makehuman, Eigen::VectorXd());
+    ASSERT_EQ(poses.size(), clip.frames.size());
+    // How far the root rises or sinks from its first frame, in leg lengths (hip to ankle): a jump
+    // rises as high for a body of longer legs.
+    auto leg = [](const JointPositions& rest, const SkeletonAnchors& s) {
+      return (rest.row(s.thigh[0]) - rest.row(s.foot[0])).norm();
+    };
+    const JointPositions clip_rest = clip.rest_joints();
+    const JointPositions a0 = posed_joints(clip.skeleton, clip_rest, clip.frames[0]);
+    const JointPositions b0 = posed_joints(makehuman.skeleton(), P, poses[0]);
+    double worst = 0.0, rise = 0.0;
+    for (std::size_t t = 0; t < poses.size(); ++t) {
+      const JointPositions a = posed_joints(clip.skeleton, clip_rest, clip.frames[t]);
+      const JointPositions b = posed_joints(makehuman.skeleton(), P, poses[t]);
+      rise = std::max(rise, std::abs((a(from.root, 1) - a0(from.root, 1)) / leg(clip_rest, from) -
+                                     (b(to.root, 1) - b0(to.root, 1)) / leg(P, to)));
+      for (int side = 0; side < 2; ++side) {
+        const std::pair<int, int> bones[][2] = {{{from.thigh[side], from.shin[side]}, {to.thigh[side], to.shin[side]}},
+                                                {{from.shin[side], from.foot[side]}, {to.shin[side], to.foot[side]}},
+                                                {{from.upper_arm[side], from.forearm[side]}, {to.upper_arm[side], to.forearm[side]}},
+                                                {{from.forearm[side], from.hand[side]}, {to.forearm[side], to.hand[side]}}};
+        for (const auto& bone : bones) {
+          const Eigen::Vector3d u = (a.row(bone[0].second) - a.row(bone[0].first)).normalized();
+          const Eigen::Vector3d v = (b.row(bone[1].second) - b.row(bone[1].first)).normalized();
+          worst = std::max(worst, std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / M_PI);
+        }
+      }
+    }
+    EXPECT_LT(worst, 0.1) << "degrees between a limb of the clip and the body's";
+    EXPECT_LT(rise, 0.005) << "leg lengths between the clip's rise and the body's";
+    const Plausibility p = judge(makehuman.skeleton(), P, poses);
+    EXPECT_GT(p.upright, 0.9);
+    EXPECT_GT(p.sides, 0.9);
+  }
+}
+
 }  // namespace
 }  // namespace tstn::geometry

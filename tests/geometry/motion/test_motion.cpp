@@ -204,6 +204,65 @@ TEST(Bvh, ReadsTheCmuFilesOfBothConventions) {
   }
 }
 
+double largest_turn(const Pose& a, const Pose& b) {
+  double most = 0.0;
+  for (std::size_t j = 0; j < a.rotations.size(); ++j) most = std::max(most, angle_between(a.rotations[j], b.rotations[j]));
+  return most * 180.0 / M_PI;
+}
+
+TEST(Motion, AReferenceFrameIsFoundOnlyWhereFrameZeroStandsApart) {
+  Motion m = small_motion();  // the knee turns 11.5 degrees a frame
+  EXPECT_EQ(leading_reference_frame_degrees(m), 0.0);
+  Pose held = m.frames.front();
+  held.rotations[1] = Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitY()) * held.rotations[1];  // 86 degrees off
+  m.frames.insert(m.frames.begin(), held);
+  EXPECT_NEAR(leading_reference_frame_degrees(m), 1.5 * 180.0 / M_PI, 1e-6);
+  // A large first step in a motion of large steps is the motion's own.
+  Motion fast = m;
+  for (std::size_t t = 1; t < fast.frames.size(); ++t) {
+    fast.frames[t].rotations[2] = Eigen::AngleAxisd(0.5 * static_cast<double>(t), Eigen::Vector3d::UnitZ());
+  }
+  EXPECT_EQ(leading_reference_frame_degrees(fast), 0.0);
+  m.frames.resize(2);  // too short to tell
+  EXPECT_EQ(leading_reference_frame_degrees(m), 0.0);
+}
+
+// CMU's 01_01 and 01_03 open with a T-pose, and so do the Character Creator files 007_03 to 007_12
+// (a rest pose, 90 to 103 degrees from frame 1); its 131 captures and the other 51 Character Creator
+// files do not. load_motion drops it unless told to keep it (issue 31, item 9: a vertex jumped 87 cm).
+TEST(Bvh, TheCmuTPoseFrameIsFoundAndDropped) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  for (const char* name : {"01_01.bvh", "01_03.bvh"}) {
+    EXPECT_GT(leading_reference_frame_degrees(read_biovision(data / "mocap" / "cmu" / name)), 20.0) << name;
+  }
+  for (const char* name : {"131_01.bvh", "131_02.bvh", "131_03.bvh"}) {
+    EXPECT_EQ(leading_reference_frame_degrees(read_biovision(data / "mocap" / "cmu" / name)), 0.0) << name;
+  }
+  int files = 0, subject_7 = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(data / "mocap" / "cmu-cc")) {
+    if (entry.path().extension() != ".bvh") continue;
+    ++files;
+    const double degrees = leading_reference_frame_degrees(read_biovision(entry.path()));
+    const std::string file = entry.path().filename().string();
+    if (file.rfind("007_", 0) == 0 && file >= "007_03") {
+      ++subject_7;
+      EXPECT_GT(degrees, 20.0) << entry.path();
+    } else {
+      EXPECT_EQ(degrees, 0.0) << entry.path();
+    }
+  }
+  EXPECT_EQ(files, 61);
+  EXPECT_EQ(subject_7, 10);
+  const std::string clip = (data / "mocap" / "cmu" / "01_01.bvh").string();
+  MotionSourceOptions options;
+  options.max_frames = 3;
+  const Motion dropped = load_motion(clip, body(), options);
+  EXPECT_LT(largest_turn(dropped.frames[0], dropped.frames[1]), 20.0);
+  options.keep_reference_frame = true;
+  const Motion kept = load_motion(clip, body(), options);
+  EXPECT_GT(largest_turn(kept.frames[0], kept.frames[1]), 20.0);
+}
+
 TEST(Motion, ResampleKeepsExactSamplesAndInterpolates) {
   const Motion m = small_motion();  // 9 frames at 120 fps
   const Motion r = resample(m, 30.0);

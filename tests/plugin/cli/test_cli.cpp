@@ -625,6 +625,30 @@ TEST(Progress, PlainLinesCarryAPlausibleRate) {
   EXPECT_TRUE(contains(line, "(first)")) << line;
 }
 
+// CMU's 01_01 opens with a T-pose: animate drops it and says so; --keep-reference-frame keeps it,
+// and a vertex then jumps by most of a metre at frame 1 (issue 31, item 9).
+TEST(Cli, AnimateDropsTheCmuTPoseFrameAndSaysSo) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::vector<std::string> base = {"animate", "--body", "procedural:600", "--frames", "2", "--motion",
+                                         (data / "mocap" / "cmu" / "01_01.bvh").string()};
+  auto largest_step = [](const geometry::MeshSequence& seq) {
+    return (seq.frames[1] - seq.frames[0]).rowwise().norm().maxCoeff();
+  };
+  std::vector<std::string> dropped = base;
+  dropped.insert(dropped.end(), {"--out", (dir / "a").string()});
+  const Result a = tstn(dropped);
+  ASSERT_EQ(a.code, kSuccess) << a.err;
+  EXPECT_TRUE(contains(a.err, "dropped frame 0, a reference pose")) << a.err;
+  EXPECT_LT(largest_step(geometry::read_sequence((dir / "a").string())), 0.1);
+  std::vector<std::string> kept = base;
+  kept.insert(kept.end(), {"--keep-reference-frame", "--out", (dir / "b").string()});
+  const Result b = tstn(kept);
+  ASSERT_EQ(b.code, kSuccess) << b.err;
+  EXPECT_FALSE(contains(b.err, "dropped")) << b.err;
+  EXPECT_GT(largest_step(geometry::read_sequence((dir / "b").string())), 0.4);
+}
+
 // Mocap whose joint names say nothing: the error shows the map format, a map file places it, and
 // a bad map file is named with its line.
 TEST(Cli, AnimateTakesAJointMapForWhatNamesCannotTell) {

@@ -57,4 +57,9 @@ class ProceduralBody final : public BodyModel {
   std::unique_ptr<Data> data_;
 };
 
+// The procedural body's skeleton and its rest joints at beta = 0, without building its mesh: what
+// procedural clips are authored on, and retargeted from onto any other body (load_motion).
+Skeleton procedural_skeleton();
+JointPositions procedural_rest_joints();
+
 }  // namespace tstn::geometry

@@ -34,6 +34,9 @@ struct MotionSpec {
   int first_frame = 0;     // frames skipped at the start (after resampling)
   // The identities that perform it, by name; empty: every identity of its split.
   std::vector<std::string> performers;
+  // BVH: keep a leading reference pose (MotionSourceOptions::keep_reference_frame). A manifest
+  // written before the option existed reads as true, which is what its frames were made with.
+  bool keep_reference_frame = false;
 };
 
 // Whether `identity` performs `motion`: the same split, and among its performers when it lists them.
@@ -61,6 +64,7 @@ struct DatasetPlanOptions {
   double fps = 30.0;
   int frames_per_motion = 60;       // 0: whole mocap files
   double skip_seconds = 0.0;        // mocap: skip this much at the start of each file
+  bool keep_reference_frame = false;  // BVH: keep a leading reference pose (MotionSpec)
   bool dynamics = true;
   std::uint64_t seed = 1;
   // Mocap named SUBJECT_TRIAL.bvh (CMU: 01_01.bvh, 001_01.bvh): the subjects whose files are

@@ -40,6 +40,12 @@ JointPositions offsets_from_joints(const Skeleton& skeleton, const JointPosition
 // input's own frame time or length sets the count, so a damaged file must not set the memory.
 inline constexpr double kMaxMotionFrames = 1e7;
 
+// How far frame 0 stands from the take when it is a reference pose held before it, as CMU's BVH
+// files open with a T-pose: the largest turn of any joint from frame 0 to frame 1, in degrees, when
+// that turn exceeds 20 degrees and five times the median of the same measure over the next ten
+// frame pairs; 0 when frame 0 belongs to the motion (or there are fewer than 3 frames).
+double leading_reference_frame_degrees(const Motion& motion);
+
 // Resamples to `fps` frames per second: spherical interpolation of rotations, linear of the
 // translation; the first frame is kept and the last sample lies at or before the end. With
 // max_frames > 0 only the first max_frames samples are made. Throws tstn::InvalidInput for a

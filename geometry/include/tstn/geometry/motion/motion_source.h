@@ -27,10 +27,16 @@ struct MotionSourceOptions {
   double bvh_unit = 0.0;      // metres per BVH unit; 0 guesses it from the leg length (retargeting
                               // itself does not depend on it)
   JointMapFile joint_map;     // replaces guessed pairs of the retargeting (joint_map.h)
+  // A BVH file's frame 0 that is a reference pose held before the take (CMU's T-pose,
+  // leading_reference_frame_degrees) is dropped before resampling, and a note says so, unless this
+  // keeps it.
+  bool keep_reference_frame = false;
 };
 
-// The motion, resampled and trimmed as the options say. Throws tstn::InvalidInput for an unknown
-// source or a trim that leaves no frame.
+// The motion, resampled and trimmed as the options say. A procedural clip is made on `body`'s own
+// joints when it is the procedural body, and on the procedural skeleton otherwise (body_poses then
+// retargets it, as it does mocap). Throws tstn::InvalidInput for an unknown source or a trim that
+// leaves no frame.
 Motion load_motion(const std::string& source, const BodyModel& body, const MotionSourceOptions& options = {});
 
 // The body's poses for each frame of the motion: the motion itself when it is on the body's

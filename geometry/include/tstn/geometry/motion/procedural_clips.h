@@ -1,4 +1,5 @@
-// A library of smooth procedural motions for the procedural body: walk, run, jump, squat, wave,
+// A library of smooth procedural motions on the procedural body's skeleton (load_motion retargets
+// them onto any other body): walk, run, jump, squat, wave,
 // kick and turn. Each is built from smooth periodic joint curves (not noise), starts from a
 // relaxed stance and can be any length.
 #pragma once
