@@ -270,32 +270,49 @@ int startup_suite(const po::variables_map& vm, CommandContext& context) {
   run_tstn({"body", "-q", "--body", "procedural:2000", "-o", mesh});
   run_tstn({"animate", "-q", "--body", "procedural:2000", "--frames", "2", "-o", (dir / "walk").string()});
   const std::string a = (dir / "walk" / "frame_0000.ply").string(), b = (dir / "walk" / "frame_0001.ply").string();
-  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
-      {"version", {"--version"}}, {"info", {"info", mesh}}, {"compare", {"compare", a, b, "--report"}}};
+  // A 30-frame transfer by a method without a network, from files: it runs in the front too.
+  const std::string identity = (dir / "identity.obj").string(), motion = (dir / "walk30.npz").string();
+  run_tstn({"body", "-q", "--body", "procedural:2000", "--beta", "1,0.5,0,0,0,1", "-o", identity});
+  run_tstn({"animate", "-q", "--body", "procedural:2000", "--frames", "30", "-o", motion});
+  using Runs = std::vector<std::pair<std::string, std::vector<std::string>>>;
+  const Runs light = {{"version", {"--version"}}, {"info", {"info", mesh}}, {"compare", {"compare", a, b, "--report"}}};
+  const Runs transfers = {
+      {"transfer_pose_copy", {"transfer", "--method", "pose-copy", "--identity", identity, "--motion", motion, "--out",
+                              (dir / "pose-copy.npz").string()}},
+      {"transfer_dt", {"transfer", "--method", "dt", "--identity", identity, "--source-rest", mesh, "--motion", motion,
+                       "--out", (dir / "dt.npz").string()}}};
+  auto measure = [&](const Runs& runs, const std::string& executable, const std::string& suffix) {
+    for (const auto& [name, args] : runs) {
+      std::vector<double> ms;
+      double peak = 0;
+      bool own = true;
+      for (int k = 0; k < warmup + repeats; ++k) {
+        std::vector<std::string> argv = {executable};
+        argv.insert(argv.end(), args.begin(), args.end());
+        const ChildCost c = run_measured(argv);
+        if (c.status != 0) throw Error("tstn " + name + " failed:\n" + c.output);  // compare --report exits 0
+        if (k < warmup) continue;
+        ms.push_back(1e3 * c.seconds);
+        peak = std::max(peak, c.peak_rss_mib);
+        own = own && c.own_peak;
+      }
+      const Timing t = summarize_ms(ms, warmup);
+      std::string line = fs::path(executable).filename().string();
+      for (const auto& x : args) line += " " + (x.size() > 20 ? fs::path(x).filename().string() : x);
+      out << "  " << std::left << std::setw(46) << line << std::right << " " << describe(t) << ", peak RSS " << peak
+          << " MiB" << (own ? "" : " (an upper bound: apt-get install time)") << "\n";
+      report.figure(name + suffix + "/time", to_json(t));
+      report.figure(name + suffix + "/peak_rss_mib", peak);
+    }
+  };
+  const std::string front = tstn_executable(), full = (fs::path(front).parent_path() / "tstn-full").string();
   out << "the light front (tstn), a 2000-vertex procedural body, " << repeats << " runs each after " << warmup
       << " warm-up (target: 50 ms and 40 MB each):\n";
-  for (const auto& [name, args] : commands) {
-    std::vector<double> ms;
-    double peak = 0;
-    bool own = true;
-    for (int k = 0; k < warmup + repeats; ++k) {
-      std::vector<std::string> argv = {tstn_executable()};
-      argv.insert(argv.end(), args.begin(), args.end());
-      const ChildCost c = run_measured(argv);
-      if (c.status != 0) throw Error("tstn " + name + " failed:\n" + c.output);  // compare --report exits 0
-      if (k < warmup) continue;
-      ms.push_back(1e3 * c.seconds);
-      peak = std::max(peak, c.peak_rss_mib);
-      own = own && c.own_peak;
-    }
-    const Timing t = summarize_ms(ms, warmup);
-    std::string line = "tstn";
-    for (const auto& x : args) line += " " + (x.size() > 20 ? fs::path(x).filename().string() : x);
-    out << "  " << std::left << std::setw(46) << line << std::right << " " << describe(t) << ", peak RSS " << peak << " MiB"
-        << (own ? "" : " (an upper bound: apt-get install time)") << "\n";
-    report.figure(name + "/time", to_json(t));
-    report.figure(name + "/peak_rss_mib", peak);
-  }
+  measure(light, front, "");
+  out << "a 30-frame transfer from files, in the front without libtorch (target: 500 ms each):\n";
+  measure(transfers, front, "");
+  out << "the same in tstn-full, which loads libtorch (the baseline: how every transfer ran before):\n";
+  measure(transfers, full, "_full");
   report.finish();
   return kSuccess;
 }

@@ -93,10 +93,24 @@ target_link_libraries(tstn_cli
   PUBLIC tstn_cli_core tstn::tstn Boost::program_options
   PRIVATE nlohmann_json::nlohmann_json tstn_warnings)
 
-# tstn is a light front that runs the light commands itself and execs tstn-full, beside it, for the
-# others: `tstn --version`, `tstn info` and `tstn compare` do not load libtorch (front.cpp).
-add_executable(tstn cli/front.cpp)
-target_link_libraries(tstn PRIVATE tstn_cli_core tstn_warnings)
+# The registry without the network methods' libtorch (network_unavailable.cpp), for the light front:
+# a pose-copy, dt or cpst transfer runs there, and one by a network is handed to tstn-full. Not
+# installed: consumers link tstn::methods.
+add_library(tstn_methods_light STATIC
+  src/methods/default_model.cpp src/methods/network_unavailable.cpp src/methods/registry.cpp
+  src/methods/transfer_method.cpp)
+target_include_directories(tstn_methods_light
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/methods)
+target_compile_definitions(tstn_methods_light PRIVATE
+  TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
+  TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
+target_link_libraries(tstn_methods_light PUBLIC tstn_cxx tstn::geometry_baselines PRIVATE tstn_warnings)
+
+# tstn is a light front that runs the light commands itself, and transfers by every method but the
+# networks, and execs tstn-full, beside it, for the others: `tstn --version`, `tstn info`, `tstn
+# compare` and `tstn transfer --method dt` do not load libtorch (front.cpp).
+add_executable(tstn cli/front.cpp cli/command_transfer.cpp)
+target_link_libraries(tstn PRIVATE tstn_cli_core tstn_methods_light nlohmann_json::nlohmann_json tstn_warnings)
 add_executable(tstn-full cli/main.cpp)
 target_link_libraries(tstn-full PRIVATE tstn_cli tstn_warnings)
 add_dependencies(tstn tstn-full)

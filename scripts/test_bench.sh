@@ -40,7 +40,7 @@ has 'inference, a window' "$work/skip.txt"
 for key in transfer_tstn transfer_npt transfer_dt transfer_cpst evaluate_column peak_rss_mib; do has "\"$key\"" "$work/transfer.json"; done
 
 "$tstn" bench startup --repeats 3 --json > "$work/startup.json"
-for key in version info compare peak_rss_mib median_ms; do has "\"$key\"" "$work/startup.json"; done
+for key in version info compare transfer_pose_copy transfer_dt peak_rss_mib median_ms; do has "\"$key\"" "$work/startup.json"; done
 
 "$tstn" bench fitting --data "$work/no-data" --sizes 600 --repeats 1 --json > "$work/fitting.json" 2> "$work/fitting.err"
 for key in makehuman_skipped procedural_600 clean noise_holes cloud rmsd_mm scan_to_template_p95_mm from_fit_mm ratio; do

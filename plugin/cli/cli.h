@@ -3,6 +3,7 @@
 // so tests drive the whole CLI in-process.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -17,8 +18,10 @@ struct Command;
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // One command with its own arguments (after its name): options, -h/-v/-q, errors to exit codes.
-// tstn-bench's main calls it with the bench command.
-int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// tstn-bench's main calls it with the bench command; the light front passes `hand_off`
+// (CommandContext::hand_off).
+int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                const std::function<int()>& hand_off = {});
 
 // Runs `executable`, found beside the running one, with `args` and waits for it: its exit code, or
 // kFailure with "WHO: error: ... is missing: REMEDY" when it is not there.

@@ -2,6 +2,7 @@
 // map, and the signature of its body.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct CommandContext {
   std::ostream& out;
   std::ostream& err;
   std::vector<std::string> args;  // the command's own arguments, after its name (a launcher re-runs them)
+  // Set by the light front for a command it can run only in part (transfer: every method but the
+  // networks): runs the whole command line in tstn-full instead and returns only when that fails.
+  std::function<int()> hand_off;
 };
 
 struct Command {

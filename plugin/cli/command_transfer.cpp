@@ -2,7 +2,6 @@
 // model by default), the single-frame network, deformation transfer, contact-preserving transfer or a
 // copy yardstick.
 #include <algorithm>
-#include <cstdlib>
 
 #include "cli.h"
 #include "command.h"
@@ -17,8 +16,6 @@
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/methods/default_model.h"
 #include "tstn/methods/registry.h"
-#include "tstn/network/model/checkpoint.h"
-#include "tstn/network/model/runtime.h"
 
 namespace tstn::cli {
 namespace {
@@ -58,36 +55,6 @@ void describe(po::options_description& options, po::positional_options_descripti
   add_fit_options(options);
 }
 
-std::string describe_body(const std::string& spec, int decimate) {
-  return spec + (decimate > 0 ? ", decimated to " + std::to_string(decimate) + " vertices" : "");
-}
-
-// --model, else $TSTN_MODEL, else the shipped model trained on --body (with --decimate), else the
-// default shipped model. Refuses, listing the shipped models and their bodies, when none fits --body.
-std::string pick_model(const po::variables_map& vm) {
-  if (vm.count("model")) return vm["model"].as<std::string>();
-  if (std::getenv("TSTN_MODEL") || !vm.count("body")) {
-    const std::string path = default_model_path().string();
-    if (path.empty()) {
-      throw IoError("no model was given and the shipped one was not found",
-                    {std::string("data/models/") + kDefaultModelName}, "pass --model, set TSTN_MODEL, or train one (see the README)");
-    }
-    return path;
-  }
-  const std::string body = vm["body"].as<std::string>();
-  const int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
-  std::string shipped;
-  for (const auto& path : shipped_model_paths()) {
-    const network::CheckpointInfo info = network::load_model(path).info;
-    if (same_body(info.body, info.decimate, body, decimate)) return path.string();
-    shipped += "\n  " + path.filename().string() + ": --body " + info.body +
-               (info.decimate > 0 ? " --decimate " + std::to_string(info.decimate) : "");
-  }
-  throw InvalidInput("no shipped model was trained on the body " + describe_body(body, decimate) +
-                         (shipped.empty() ? "; no shipped model was found" : "; the shipped models are:" + shipped),
-                     {}, "pass that body and --decimate, --model FILE, or train one for this body (see the README)");
-}
-
 // The identity's mesh. A point cloud is refused with the way out, --fit; so is a mesh in another
 // topology by the methods that need the motion's (TransferMethod::transfer).
 geometry::Mesh read_identity(const std::string& path) {
@@ -118,13 +85,15 @@ geometry::Mesh fitted_identity(const std::string& path, const geometry::BodyMode
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
-  network::configure_cpu_runtime(vm["threads"].as<int>());
   const std::string name = vm["method"].as<std::string>();
   const auto known = method_names();
   if (std::find(known.begin(), known.end(), name) == known.end()) {
     throw po::invalid_option_value("--method " + name + " (known: " + method_name_list() + ")");
   }
   const MethodInfo& info = method_info(name);
+  // The light front runs the other methods itself, without libtorch (front.cpp).
+  if (info.is_network && context.hand_off) return context.hand_off();
+  configure_network_runtime(vm["threads"].as<int>());
   MethodOptions options;
   options.device = vm["device"].as<std::string>();
   options.stride = vm["stride"].as<int>();
@@ -133,11 +102,13 @@ int run(const po::variables_map& vm, CommandContext& context) {
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
   if (info.is_network) {
-    options.model = pick_model(vm);
-    // The model names the body it was trained on: clips and identities default to it.
-    const network::CheckpointInfo checkpoint = network::load_model(options.model).info;
-    body_spec = checkpoint.body;
-    if (!vm.count("decimate")) decimate = checkpoint.decimate;
+    // --model, else $TSTN_MODEL, else the shipped model trained on --body (with --decimate), else
+    // the default one. The model names the body it was trained on: clips and identities default to it.
+    options.model = resolve_model(vm.count("model") ? vm["model"].as<std::string>() : "",
+                                  vm.count("body") ? vm["body"].as<std::string>() : "", decimate);
+    const ModelBody trained = model_body(options.model);
+    body_spec = trained.spec;
+    if (!vm.count("decimate")) decimate = trained.decimate;
   }
   if (vm.count("body")) body_spec = vm["body"].as<std::string>();
   geometry::BodyModel::Ptr body;

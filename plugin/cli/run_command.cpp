@@ -66,7 +66,8 @@ int run_beside(const std::string& executable, const std::vector<std::string>& ar
   return WIFEXITED(status) ? WEXITSTATUS(status) : kFailure;
 }
 
-int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run_command(const Command& command, const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+                const std::function<int()>& hand_off) {
   // Log messages of the library go to this run's error stream.
   log::ScopedSink sink([&err](log::Level lvl, std::string_view message) {
     err << "tstn: ";
@@ -104,7 +105,7 @@ int run_command(const Command& command, const std::vector<std::string>& args, st
   if (vm.count("verbose")) log::set_level(log::Level::kDebug);
   if (vm.count("quiet")) log::set_level(log::Level::kError);
 
-  CommandContext context{out, err, args};
+  CommandContext context{out, err, args, hand_off};
   try {
     return it->run(vm, context);
   } catch (const po::error& e) {

@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <utility>
 
-#include "tstn/geometry/bodies/procedural_body.h"
 #include <vector>
+
+#include "tstn/geometry/bodies/procedural_body.h"
+#include "tstn/geometry/core/error.h"
 
 namespace tstn {
 
@@ -58,6 +60,29 @@ std::vector<fs::path> shipped_model_paths() {
 
 bool same_body(const std::string& spec_a, int decimate_a, const std::string& spec_b, int decimate_b) {
   return body_key(spec_a) == body_key(spec_b) && decimate_a == decimate_b;
+}
+
+std::string resolve_model(const std::string& model, const std::string& body, int decimate) {
+  if (!model.empty()) return model;
+  if (std::getenv("TSTN_MODEL") || body.empty()) {
+    const std::string path = default_model_path().string();
+    if (path.empty()) {
+      throw IoError("no model was given and the shipped one was not found",
+                    {std::string("data/models/") + kDefaultModelName}, "pass --model, set TSTN_MODEL, or train one (see the README)");
+    }
+    return path;
+  }
+  std::string shipped;
+  for (const auto& path : shipped_model_paths()) {
+    const ModelBody trained = model_body(path.string());
+    if (same_body(trained.spec, trained.decimate, body, decimate)) return path.string();
+    shipped += "\n  " + path.filename().string() + ": --body " + trained.spec +
+               (trained.decimate > 0 ? " --decimate " + std::to_string(trained.decimate) : "");
+  }
+  const std::string named = body + (decimate > 0 ? ", decimated to " + std::to_string(decimate) + " vertices" : "");
+  throw InvalidInput("no shipped model was trained on the body " + named +
+                         (shipped.empty() ? "; no shipped model was found" : "; the shipped models are:" + shipped),
+                     {}, "pass that body and --decimate, --model FILE, or train one for this body (see the README)");
 }
 
 }  // namespace tstn

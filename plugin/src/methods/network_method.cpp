@@ -8,6 +8,7 @@
 #include "network_method.h"
 #include "tstn/network/inference/inference.h"
 #include "tstn/network/model/checkpoint.h"
+#include "tstn/network/model/runtime.h"
 
 namespace tstn::internal {
 namespace {
@@ -99,3 +100,14 @@ TransferMethod::Ptr make_network_method(bool single_frame, const MethodOptions& 
 }
 
 }  // namespace tstn::internal
+
+namespace tstn {
+
+ModelBody model_body(const std::string& checkpoint) {
+  const network::CheckpointInfo info = network::load_model(checkpoint).info;
+  return {info.body, info.decimate};
+}
+
+int configure_network_runtime(int threads) { return network::configure_cpu_runtime(threads); }
+
+}  // namespace tstn

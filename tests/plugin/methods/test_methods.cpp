@@ -148,6 +148,15 @@ TEST(Methods, ShippedModelsAreMatchedByBodyKindResolutionAndDecimation) {
   ASSERT_FALSE(models.empty());
   EXPECT_NE(std::find(models.begin(), models.end(), default_model_path()), models.end());
   for (const auto& m : models) EXPECT_EQ(m.extension(), ".pt") << m;
+  // resolve_model: a given model wins; else the shipped model of the named body, or the default.
+  EXPECT_EQ(resolve_model("/some/where.pt", "procedural:3000", 0), "/some/where.pt");
+  EXPECT_EQ(resolve_model("", "", 0), default_model_path().string());
+  for (const auto& m : models) {
+    const ModelBody trained = model_body(m.string());
+    EXPECT_EQ(resolve_model("", trained.spec, trained.decimate), m.string()) << trained.spec;
+  }
+  expect_error<InvalidInput>([] { resolve_model("", "procedural:3000", 0); },
+                             {"no shipped model was trained on the body procedural:3000", "tstn-procedural.pt: --body"});
 }
 
 TEST(Methods, NetworksLoadTheirModels) {

@@ -21,6 +21,20 @@ std::vector<std::filesystem::path> shipped_model_paths();
 // procedural vertex count, and the decimation.
 bool same_body(const std::string& spec_a, int decimate_a, const std::string& spec_b, int decimate_b);
 
+// The body a network checkpoint was trained on: its spec ("makehuman:FOLDER") and decimation.
+// Throws what reading the checkpoint throws (tstn::IoError, tstn::ModelError).
+struct ModelBody {
+  std::string spec;
+  int decimate = 0;
+};
+ModelBody model_body(const std::string& checkpoint);
+
+// The checkpoint a network method runs: `model` when it is not empty, else $TSTN_MODEL or, with no
+// `body` named, the default model; else the shipped model trained on `body` with `decimate`
+// (same_body). Throws tstn::IoError when there is no default model, and tstn::InvalidInput, listing
+// the shipped models and their bodies, when none was trained on `body`.
+std::string resolve_model(const std::string& model, const std::string& body, int decimate);
+
 inline constexpr const char* kDefaultModelName = "tstn-procedural.pt";
 
 }  // namespace tstn

@@ -53,6 +53,12 @@ std::string method_name_list();
 // The entry of `name`. Throws tstn::InvalidInput for an unknown name, listing the known ones.
 const MethodInfo& method_info(const std::string& name);
 
+// Sets up the CPU runtime that the network methods run on (network::configure_cpu_runtime: `threads`
+// intra-op threads, 0 for one per core, one OpenBLAS thread, freed memory kept in the process) and
+// returns the thread count. A build without the network (network_unavailable.cpp) sets nothing and
+// returns 1.
+int configure_network_runtime(int threads);
+
 // Creates a method. Throws tstn::InvalidInput for an unknown name, listing the known ones.
 TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& options = {});
 
