@@ -1,4 +1,6 @@
 // tstn animate: a body performing a motion (a procedural clip, a BVH or AMASS file), as a mesh sequence.
+#include <nlohmann/json.hpp>
+
 #include "cli.h"
 #include "command.h"
 #include "input.h"
@@ -26,6 +28,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("dynamics", "add soft-tissue secondary motion")
       ("dynamics-seed", po::value<std::uint64_t>()->default_value(1), "seed of the soft-tissue variation")
       ("out,o", po::value<std::string>()->required(), "output folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
+      ("json", "print what was written as JSON instead of text")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"),
        "frame file names inside a folder or beside a list");
 }
@@ -52,6 +55,19 @@ int run(const po::variables_map& vm, CommandContext& context) {
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
   const std::string out = vm["out"].as<std::string>();
   geometry::write_sequence(out, seq, write);
+  if (vm.count("json")) {
+    const nlohmann::ordered_json j = {{"output", out},
+                                      {"frames", seq.num_frames()},
+                                      {"vertices", seq.num_vertices()},
+                                      {"faces", seq.F.rows()},
+                                      {"fps", seq.fps},
+                                      {"body", vm["body"].as<std::string>()},
+                                      {"decimate", vm["decimate"].as<int>()},
+                                      {"motion", motion.source},
+                                      {"dynamics", vm.count("dynamics") > 0}};
+    context.out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    return kSuccess;
+  }
   context.out << "wrote " << seq.num_frames() << " frames of " << motion.source << " on the "
               << body->name() << " body to " << out << "\n";
   return kSuccess;

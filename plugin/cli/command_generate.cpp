@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli.h"
 #include "command.h"
 #include "input.h"
@@ -44,7 +46,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("no-dynamics", "leave out the soft-tissue secondary motion")
       ("seed", po::value<std::uint64_t>()->default_value(1), "seed of the identities and dynamics")
       ("manifest", po::value<std::string>(), "regenerate from this manifest.json (other options are ignored)")
-      ("force", "replace an existing dataset folder (once the new one is complete)");
+      ("force", "replace an existing dataset folder (once the new one is complete)")
+      ("json", "print what was written as JSON instead of text");
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
@@ -83,6 +86,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
   const geometry::DatasetReader reader(out);
   std::size_t train = reader.identities(geometry::Split::kTrain).size();
   std::size_t val = reader.identities(geometry::Split::kValidation).size();
+  if (vm.count("json")) {
+    const nlohmann::ordered_json j = {{"output", out},
+                                      {"identities", {{"total", reader.num_identities()}, {"training", train}, {"validation", val}}},
+                                      {"motions", reader.num_motions()},
+                                      {"vertices", reader.num_vertices()},
+                                      {"peak_rss_mib", peak_rss_mib()}};
+    context.out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    return kSuccess;
+  }
   context.out << "wrote " << out << ": " << reader.num_identities() << " identities (" << train << " training, "
               << val << " validation), " << reader.num_motions() << " motions, " << reader.num_vertices()
               << " vertices, peak RSS " << peak_rss_mib() << " MiB\n";

@@ -2,13 +2,18 @@
 // model by default), the single-frame network, deformation transfer, contact-preserving transfer or a
 // copy yardstick.
 #include <algorithm>
+#include <optional>
+
+#include <nlohmann/json.hpp>
 
 #include "cli.h"
 #include "command.h"
 #include "input.h"
+#include "progress.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/core/log.h"
+#include "tstn/geometry/core/median.h"
 #include "tstn/geometry/fitting/fit_template.h"
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/point_cloud_io.h"
@@ -43,6 +48,7 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("seconds", po::value<double>()->default_value(3.0), "length of a procedural clip")
       ("out,o", po::value<std::string>()->required(), "output sequence: a folder, frame pattern, .txt list, .npz (numpy) or .glb (glTF, animated)")
       ("frame-pattern", po::value<std::string>()->default_value("frame_%04d.ply"), "frame file names")
+      ("json", "print what was written, with the timings, as JSON instead of text")
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("smooth", po::value<double>(),
        "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off; default: 0 "
@@ -72,16 +78,23 @@ geometry::Mesh read_identity(const std::string& path) {
 
 // The scan fitted with the body's template, at rest. A poor fit stops the transfer: its identity
 // would be wrong.
-geometry::Mesh fitted_identity(const std::string& path, const geometry::BodyModel& body, const po::variables_map& vm) {
+geometry::FitTemplateResult fitted_identity(const std::string& path, const geometry::BodyModel& body,
+                                            const po::variables_map& vm, std::ostream& err) {
   const geometry::Scan scan = geometry::read_scan(path, scan_read_options_from(vm));
-  const geometry::FitTemplateResult fit = geometry::fit_template(body, scan, fit_options_from(vm));
+  geometry::FitTemplateOptions options = fit_options_from(vm);
+  Progress progress(err, "fit", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
+  options.progress = [&progress](int done, int total, const std::string& stage) {
+    progress.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total), stage);
+  };
+  geometry::FitTemplateResult fit = geometry::fit_template(body, scan, options);
+  progress.finish();
   if (fit.report.poor) {
     throw InvalidInput("the body's template does not fit the scan: " + fit.report.problem, {path},
                        "run tstn fit on it with --heat-map to see where, or check its units (--scan-scale) and up (--up)");
   }
   log::info("fitted the template to ", path, ": scan to template mean ", 1e3 * fit.report.scan_to_template.mean, " mm, 95% ",
             1e3 * fit.report.scan_to_template.p95, " mm, in ", fit.seconds.total, " s");
-  return fit.rest;
+  return fit;
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {
@@ -133,9 +146,11 @@ int run(const po::variables_map& vm, CommandContext& context) {
       motion_options);
 
   geometry::Mesh identity;
+  std::optional<geometry::FitTemplateResult> fit;
   if (vm.count("fit") && !vm.count("identity")) throw po::error("--fit fits the template to --identity SCAN: give one");
   if (vm.count("identity") && vm.count("fit")) {
-    identity = fitted_identity(vm["identity"].as<std::string>(), need_body("--fit"), vm);
+    fit = fitted_identity(vm["identity"].as<std::string>(), need_body("--fit"), vm, context.err);
+    identity = fit->rest;
   } else if (vm.count("identity")) {
     identity = read_identity(vm["identity"].as<std::string>());
   } else if (vm.count("identity-beta")) {
@@ -154,11 +169,36 @@ int run(const po::variables_map& vm, CommandContext& context) {
                                                     : need_body(name + " needs the source's rest mesh (--source-rest MESH)")
                                                           .rest_mesh(source_beta));
   }
+  Progress progress(context.err, "transfer", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
+  method->set_progress([&progress](std::size_t done, std::size_t total) { progress.update(done, total); });
   const TransferResult result = method->transfer(identity, motion);
+  progress.finish();
   geometry::SequenceWriteOptions write;
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
   const std::string target = vm["out"].as<std::string>();
   geometry::write_sequence(target, result.sequence, write);
+  if (vm.count("json")) {
+    nlohmann::ordered_json j = {{"output", target},
+                                {"method", name},
+                                {"model", info.is_network ? nlohmann::ordered_json(options.model) : nlohmann::ordered_json()},
+                                {"frames", result.sequence.num_frames()},
+                                {"vertices", result.sequence.num_vertices()},
+                                {"faces", result.sequence.F.rows()},
+                                {"fps", result.sequence.fps},
+                                {"seconds", {{"total", result.timings.total_seconds},
+                                             {"prepare", result.timings.prepare_seconds},
+                                             {"frame_median", result.timings.frame_seconds.empty()
+                                                                  ? 0.0 : geometry::median(result.timings.frame_seconds)}}}};
+    if (fit) {
+      j["fit"] = {{"scan", vm["identity"].as<std::string>()},
+                  {"scan_to_template_mean_m", fit->report.scan_to_template.mean},
+                  {"scan_to_template_p95_m", fit->report.scan_to_template.p95},
+                  {"template_to_scan_mean_m", fit->report.template_to_scan.mean},
+                  {"seconds", fit->seconds.total}};
+    }
+    context.out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    return kSuccess;
+  }
   context.out << "wrote " << result.sequence.num_frames() << " frames to " << target << " (" << name;
   if (info.is_network) context.out << ", model " << options.model;
   context.out << ", " << result.timings.total_seconds << " s)\n";

@@ -105,6 +105,11 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     }
   }
   r.seconds.alignment = seconds_since(t0);
+  int stages = 0;
+  const auto stage_done = [&](const std::string& stage) {
+    if (o.progress) o.progress(++stages, kFitStages, stage);
+  };
+  stage_done("initial alignment");
 
   const auto t1 = std::chrono::steady_clock::now();
   const SurfaceSearch search(scan);
@@ -118,6 +123,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     start.pose = poses[start_pose];
     fits[k] = fit_body_model(body, scan, search, start, first);
     log::debug("fit: facing ", k, " after ", fits[k].iterations, " steps: ", fits[k].score, " m");
+    stage_done("facing " + std::to_string(k + 1));
   }
   BodyFit fit = fits[0].score <= fits[1].score ? fits[0] : fits[1];
   r.body_iterations = fit.iterations;
@@ -132,6 +138,7 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     fit = more;
   }
   r.seconds.body = seconds_since(t1);
+  stage_done("body fit");
   r.beta = fit.beta;
   r.pose = fit.pose;
   r.placement = fit.placement;
@@ -145,12 +152,14 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
     r.refinement_iterations = refined.iterations;
   }
   r.seconds.refinement = seconds_since(t2);
+  stage_done("refinement");
   r.rest = Mesh{unpose(body, r.beta, r.pose, r.placement, r.fitted.V), body.faces()};
 
   const auto t3 = std::chrono::steady_clock::now();
   r.report = fit_report(r.fitted, scan, search, o.report);
   judge_shape(body, r.beta, o.report, r.report);
   r.seconds.report = seconds_since(t3);
+  stage_done("report");
   r.seconds.total = seconds_since(t0);
   if (r.report.poor) log::warn("fit of ", scan.name, " is poor: ", r.report.problem);
   return r;

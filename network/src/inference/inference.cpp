@@ -142,6 +142,7 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
       sum.slice(0, s, s + T) += pred[static_cast<int64_t>(k - b)] * weights;
       total.slice(0, s, s + T) += weights;
     }
+    if (options.progress) options.progress(end, starts.size());
   }
   const torch::Tensor blended = (sum / total).slice(0, 0, F);
   const torch::Tensor out = smooth_correction(blended, frames.slice(0, 0, F), options.smoothing) + centroids;

@@ -53,6 +53,7 @@ class NetworkMethod final : public TransferMethod {
     inference.stride = options_.stride;
     inference.device = options_.device;
     if (options_.per_frame_rest) inference.source_rest = network::SourceRestEstimate::kFrame;
+    inference.progress = [this](std::size_t done, std::size_t total) { report_progress(done, total); };
     const auto& o = model_.info.network;
     // Smoothing is per vertex: an identity of another topology (a pooled model's) gets none unless asked.
     inference.smoothing = options_.smoothing.value_or(

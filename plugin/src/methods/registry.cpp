@@ -63,6 +63,7 @@ class OptimisationMethod : public TransferMethod {
       const auto start = std::chrono::steady_clock::now();
       out.frames.push_back(solve(*solver_, frame));
       timings.frame_seconds.push_back(seconds_since(start));
+      report_progress(out.frames.size(), motion.frames.size());
     }
     return out;
   }
@@ -135,6 +136,7 @@ class CopyMethod final : public TransferMethod {
       out.frames.push_back((copy_pose_ ? frame : identity.V).rowwise() + shift);
       timings.frame_seconds.push_back(seconds_since(t0));
     }
+    report_progress(out.frames.size(), motion.frames.size());
     return out;
   }
 

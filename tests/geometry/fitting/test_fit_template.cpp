@@ -144,9 +144,18 @@ TEST(FitTemplate, ABoxIsFlaggedPoorNotPassedOff) {
   box.V.col(1) *= 1.7;  // a body's height
   SyntheticScanOptions o;
   o.edge_length = 0.05;
-  const FitTemplateResult r = fit_template(body(), synthetic_scan(box, o));
+  // The stages are reported in order, each once, a poor fit's as well.
+  FitTemplateOptions options;
+  std::vector<std::string> stages;
+  options.progress = [&stages](int done, int total, const std::string& stage) {
+    EXPECT_EQ(done, static_cast<int>(stages.size()) + 1);
+    EXPECT_EQ(total, kFitStages);
+    stages.push_back(stage);
+  };
+  const FitTemplateResult r = fit_template(body(), synthetic_scan(box, o), options);
   EXPECT_TRUE(r.report.poor);
   EXPECT_NE(r.report.problem.find("from the fitted body"), std::string::npos) << r.report.problem;
+  EXPECT_EQ(stages, (std::vector<std::string>{"initial alignment", "facing 1", "facing 2", "body fit", "refinement", "report"}));
 }
 
 // A line covers every point the template puts on it: only the other direction, the body off the

@@ -724,6 +724,55 @@ TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
 }
 
+// Issue 31, item 7: transfer, animate and generate print JSON on --json, and transfer reports its
+// progress (plain lines here, where stderr is no terminal), silenced by -q.
+TEST(Cli, TransferAnimateAndGeneratePrintJsonAndTransferItsProgress) {
+  TempDir dir;
+  const std::string walk = (dir / "walk.npz").string();
+  const Result a = tstn({"animate", "--body", "procedural:600", "--frames", "4", "-o", walk, "--json"});
+  ASSERT_EQ(a.code, kSuccess) << a.err;
+  const auto aj = nlohmann::json::parse(a.out);
+  const geometry::MeshSequence seq = geometry::read_sequence(walk);
+  EXPECT_EQ(aj.at("output"), walk);
+  EXPECT_EQ(aj.at("frames"), 4);
+  EXPECT_EQ(aj.at("vertices"), seq.num_vertices());
+  EXPECT_EQ(aj.at("faces"), seq.F.rows());
+  EXPECT_EQ(aj.at("motion"), "procedural:walk");
+  EXPECT_EQ(aj.at("dynamics"), false);
+
+  const std::string out = (dir / "dt.npz").string();
+  const Result t = tstn({"transfer", "--method", "dt", "--body", "procedural:600", "--identity-beta", "0,0,0,0,0,1",
+                         "--motion", walk, "--out", out, "--json"});
+  ASSERT_EQ(t.code, kSuccess) << t.err;
+  const auto tj = nlohmann::json::parse(t.out);
+  EXPECT_EQ(tj.at("output"), out);
+  EXPECT_EQ(tj.at("method"), "dt");
+  EXPECT_TRUE(tj.at("model").is_null());
+  EXPECT_EQ(tj.at("frames"), geometry::read_sequence(out).num_frames());
+  EXPECT_EQ(tj.at("frames"), 4);
+  EXPECT_GT(tj.at("seconds").at("total").get<double>(), 0.0);
+  EXPECT_GE(tj.at("seconds").at("total").get<double>(), tj.at("seconds").at("prepare").get<double>());
+  EXPECT_TRUE(contains(t.err, "transfer: 4/4 100.0%")) << t.err;
+  const Result quiet = tstn({"transfer", "--method", "pose-copy", "--body", "procedural:600", "--identity-beta", "0",
+                             "--motion", walk, "--out", (dir / "pc.npz").string(), "-q"});
+  ASSERT_EQ(quiet.code, kSuccess) << quiet.err;
+  EXPECT_FALSE(contains(quiet.err, "transfer:")) << quiet.err;
+
+  const std::string data = (dir / "ds").string();
+  const Result g = tstn({"generate", "--body", "procedural:600", "--identities", "2+1", "--frames", "4", "--motions",
+                         "walk", "squat", "--out", data, "--json"});
+  ASSERT_EQ(g.code, kSuccess) << g.err;
+  const auto gj = nlohmann::json::parse(g.out);
+  EXPECT_EQ(gj.at("output"), data);
+  EXPECT_EQ(gj.at("identities").at("total"), 3);
+  EXPECT_EQ(gj.at("identities").at("training"), 2);
+  EXPECT_EQ(gj.at("identities").at("validation"), 1);
+  const geometry::DatasetReader reader(data);
+  EXPECT_EQ(gj.at("motions"), reader.num_motions());
+  EXPECT_GE(reader.num_motions(), 2u);
+  EXPECT_EQ(gj.at("vertices"), seq.num_vertices());
+}
+
 // A posed body at 1500 vertices, remeshed: a scan whose true template positions are known.
 struct KnownScan {
   geometry::Mesh truth;

@@ -105,6 +105,15 @@ TEST(Methods, DeformationTransferThroughTheInterfaceEqualsTheCore) {
   EXPECT_EQ(r.sequence.F, source.F);
   // The same identity again reuses the factorisation.
   EXPECT_EQ(dt->transfer(target, m).timings.prepare_seconds, 0.0);
+  // Progress comes frame by frame, up to the whole; a callback that throws ends the transfer.
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  dt->set_progress([&calls](std::size_t done, std::size_t total) { calls.emplace_back(done, total); });
+  dt->transfer(target, m);
+  EXPECT_EQ(calls, (std::vector<std::pair<std::size_t, std::size_t>>{{1, 3}, {2, 3}, {3, 3}}));
+  dt->set_progress([](std::size_t done, std::size_t) {
+    if (done == 2) throw InvalidInput("stopped by the caller");
+  });
+  expect_error<InvalidInput>([&] { dt->transfer(target, m); }, {"stopped by the caller"});
 }
 
 TEST(Methods, InputIsValidatedBeforeTheMethodRuns) {
@@ -190,7 +199,17 @@ TEST(Methods, NetworksLoadTheirModels) {
   geometry::MeshSequence m;
   m.F = b->faces();
   for (int t = 0; t < 6; ++t) m.frames.push_back(b->posed_vertices(Eigen::VectorXd(), test::shoulder_down(*b, 5.0 * t)));
+  // Progress for a network counts windows: T = 4 with stride 2 over 6 frames.
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  tstn->set_progress([&calls](std::size_t done, std::size_t total) { calls.emplace_back(done, total); });
   const TransferResult r = tstn->transfer(b->rest_mesh(beta(1.5)), m);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back().first, calls.back().second);
+  for (std::size_t k = 1; k < calls.size(); ++k) {
+    EXPECT_GT(calls[k].first, calls[k - 1].first);
+    EXPECT_EQ(calls[k].second, calls[0].second);
+  }
+  EXPECT_GE(calls.back().second, 2u);
   EXPECT_EQ(r.sequence.num_frames(), 6);
   EXPECT_EQ(r.timings.frame_seconds.size(), 6u);
   // The shipped model on its own body: nearer the target posed by the same skinning than copying

@@ -5,6 +5,8 @@
 // non-virtual transfer() that validates its input and then calls the method's protected hook.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +38,12 @@ class TransferMethod {
 
   // The registry name.
   const std::string& name() const { return name_; }
+
+  // Called during transfer() with the work done and the whole: frames for the optimisation methods
+  // and the copies, windows for the networks; `done` grows to `total`, which the last call reaches.
+  // Called on the calling thread; an exception it throws ends the transfer. Empty: no calls.
+  using Progress = std::function<void(std::size_t done, std::size_t total)>;
+  void set_progress(Progress progress) { progress_ = std::move(progress); }
 
   // The source body at rest, in the motion's vertex order. The optimisation methods need it (their
   // deformation gradients are the source's rest-to-pose maps); the networks ignore it.
@@ -69,10 +77,15 @@ class TransferMethod {
   const std::optional<geometry::Mesh>& source_rest() const { return source_rest_; }
   // Drops cached state that depends on the source rest mesh.
   virtual void source_rest_changed() {}
+  // For do_transfer: passes the work done to the progress callback, if any.
+  void report_progress(std::size_t done, std::size_t total) const {
+    if (progress_) progress_(done, total);
+  }
 
  private:
   std::string name_;
   std::optional<geometry::Mesh> source_rest_;
+  Progress progress_;
   bool prepared_ = false;
 };
 

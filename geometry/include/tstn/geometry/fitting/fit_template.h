@@ -4,6 +4,9 @@
 // The result is the template in its own vertex order on the scan, and the same identity at rest.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "tstn/geometry/bodies/body_model.h"
 #include "tstn/geometry/fitting/body_model_fit.h"
 #include "tstn/geometry/fitting/fit_report.h"
@@ -20,7 +23,12 @@ struct FitTemplateOptions {
   bool refine = true;           // run non-rigid ICP after the body-model fit
   NonrigidIcpOptions refinement;
   FitReportOptions report;
+  // Called after each of the fit's kFitStages stages with the stages done and the one that ended
+  // ("initial alignment", "facing 1", "facing 2", "body fit", "refinement", "report"); may be empty.
+  std::function<void(int done, int total, const std::string& stage)> progress;
 };
+
+inline constexpr int kFitStages = 6;
 
 struct FitTemplateSeconds {
   double alignment = 0.0, body = 0.0, refinement = 0.0, report = 0.0, total = 0.0;

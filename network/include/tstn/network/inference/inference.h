@@ -4,7 +4,9 @@
 // the source's restored after; the identity may be in any pose.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "tstn/geometry/mesh/mesh.h"
@@ -33,6 +35,8 @@ struct InferenceOptions {
   // identity to have the motion's vertex count (the correction is per vertex).
   double smoothing = 0.0;
   SourceRestEstimate source_rest = SourceRestEstimate::kSequence;  // ignored unless carry_source
+  // Called after each batch of windows with the windows done and their number (may be empty).
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 // The smoothing (InferenceOptions::smoothing) a transfer takes when none is asked for. 2 frames for
