@@ -14,6 +14,7 @@ namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
   add_body_options(options);
+  add_floor_option(options);
   options.add_options()
       ("motion", po::value<std::string>()->default_value("walk"),
        "walk, run, jump, squat, wave, kick, turn (on any body), random:SEED, or a .bvh or AMASS .npz file")
@@ -36,6 +37,7 @@ void describe(po::options_description& options, po::positional_options_descripti
 int run(const po::variables_map& vm, CommandContext& context) {
   const auto body = body_from(vm);
   const Eigen::VectorXd beta = beta_from(vm["beta"].as<std::string>());
+  const double shift = floor_shift(vm, body->rest_vertices(beta));
   geometry::MotionSourceOptions options;
   options.fps = vm["fps"].as<double>();
   options.seconds = vm["seconds"].as<double>();
@@ -51,6 +53,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
     soft.seed = vm["dynamics-seed"].as<std::uint64_t>();
     seq = geometry::simulate_soft_tissue(geometry::soft_tissue_model(*body, beta, soft), seq);
   }
+  for (auto& frame : seq.frames) frame.col(1).array() += shift;
   geometry::SequenceWriteOptions write;
   write.frame_pattern = vm["frame-pattern"].as<std::string>();
   const std::string out = vm["out"].as<std::string>();

@@ -10,6 +10,7 @@ namespace {
 
 void describe(po::options_description& options, po::positional_options_description&) {
   add_body_options(options);
+  add_floor_option(options);
   options.add_options()
       ("out,o", po::value<std::string>(), "mesh file to write (.obj, .ply, .off)")
       ("list", "print the skeleton and the shape parameters");
@@ -29,7 +30,9 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (vm.count("out")) {
     const Eigen::VectorXd beta = beta_from(vm["beta"].as<std::string>());
     const std::string out = vm["out"].as<std::string>();
-    geometry::write_mesh(out, body->rest_mesh(beta));
+    geometry::Mesh rest = body->rest_mesh(beta);
+    rest.V.col(1).array() += floor_shift(vm, rest.V);
+    geometry::write_mesh(out, rest);
     context.out << "wrote " << out << "\n";
   } else if (!vm.count("list")) {
     throw po::error("give --out FILE or --list");

@@ -38,6 +38,21 @@ geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& 
   return geometry::load_body_model(vm["body"].as<std::string>(), vm["decimate"].as<int>());
 }
 
+void add_floor_option(boost::program_options::options_description& options) {
+  namespace po = boost::program_options;
+  options.add_options()
+      ("floor", po::value<std::string>()->default_value("model"),
+       "model: the body model's own frame (procedural: on y = 0; MakeHuman, SMPL: about the origin); zero: the "
+       "shaped rest's lowest point on y = 0");
+}
+
+double floor_shift(const boost::program_options::variables_map& vm, const geometry::Vertices& rest) {
+  const std::string floor = vm["floor"].as<std::string>();
+  if (floor == "model") return 0.0;
+  if (floor != "zero") throw boost::program_options::invalid_option_value("--floor " + floor + " (known: model, zero)");
+  return rest.rows() > 0 ? -rest.col(1).minCoeff() : 0.0;
+}
+
 void add_fit_options(boost::program_options::options_description& options) {
   namespace po = boost::program_options;
   options.add_options()

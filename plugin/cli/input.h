@@ -32,6 +32,13 @@ using geometry::kDefaultBody;
 // --body (default kDefaultBody), --decimate and --beta, as the commands that build a body share them.
 void add_body_options(boost::program_options::options_description& options);
 geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& vm);
+
+// --floor model|zero (docs/conventions.md, The floor): where a mesh made from a body stands. The
+// height to add to every vertex of meshes made from `rest` (the shaped body at rest): 0 for
+// `model`, the body model's own frame; minus the rest's lowest y for `zero`, which stands it on
+// y = 0. Throws po::invalid_option_value for another value.
+void add_floor_option(boost::program_options::options_description& options);
+double floor_shift(const boost::program_options::variables_map& vm, const geometry::Vertices& rest);
 // --scan-scale, --up and --no-refine, as `fit` and `transfer --fit` share them.
 void add_fit_options(boost::program_options::options_description& options);
 geometry::ScanReadOptions scan_read_options_from(const boost::program_options::variables_map& vm);

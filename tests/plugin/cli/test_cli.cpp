@@ -724,6 +724,50 @@ TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
 }
 
+// Issue 31, item 8: the procedural body stands on y = 0 and MakeHuman about the origin (feet near
+// y = -0.85), so the two sat at different heights side by side. --floor zero stands either on y = 0;
+// --floor model, the default, keeps the model's frame (docs/conventions.md, The floor).
+TEST(Cli, FloorZeroStandsEveryBodyOnTheFloor) {
+  TSTN_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string makehuman = "makehuman:" + (data / "makehuman").string();
+  for (const std::string& spec : {std::string("procedural:600"), makehuman}) {
+    SCOPED_TRACE(spec);
+    const auto body = geometry::load_body_model(spec, spec == makehuman ? 2000 : 0);
+    const std::vector<std::string> common = {"--body", spec, "--decimate", spec == makehuman ? "2000" : "0", "--beta", "0.3"};
+    auto with = [&common](std::vector<std::string> head, std::initializer_list<std::string> tail) {
+      head.insert(head.end(), common.begin(), common.end());
+      head.insert(head.end(), tail);
+      return head;
+    };
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(1);
+    beta(0) = 0.3;
+    const geometry::Vertices rest = body->rest_vertices(beta);
+    ASSERT_EQ(tstn(with({"body"}, {"-o", (dir / "model.ply").string()})).code, kSuccess);
+    ASSERT_EQ(tstn(with({"body"}, {"--floor", "zero", "-o", (dir / "zero.ply").string()})).code, kSuccess);
+    const geometry::Mesh model = geometry::read_mesh(dir / "model.ply"), zero = geometry::read_mesh(dir / "zero.ply");
+    EXPECT_LT((model.V - rest).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_NEAR(zero.V.col(1).minCoeff(), 0.0, 1e-6);
+    const double lift = -rest.col(1).minCoeff();
+    EXPECT_LT((zero.V.col(1).array() - model.V.col(1).array() - lift).abs().maxCoeff(), 1e-6);
+    EXPECT_LT((zero.V.leftCols(1) - model.V.leftCols(1)).cwiseAbs().maxCoeff(), 1e-9);
+    if (spec == makehuman) EXPECT_LT(model.V.col(1).minCoeff(), -0.5);  // the model's frame: about the origin
+    // animate lifts every frame by the rest's height.
+    ASSERT_EQ(tstn(with({"animate"}, {"--frames", "3", "-o", (dir / "m.npz").string()})).code, kSuccess);
+    ASSERT_EQ(tstn(with({"animate"}, {"--frames", "3", "--floor", "zero", "-o", (dir / "z.npz").string()})).code, kSuccess);
+    const geometry::MeshSequence m = geometry::read_sequence((dir / "m.npz").string()),
+                                 z = geometry::read_sequence((dir / "z.npz").string());
+    ASSERT_EQ(z.num_frames(), 3);
+    for (int t = 0; t < 3; ++t) {
+      EXPECT_LT((z.frames[t].col(1).array() - m.frames[t].col(1).array() - lift).abs().maxCoeff(), 1e-5) << t;
+    }
+  }
+  const Result bad = tstn({"body", "--body", "procedural:600", "--floor", "ground", "-o", (dir / "x.ply").string()});
+  EXPECT_EQ(bad.code, kBadArguments);
+  EXPECT_TRUE(contains(bad.err, "known: model, zero")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.ply"));
+}
+
 // Issue 31, item 7: transfer, animate and generate print JSON on --json, and transfer reports its
 // progress (plain lines here, where stderr is no terminal), silenced by -q.
 TEST(Cli, TransferAnimateAndGeneratePrintJsonAndTransferItsProgress) {
