@@ -27,6 +27,8 @@ set -e
 [ "$bad" -eq 2 ] || fail "transfer --no-such-option exited $bad, not 2"
 [ "$failed" -eq 1 ] || fail "transfer with a missing model exited $failed, not 1"
 grep -q "none.pt" "$work/fail.txt" || fail "the failure does not name the model: $(cat "$work/fail.txt")"
+# ... and it came from tstn-full, not from the front's registry, which has no libtorch to read it.
+if grep -q "needs libtorch" "$work/fail.txt"; then fail "the network transfer ran in the front: $(cat "$work/fail.txt")"; fi
 
 # The front alone.
 mkdir -p "$work/alone"
@@ -49,7 +51,8 @@ set +e
   > /dev/null 2> "$work/alone-net.txt"; alone_net=$?
 set -e
 [ "$alone_net" -eq 1 ] || fail "a network transfer without tstn-full exited $alone_net, not 1"
-grep -q "tstn-full" "$work/alone-net.txt" || fail "the network transfer's error does not name tstn-full: $(cat "$work/alone-net.txt")"
+grep -q "cannot run .*tstn-full" "$work/alone-net.txt" \
+  || fail "the network transfer was not handed to tstn-full: $(cat "$work/alone-net.txt")"
 [ ! -e "$work/x.npz" ] || fail "the failed network transfer wrote its output"
 set +e
 "$work/alone/tstn" train --help > /dev/null 2> "$work/alone.txt"; alone=$?

@@ -90,7 +90,8 @@ geometry::FitTemplateResult fitted_identity(const std::string& path, const geome
   progress.finish();
   if (fit.report.poor) {
     throw InvalidInput("the body's template does not fit the scan: " + fit.report.problem, {path},
-                       "run tstn fit on it with --heat-map to see where, or check its units (--scan-scale) and up (--up)");
+                       "run tstn fit on it with --heat-map to see where, check its units (--scan-scale) and up (--up), or pass "
+                       "--partial-scan for a scan of part of a body");
   }
   log::info("fitted the template to ", path, ": scan to template mean ", 1e3 * fit.report.scan_to_template.mean, " mm, 95% ",
             1e3 * fit.report.scan_to_template.p95, " mm, in ", fit.seconds.total, " s");

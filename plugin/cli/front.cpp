@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -30,6 +31,7 @@ int exec_full(int argc, char** argv) {
   full_argv.push_back(nullptr);
   std::cout.flush();
   std::cerr.flush();
+  std::fflush(nullptr);
   if (!ec) execv(full.c_str(), full_argv.data());
   std::cerr << "tstn: error: cannot run " << full.string() << " (" << std::strerror(errno)
             << "), which runs this command: build or install the tstn-full target beside tstn\n";

@@ -47,9 +47,7 @@ void add_floor_option(boost::program_options::options_description& options) {
 }
 
 double floor_shift(const boost::program_options::variables_map& vm, const geometry::Vertices& rest) {
-  const std::string floor = vm["floor"].as<std::string>();
-  if (floor == "model") return 0.0;
-  if (floor != "zero") throw boost::program_options::invalid_option_value("--floor " + floor + " (known: model, zero)");
+  if (vm["floor"].as<std::string>() == "model") return 0.0;  // validate_options allows model and zero
   return rest.rows() > 0 ? -rest.col(1).minCoeff() : 0.0;
 }
 
@@ -202,6 +200,9 @@ void validate_options(const po::variables_map& vm) {
   }
   for (const char* name : {"width", "height"}) {
     if (const int* v = value_of<int>(vm, name); v && *v < 1) refuse(name, std::to_string(*v), "takes 1 or more");
+  }
+  if (const std::string* floor = value_of<std::string>(vm, "floor"); floor && *floor != "model" && *floor != "zero") {
+    refuse("floor", *floor, "takes model or zero");
   }
   if (const std::string* device = value_of<std::string>(vm, "device")) {
     static const std::regex form("cpu|auto|cuda(:[0-9]{1,3})?");

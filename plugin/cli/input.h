@@ -36,7 +36,7 @@ geometry::BodyModel::Ptr body_from(const boost::program_options::variables_map& 
 // --floor model|zero (docs/conventions.md, The floor): where a mesh made from a body stands. The
 // height to add to every vertex of meshes made from `rest` (the shaped body at rest): 0 for
 // `model`, the body model's own frame; minus the rest's lowest y for `zero`, which stands it on
-// y = 0. Throws po::invalid_option_value for another value.
+// y = 0 (validate_options refuses another value before any work).
 void add_floor_option(boost::program_options::options_description& options);
 double floor_shift(const boost::program_options::variables_map& vm, const geometry::Vertices& rest);
 // --scan-scale, --up and --no-refine, as `fit` and `transfer --fit` share them.

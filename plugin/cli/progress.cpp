@@ -61,6 +61,7 @@ void Progress::update(std::size_t done, std::size_t total, const std::string& no
 
 void Progress::finish() {
   if (!quiet_ && terminal_ && printed_) err_ << "\n";
+  printed_ = false;
 }
 
 }  // namespace tstn::cli

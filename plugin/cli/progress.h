@@ -14,8 +14,12 @@ class Progress {
   Progress(std::ostream& err, std::string what, bool terminal, bool quiet = false);
   // Reports `done` of `total` items, with an optional note (the current item).
   void update(std::size_t done, std::size_t total, const std::string& note = "");
-  // Ends the bar's line.
+  // Ends the bar's line (once; the destructor calls it, so that an error or a warning after the
+  // bar starts on a line of its own).
   void finish();
+  ~Progress() { finish(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
   // Whether stderr is a terminal.
   static bool stderr_is_terminal();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -375,7 +376,9 @@ std::vector<std::string> MakeHumanBody::shape_parameter_names() const {
 
 std::vector<BodyModel::ShapeRange> MakeHumanBody::shape_parameter_ranges() const {
   std::vector<ShapeRange> ranges(kNumParameters, ShapeRange{-0.5, 0.5});
-  for (int race : {kAfrican, kAsian, kCaucasian}) ranges[static_cast<std::size_t>(race)] = {-1.0 / 3, 2.0 / 3};
+  for (int race : {kAfrican, kAsian, kCaucasian}) {
+    ranges[static_cast<std::size_t>(race)] = {-1.0 / 3, std::numeric_limits<double>::infinity()};
+  }
   return ranges;
 }
 

@@ -227,7 +227,9 @@ DatasetSpec spec_from_json(const nlohmann::json& j, const std::string& file) {
       m.source = e.at("source").get<std::string>();
       m.speed = finite_number(e.at("speed"), key + ".speed", 1e-3, 1e3, file);
       m.first_frame = static_cast<int>(whole_number(e.at("first_frame"), key + ".first_frame", 0, kMaxCount, file));
+      key += ".keep_reference_frame";
       m.keep_reference_frame = !e.contains("keep_reference_frame") || e.at("keep_reference_frame").get<bool>();
+      key = "motions[" + std::to_string(k) + "]";
       if (e.contains("performers")) m.performers = e.at("performers").get<std::vector<std::string>>();
       spec.motions.push_back(std::move(m));
     }

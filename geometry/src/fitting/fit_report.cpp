@@ -77,7 +77,9 @@ void judge_shape(const BodyModel& body, const Eigen::VectorXd& beta, const FitRe
   const auto ranges = body.shape_parameter_ranges();
   for (Eigen::Index k = 0; k < beta.size() && k < static_cast<Eigen::Index>(ranges.size()); ++k) {
     const BodyModel::ShapeRange& range = ranges[static_cast<std::size_t>(k)];
-    const double margin = o.shape_margin * (range.hi - range.lo);
+    // A share of the range's width; of one unit where the range has no end.
+    const double width = range.hi - range.lo;
+    const double margin = o.shape_margin * (std::isfinite(width) ? width : 1.0);
     if (beta(k) >= range.lo - margin && beta(k) <= range.hi + margin) continue;
     std::ostringstream out;
     out.precision(3);

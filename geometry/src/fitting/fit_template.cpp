@@ -159,9 +159,9 @@ FitTemplateResult fit_template(const BodyModel& body, const Scan& scan, const Fi
   r.report = fit_report(r.fitted, scan, search, o.report);
   judge_shape(body, r.beta, o.report, r.report);
   r.seconds.report = seconds_since(t3);
-  stage_done("report");
   r.seconds.total = seconds_since(t0);
   if (r.report.poor) log::warn("fit of ", scan.name, " is poor: ", r.report.problem);
+  stage_done("report");
   return r;
 }
 

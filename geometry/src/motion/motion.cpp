@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/median.h"
 
 namespace tstn::geometry {
 
@@ -71,8 +72,7 @@ double leading_reference_frame_degrees(const Motion& motion) {
   for (int t = 1; t + 1 < n && t <= 10; ++t) {
     next.push_back(largest_turn_degrees(motion.frames[static_cast<std::size_t>(t)], motion.frames[static_cast<std::size_t>(t + 1)]));
   }
-  std::nth_element(next.begin(), next.begin() + static_cast<std::ptrdiff_t>(next.size() / 2), next.end());
-  const double typical = next[next.size() / 2];
+  const double typical = median(std::move(next));
   return first > 20.0 && first > 5.0 * typical ? first : 0.0;
 }
 

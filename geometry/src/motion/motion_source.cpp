@@ -41,12 +41,9 @@ Motion load_motion(const std::string& source, const BodyModel& body, const Motio
   Motion m;
   const auto& clips = procedural_clip_names();
   if (std::find(clips.begin(), clips.end(), source) != clips.end()) {
-    // On the procedural body the clip is made on its own joints; any other body gets it on the
-    // procedural skeleton, which body_poses retargets as it does mocap.
-    const Skeleton own = procedural_skeleton();
-    const bool procedural = body.skeleton().names == own.names && body.skeleton().parents == own.parents;
-    m = procedural ? procedural_clip(source, body.skeleton(), body.joints(Eigen::VectorXd()), clip_options(options))
-                   : procedural_clip(source, own, procedural_rest_joints(), clip_options(options));
+    // On the procedural skeleton as authored (the procedural body's joints at beta = 0): body_poses
+    // passes it to the procedural body unchanged and retargets it onto any other, as it does mocap.
+    m = procedural_clip(source, procedural_skeleton(), procedural_rest_joints(), clip_options(options));
   } else if (const auto seed = random_motion_seed(source)) {
     m = random_motion(*seed, clip_options(options));
   } else {

@@ -11,7 +11,7 @@ namespace tstn::internal {
 
 TransferMethod::Ptr make_network_method(bool single_frame, const MethodOptions&) {
   throw ModelError(std::string("the ") + (single_frame ? "npt" : "tstn") + " method needs libtorch, which this build leaves out",
-                   {}, "use a build without TSTN_SANITIZE");
+                   {}, "use a build without TSTN_SANITIZE (tstn-full, not the light tstn front)");
 }
 
 }  // namespace tstn::internal

@@ -147,6 +147,14 @@ TEST(MakeHumanBody, ShapeRangesEndWhereTheShapeStopsChanging) {
     const Vertices mesh_at = b.rest_vertices(at);
     EXPECT_LT((b.rest_vertices(past) - mesh_at).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_GT((b.rest_vertices(inside) - mesh_at).cwiseAbs().maxCoeff(), 1e-4);
+    if (race) {
+      // Above, a race's share of the sum keeps growing: the range has no upper end.
+      EXPECT_TRUE(std::isinf(ranges[k].hi));
+      Eigen::VectorXd large = Eigen::VectorXd::Zero(b.num_shape_parameters()), larger = large;
+      large(k) = 1.0;
+      larger(k) = 3.0;
+      EXPECT_GT((b.rest_vertices(larger) - b.rest_vertices(large)).cwiseAbs().maxCoeff(), 1e-4);
+    }
   }
 }
 

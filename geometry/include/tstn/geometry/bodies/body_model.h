@@ -36,7 +36,8 @@ class BodyModel {
   int num_shape_parameters() const { return static_cast<int>(shape_parameter_names().size()); }
   // The range of each shape parameter that makes a person: a fit that ends outside it explains the
   // scan with a shape no person has (a needle fitted to a line). The default is [-3, 3], three
-  // standard deviations of a statistical model and twice the procedural body's sampled range.
+  // standard deviations of a statistical model and twice the procedural body's sampled range. An end
+  // may be infinite, where the shape never stops changing.
   struct ShapeRange {
     double lo = -3.0, hi = 3.0;
   };

@@ -54,7 +54,9 @@ class MakeHumanBody final : public BodyModel {
   const SkinWeights& skin_weights() const override;
   const std::vector<int>& part_labels() const override;
   std::vector<std::string> shape_parameter_names() const override;
-  // Where macro_from_beta clamps: the sliders' [0, 1] and the races' weights from 0 to 1.
+  // Where the shape stops changing: the sliders' [0, 1] (macro_from_beta clamps them), and a race's
+  // weight from 0 up, without end (the weights are shares of their sum, so a larger one keeps
+  // moving the shape toward that race).
   std::vector<ShapeRange> shape_parameter_ranges() const override;
   Vertices rest_vertices(const Eigen::VectorXd& beta) const override;
   JointPositions joints(const Eigen::VectorXd& beta) const override;
