@@ -11,9 +11,9 @@ target_link_libraries(tstn_evaluation_metrics PUBLIC tstn::geometry_bodies PRIVA
 
 # What people read: results tables, heat maps, renders, plots, PNG.
 tstn_module(tstn_evaluation_report ALIAS tstn::evaluation_report SUBJECT report SOURCES
-  heat_map.cpp plot.cpp render.cpp table.cpp write_png.cpp)
+  heat_map.cpp plot.cpp render.cpp table.cpp write_gif.cpp write_png.cpp)
 target_link_libraries(tstn_evaluation_report PUBLIC tstn::geometry_io
-  PRIVATE PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE PNG::PNG GIF::GIF $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # The evaluation protocol: triples, the run over methods, aggregation, heat maps.
 tstn_module(tstn_evaluation_protocol ALIAS tstn::evaluation_protocol SUBJECT protocol SOURCES

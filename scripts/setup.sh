@@ -22,7 +22,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libtorch-dev libopenblas0-pthread libgloo-dev
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
-  nlohmann-json3-dev zlib1g-dev libpng-dev libtinygltf-dev
+  nlohmann-json3-dev zlib1g-dev libpng-dev libgif-dev libtinygltf-dev
   libgtest-dev libgmock-dev time python3
   clang libclang-rt-14-dev
 )

@@ -54,7 +54,7 @@ tstn_test(geometry/dataset LIBS tstn::geometry_dataset)
 tstn_test(geometry/baselines LIBS tstn::geometry_baselines)
 tstn_test(geometry/fitting LIBS tstn::geometry_fitting tstn::geometry_motion LABELS heavy)
 tstn_test(evaluation/metrics LIBS tstn::evaluation_metrics tstn::geometry_io)
-tstn_test(evaluation/report LIBS tstn::evaluation_report PNG::PNG)
+tstn_test(evaluation/report LIBS tstn::evaluation_report PNG::PNG GIF::GIF)
 tstn_test(evaluation/protocol LIBS tstn::evaluation_protocol)
 
 # TSTN_SANITIZE: the suites above and the adapters' under ASan and UBSan, and the fuzz targets.
@@ -69,7 +69,7 @@ tstn_test(network/distributed LIBS tstn::network_training nlohmann_json::nlohman
 target_compile_definitions(test_network_distributed PRIVATE TSTN_BINARY="$<TARGET_FILE:tstn>")
 add_dependencies(test_network_distributed tstn)
 tstn_test(plugin/methods LIBS tstn::methods tstn::network_training)
-tstn_test(plugin/cli LIBS tstn::cli LABELS integration)
+tstn_test(plugin/cli LIBS tstn::cli GIF::GIF LABELS integration)
 tstn_test(plugin/adapters LIBS tstn::cgal tstn::pcl)
 
 # cmake --install, then the examples built against the installed package and run.

@@ -1,7 +1,7 @@
 // tstn demo: the main path on built-in defaults, with no data on the machine: the procedural body,
 // a small dataset of identities x procedural motions with soft-tissue dynamics, one sequence
 // exported as meshes, a rendered preview, and, with the shipped model, a shape transfer scored
-// against the ground truth and drawn beside it (transfer.png).
+// against the ground truth and drawn beside it (transfer.png, and every frame in transfer.gif).
 #include <filesystem>
 #include <optional>
 
@@ -127,6 +127,19 @@ void transfer_step(const geometry::DatasetReader& reader, const geometry::Datase
   eval::write_png(sheet, eval::render_rows(rows, render));
   o << "  render:    " << sheet.string() << " (frames 0, " << last / 2 << " and " << last
     << ": the pose source, the transfer, the ground truth)\n";
+  // The same three, every frame, through one camera.
+  render.width = 600;
+  render.height = 300;
+  const eval::FrameRenderer animation(
+      [&](int t) {
+        const auto k = static_cast<std::size_t>(t);
+        return std::vector<eval::RenderItem>{
+            {{motion.frames[k], motion.F}, {}}, {{result.frames[k], result.F}, {}}, {{truth.frames[k], truth.F}, {}}};
+      },
+      result.num_frames(), render);
+  const std::filesystem::path gif = out / "transfer.gif";
+  eval::write_gif(gif, animation.num_frames(), [&animation](int t) { return animation.draw(t); }, result.fps > 0 ? result.fps : 30.0);
+  o << "  animation: " << gif.string() << " (every frame: the pose source, the transfer, the ground truth)\n";
 }
 
 int run(const po::variables_map& vm, CommandContext& context) {

@@ -1,6 +1,8 @@
-// tstn render: meshes or sequence frames to a PNG, headless; a contact sheet of frames.
-#include <sstream>
+// tstn render: meshes or sequence frames to a PNG, headless; a contact sheet of frames; an animated
+// GIF of sequences side by side.
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include "cli.h"
 #include "command.h"
@@ -17,7 +19,11 @@ void describe(po::options_description& options, po::positional_options_descripti
   options.add_options()
       ("inputs", po::value<std::vector<std::string>>()->multitoken()->required(),
        "meshes or sequences, drawn side by side")
-      ("out,o", po::value<std::string>()->required(), "PNG file to write")
+      ("out,o", po::value<std::string>(), "PNG file to write")
+      ("animate", po::value<std::string>(),
+       "instead of --out: an animated GIF of every frame, the inputs side by side through one camera, with a frame "
+       "counter (a mesh holds still; a shorter sequence holds its last frame)")
+      ("fps", po::value<double>(), "--animate: frames per second (default: the first sequence's, else 30)")
       ("frame", po::value<int>()->default_value(0), "frame of each sequence to draw")
       ("frames", po::value<std::string>(),
        "a contact sheet: comma-separated frames, one row each, the inputs side by side in every row")
@@ -52,8 +58,51 @@ Eigen::VectorXd read_values(const std::string& path) {
 }
 
 constexpr double kMaxPixels = 64e6;
+// An animation: 2000 megapixels drawn, about 3,000 frames of 800 x 800.
+constexpr double kMaxAnimationPixels = 2000e6;
+
+// --animate: every frame of the longest input through one camera, a counter in the corner, as a GIF.
+int animate(const po::variables_map& vm, CommandContext& context, const std::vector<LoadedInput>& inputs,
+            const eval::RenderOptions& options,
+            const std::function<std::vector<eval::RenderItem>(int, bool)>& items_at) {
+  int count = 1;
+  double fps = 0.0;
+  for (const LoadedInput& in : inputs) {
+    if (!in.sequence) continue;
+    count = std::max(count, static_cast<int>(in.sequence->sequence.num_frames()));
+    if (fps <= 0) fps = in.sequence->sequence.fps;
+  }
+  if (vm.count("fps")) {
+    fps = vm["fps"].as<double>();
+    if (!(fps > 0) || !std::isfinite(fps)) throw po::invalid_option_value("--fps (a positive frame rate)");
+  } else if (!(fps > 0) || !std::isfinite(fps)) {
+    fps = 30.0;
+  }
+  // The rasteriser draws each frame twice at most (the palette's samples, then the frame): bound the work.
+  const double pixels = static_cast<double>(options.width) * options.height * count;
+  if (pixels > kMaxAnimationPixels) {
+    throw po::invalid_option_value("--width and --height: " + std::to_string(count) + " frames of " +
+                                   std::to_string(options.width) + "x" + std::to_string(options.height) + " make " +
+                                   std::to_string(static_cast<long long>(pixels / 1e6)) +
+                                   " megapixels, more than 2000; draw smaller frames");
+  }
+  const eval::FrameRenderer renderer([&items_at](int t) { return items_at(t, true); }, count, options);
+  const int scale = std::max(1, options.height / 300);
+  const std::string out = vm["animate"].as<std::string>();
+  eval::write_gif(out, count, [&](int t) {
+    eval::Image image = renderer.draw(t);
+    eval::draw_text(image, 4 * scale, 4 * scale, "frame " + std::to_string(t + 1) + "/" + std::to_string(count),
+                    Eigen::Vector3i(60, 60, 60), scale);
+    return image;
+  }, fps);
+  context.out << "wrote " << out << " (" << count << " frames of " << options.width << "x" << options.height << " at "
+              << fps << " fps, " << inputs.size() << " input" << (inputs.size() == 1 ? "" : "s") << ")\n";
+  return kSuccess;
+}
 
 int run(const po::variables_map& vm, CommandContext& context) {
+  if (vm.count("out") == vm.count("animate")) throw po::error("give --out FILE.png or --animate FILE.gif");
+  if (vm.count("animate") && vm.count("frames")) throw po::error("--frames draws a contact sheet; --animate draws every frame");
   eval::RenderOptions options;
   options.width = vm["width"].as<int>();
   options.height = vm["height"].as<int>();
@@ -90,8 +139,16 @@ int run(const po::variables_map& vm, CommandContext& context) {
 
   std::vector<LoadedInput> inputs;
   for (const std::string& source : vm["inputs"].as<std::vector<std::string>>()) inputs.push_back(load_input(source, {}));
-  std::vector<std::vector<eval::RenderItem>> rows;
-  for (int frame : frames) {
+  Eigen::VectorXd values;
+  eval::HeatScale scale;
+  std::string values_path;
+  if (vm.count("values")) {
+    values_path = vm["values"].as<std::string>();
+    values = read_values(values_path);
+    if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
+  }
+  // The inputs at `frame`; with `hold`, a sequence shorter than it shows its last frame.
+  auto items_at = [&](int frame, bool hold) {
     std::vector<eval::RenderItem> items;
     for (const LoadedInput& in : inputs) {
       eval::RenderItem item;
@@ -99,31 +156,27 @@ int run(const po::variables_map& vm, CommandContext& context) {
         item.mesh = in.mesh->mesh;
       } else {
         const auto& seq = in.sequence->sequence;
-        if (frame < 0 || frame >= seq.num_frames()) {
+        const int t = hold ? std::min(frame, static_cast<int>(seq.num_frames()) - 1) : frame;
+        if (t < 0 || t >= seq.num_frames()) {
           throw InvalidInput("the sequence has " + std::to_string(seq.num_frames()) + " frames; frame " +
                              std::to_string(frame) + " is out of range", {in.source});
         }
-        item.mesh = seq.frame(frame);
+        item.mesh = seq.frame(t);
       }
-      items.push_back(std::move(item));
-    }
-    rows.push_back(std::move(items));
-  }
-  if (vm.count("values")) {
-    const std::string path = vm["values"].as<std::string>();
-    const Eigen::VectorXd values = read_values(path);
-    eval::HeatScale scale;
-    if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
-    for (auto& items : rows) {
-      for (auto& item : items) {
+      if (!values_path.empty()) {
         if (values.size() != item.mesh.V.rows()) {
           throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
-                             std::to_string(item.mesh.V.rows()) + " vertices", {path});
+                             std::to_string(item.mesh.V.rows()) + " vertices", {values_path});
         }
         item.colours = eval::heat_colours(values, scale);
       }
+      items.push_back(std::move(item));
     }
-  }
+    return items;
+  };
+  if (vm.count("animate")) return animate(vm, context, inputs, options, items_at);
+  std::vector<std::vector<eval::RenderItem>> rows;
+  for (int frame : frames) rows.push_back(items_at(frame, false));
   const std::string out = vm["out"].as<std::string>();
   const eval::Image image = rows.size() == 1 ? eval::render(rows.front(), options) : eval::render_rows(rows, options);
   eval::write_png(out, image);
@@ -136,8 +189,8 @@ int run(const po::variables_map& vm, CommandContext& context) {
 }  // namespace
 
 Command render_command() {
-  return {"render", "draw meshes or sequence frames to a PNG, headless", describe, run,
-          "<mesh-or-sequence>... --out FILE.png [--frame N] [--values FILE]"};
+  return {"render", "draw meshes or sequence frames to a PNG, or sequences to an animated GIF, headless", describe, run,
+          "<mesh-or-sequence>... --out FILE.png [--frame N | --frames LIST] [--values FILE] | --animate FILE.gif"};
 }
 
 }  // namespace tstn::cli

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
+#include "canvas.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/mesh/bounding_box.h"
 #include "tstn/geometry/mesh/normals.h"
@@ -17,37 +19,25 @@ namespace {
 
 using ItemColours = decltype(RenderItem::colours);
 
-// The items rotated into the view and laid out left to right, with their common bounds.
-struct Layout {
-  std::vector<geometry::Vertices> placed;
-  geometry::BoundingBox bounds;
-};
-
-Layout lay_out(const std::vector<RenderItem>& items, const RenderOptions& options) {
-  const Eigen::Matrix3d view =
-      (Eigen::AngleAxisd(options.pitch_degrees * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(options.yaw_degrees * M_PI / 180.0, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
-  Layout layout;
-  double cursor = 0.0;
+void check_items(const std::vector<RenderItem>& items, std::size_t expected, int frame) {
+  if (items.size() != expected) {
+    throw InvalidInput("render: frame " + std::to_string(frame) + " has " + std::to_string(items.size()) +
+                       " items, frame 0 " + std::to_string(expected));
+  }
   for (std::size_t i = 0; i < items.size(); ++i) {
     const auto& item = items[i];
     if (item.colours.rows() != 0 && item.colours.rows() != item.mesh.V.rows()) {
       throw InvalidInput("render: item " + std::to_string(i) + " has " + std::to_string(item.colours.rows()) +
                          " colours for " + std::to_string(item.mesh.V.rows()) + " vertices");
     }
-    geometry::Vertices V = item.mesh.V * view.transpose();
-    const geometry::BoundingBox box = geometry::bounding_box(V);
-    if (box.empty) throw InvalidInput("render: item " + std::to_string(i) + " has no vertices");
-    V.col(0).array() += cursor - box.min.x();
-    V.col(2).array() -= box.center().z();
-    cursor += box.extent().x() + options.gap;
-    const geometry::BoundingBox moved = geometry::bounding_box(V);
-    layout.bounds.extend(moved.min);
-    layout.bounds.extend(moved.max);
-    layout.placed.push_back(std::move(V));
+    if (item.mesh.V.rows() == 0) throw InvalidInput("render: item " + std::to_string(i) + " has no vertices");
   }
-  return layout;
+}
+
+void check_size(const RenderOptions& options) {
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
+    throw InvalidInput("render: the image size must lie in [16, 8192] pixels");
+  }
 }
 
 // A z-buffered rasteriser with Lambert and rim shading, one triangle at a time.
@@ -137,13 +127,60 @@ class Rasteriser {
 
 Image render(const std::vector<RenderItem>& items, const RenderOptions& options) {
   if (items.empty()) throw InvalidInput("render: nothing to draw");
-  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192) {
-    throw InvalidInput("render: the image size must lie in [16, 8192] pixels");
+  return std::move(render_frames({items}, options).front());
+}
+
+FrameRenderer::FrameRenderer(Items items, int count, const RenderOptions& options)
+    : items_(std::move(items)), count_(count), options_(options) {
+  if (count_ <= 0) throw InvalidInput("render: nothing to draw");
+  check_size(options_);
+  view_ = (Eigen::AngleAxisd(options.pitch_degrees * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
+           Eigen::AngleAxisd(options.yaw_degrees * M_PI / 180.0, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
+  // Each item's bounds in the view over every frame give its slot, left to right.
+  std::vector<geometry::BoundingBox> slots;
+  for (int t = 0; t < count_; ++t) {
+    const std::vector<RenderItem> frame_items = items_(t);
+    if (t == 0) {
+      if (frame_items.empty()) throw InvalidInput("render: nothing to draw");
+      slots.resize(frame_items.size());
+    }
+    check_items(frame_items, slots.size(), t);
+    for (std::size_t i = 0; i < frame_items.size(); ++i) {
+      const geometry::BoundingBox box = geometry::bounding_box(frame_items[i].mesh.V * view_.transpose());
+      slots[i].extend(box.min);
+      slots[i].extend(box.max);
+    }
   }
-  const Layout layout = lay_out(items, options);
-  Rasteriser rasteriser(options, layout.bounds);
-  for (std::size_t i = 0; i < items.size(); ++i) rasteriser.draw(layout.placed[i], items[i].mesh.F, items[i].colours);
+  double cursor = 0.0;
+  for (const auto& slot : slots) {
+    shifts_.emplace_back(cursor - slot.min.x(), 0.0, -slot.center().z());
+    bounds_.extend(slot.min + shifts_.back());
+    bounds_.extend(slot.max + shifts_.back());
+    cursor += slot.extent().x() + options.gap;
+  }
+}
+
+Image FrameRenderer::draw(int frame) const {
+  if (frame < 0 || frame >= count_) throw std::out_of_range("FrameRenderer::draw: no frame " + std::to_string(frame));
+  const std::vector<RenderItem> items = items_(frame);
+  check_items(items, shifts_.size(), frame);
+  Rasteriser rasteriser(options_, bounds_);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const geometry::Vertices V = (items[i].mesh.V * view_.transpose()).rowwise() + shifts_[i];
+    rasteriser.draw(V, items[i].mesh.F, items[i].colours);
+  }
   return std::move(rasteriser).image();
+}
+
+std::vector<Image> render_frames(const std::vector<std::vector<RenderItem>>& frames, const RenderOptions& options) {
+  if (frames.empty()) throw InvalidInput("render: nothing to draw");
+  const FrameRenderer renderer([&frames](int t) { return frames[static_cast<std::size_t>(t)]; },
+                               static_cast<int>(frames.size()), options);
+  std::vector<Image> images;
+  images.reserve(frames.size());
+  for (int t = 0; t < renderer.num_frames(); ++t) images.push_back(renderer.draw(t));
+  return images;
 }
 
 Image render_rows(const std::vector<std::vector<RenderItem>>& rows, const RenderOptions& options) {
@@ -151,12 +188,17 @@ Image render_rows(const std::vector<std::vector<RenderItem>>& rows, const Render
   Image sheet;
   sheet.width = options.width;
   sheet.height = 0;
-  for (const auto& row : rows) {
-    const Image image = render(row, options);
+  for (const Image& image : render_frames(rows, options)) {
     sheet.rgb.insert(sheet.rgb.end(), image.rgb.begin(), image.rgb.end());
     sheet.height += image.height;
   }
   return sheet;
+}
+
+void draw_text(Image& image, int x, int y, const std::string& text, const Eigen::Vector3i& colour, int scale) {
+  internal::Canvas canvas{std::move(image)};
+  canvas.text(x, y, text, colour, scale);
+  image = std::move(canvas.image);
 }
 
 }  // namespace tstn::eval

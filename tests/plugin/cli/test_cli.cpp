@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <gif_lib.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -415,6 +416,14 @@ TEST(Cli, DemoRunsOnBuiltInDefaults) {
   };
   EXPECT_EQ(be32(16), 1200u);
   EXPECT_EQ(be32(20), 1200u);
+  // And every frame of it as an animation (issue 31, item 5).
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName((dir / "shipped" / "transfer.gif").c_str(), &error);
+  ASSERT_NE(gif, nullptr) << GifErrorString(error);
+  ASSERT_EQ(DGifSlurp(gif), GIF_OK);
+  EXPECT_EQ(gif->ImageCount, 6);
+  EXPECT_EQ(gif->SWidth, 600);
+  DGifCloseFile(gif, &error);
 }
 
 TEST(Cli, CompareExitsByTolerance) {
@@ -523,6 +532,45 @@ TEST(Cli, RenderAContactSheet) {
   EXPECT_TRUE(contains(out_of_range.err, "frame 9 is out of range")) << out_of_range.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
   EXPECT_EQ(tstn({"render", a, "--frames", "1,x", "--out", (dir / "y.png").string()}).code, kBadArguments);
+}
+
+// Issue 31, item 5: render --animate writes every frame of the longest input as a looping GIF,
+// the shorter input holding its last frame; --out and --animate exclude each other.
+TEST(Cli, RenderAnimatesSequencesSideBySide) {
+  test::TempDir dir;
+  ASSERT_EQ(tstn({"animate", "--body", "procedural:600", "--frames", "6", "-o", (dir / "a.npz").string(), "-q"}).code, kSuccess);
+  ASSERT_EQ(tstn({"animate", "--body", "procedural:600", "--motion", "wave", "--frames", "4", "-o", (dir / "b.npz").string(),
+                  "-q"}).code, kSuccess);
+  const std::string gif = (dir / "ab.gif").string();
+  const Result r = tstn({"render", (dir / "a.npz").string(), (dir / "b.npz").string(), "--animate", gif, "--width", "80",
+                         "--height", "48", "--fps", "10"});
+  ASSERT_EQ(r.code, kSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "6 frames of 80x48 at 10 fps, 2 inputs")) << r.out;
+  int error = 0;
+  GifFileType* file = DGifOpenFileName(gif.c_str(), &error);
+  ASSERT_NE(file, nullptr) << GifErrorString(error);
+  ASSERT_EQ(DGifSlurp(file), GIF_OK);
+  EXPECT_EQ(file->ImageCount, 6);
+  EXPECT_EQ(file->SWidth, 80);
+  EXPECT_EQ(file->SHeight, 48);
+  GraphicsControlBlock control;
+  ASSERT_EQ(DGifSavedExtensionToGCB(file, 5, &control), GIF_OK);
+  EXPECT_EQ(control.DelayTime, 10);
+  // The frames differ (the walk moves, the counter counts), and the last two differ too, though
+  // the wave has ended and holds its last frame.
+  const auto pixels = [file](int k) {
+    return std::vector<GifByteType>(file->SavedImages[k].RasterBits, file->SavedImages[k].RasterBits + 80 * 48);
+  };
+  EXPECT_NE(pixels(0), pixels(1));
+  EXPECT_NE(pixels(4), pixels(5));
+  DGifCloseFile(file, &error);
+  EXPECT_EQ(tstn({"render", (dir / "a.npz").string(), "--animate", gif, "--out", (dir / "x.png").string()}).code,
+            kBadArguments);
+  EXPECT_EQ(tstn({"render", (dir / "a.npz").string()}).code, kBadArguments);
+  EXPECT_EQ(tstn({"render", (dir / "a.npz").string(), "--animate", (dir / "c.gif").string(), "--frames", "0,1"}).code,
+            kBadArguments);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.gif"));
 }
 
 // tstn export: the named identity's rest and the named (identity, motion) sequence, as the dataset
@@ -751,7 +799,9 @@ TEST(Cli, FloorZeroStandsEveryBodyOnTheFloor) {
     const double lift = -rest.col(1).minCoeff();
     EXPECT_LT((zero.V.col(1).array() - model.V.col(1).array() - lift).abs().maxCoeff(), 1e-6);
     EXPECT_LT((zero.V.leftCols(1) - model.V.leftCols(1)).cwiseAbs().maxCoeff(), 1e-9);
-    if (spec == makehuman) EXPECT_LT(model.V.col(1).minCoeff(), -0.5);  // the model's frame: about the origin
+    if (spec == makehuman) {
+      EXPECT_LT(model.V.col(1).minCoeff(), -0.5);  // the model's frame: about the origin
+    }
     // animate lifts every frame by the rest's height.
     ASSERT_EQ(tstn(with({"animate"}, {"--frames", "3", "-o", (dir / "m.npz").string()})).code, kSuccess);
     ASSERT_EQ(tstn(with({"animate"}, {"--frames", "3", "--floor", "zero", "-o", (dir / "z.npz").string()})).code, kSuccess);
@@ -764,7 +814,7 @@ TEST(Cli, FloorZeroStandsEveryBodyOnTheFloor) {
   }
   const Result bad = tstn({"body", "--body", "procedural:600", "--floor", "ground", "-o", (dir / "x.ply").string()});
   EXPECT_EQ(bad.code, kBadArguments);
-  EXPECT_TRUE(contains(bad.err, "known: model, zero")) << bad.err;
+  EXPECT_TRUE(contains(bad.err, "takes model or zero")) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.ply"));
 }
 
