@@ -30,6 +30,8 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("values", po::value<std::string>(),
        "text file of one number per vertex, drawn as a heat map on every input (blue low, red high)")
       ("max-value", po::value<double>(), "heat-map value drawn red (default: the largest value)")
+      ("unit", po::value<std::string>()->default_value("m"), "--values: their unit, written on the colour bar")
+      ("labels", po::value<std::string>(), "comma-separated names drawn above the inputs, one an input (a contact sheet: above its top row)")
       ("yaw", po::value<double>()->default_value(0.0), "turn about +Y in degrees; 0 shows the front")
       ("pitch", po::value<double>()->default_value(0.0), "tilt in degrees")
       ("width", po::value<int>()->default_value(800), "image width in pixels")
@@ -104,6 +106,15 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (vm.count("out") == vm.count("animate")) throw po::error("give --out FILE.png or --animate FILE.gif");
   if (vm.count("animate") && vm.count("frames")) throw po::error("--frames draws a contact sheet; --animate draws every frame");
   eval::RenderOptions options;
+  if (vm.count("labels")) {
+    std::istringstream list(vm["labels"].as<std::string>());
+    for (std::string label; std::getline(list, label, ',');) options.labels.push_back(label);
+    const std::size_t inputs = vm["inputs"].as<std::vector<std::string>>().size();
+    if (options.labels.size() != inputs) {
+      throw po::invalid_option_value("--labels: " + std::to_string(options.labels.size()) + " labels for " +
+                                     std::to_string(inputs) + " inputs; give one an input");
+    }
+  }
   options.width = vm["width"].as<int>();
   options.height = vm["height"].as<int>();
   options.yaw_degrees = vm["yaw"].as<double>();
@@ -146,6 +157,9 @@ int run(const po::variables_map& vm, CommandContext& context) {
     values_path = vm["values"].as<std::string>();
     values = read_values(values_path);
     if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
+    // The bar shows the value drawn red: the given one, else the field's largest (heat_colours).
+    options.colour_bar.max = scale.max > 0 ? scale.max : (values.size() > 0 ? values.maxCoeff() : 0.0);
+    options.colour_bar.unit = vm["unit"].as<std::string>();
   }
   // The inputs at `frame`; with `hold`, a sequence shorter than it shows its last frame.
   auto items_at = [&](int frame, bool hold) {

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "canvas.h"
+#include "tstn/evaluation/report/heat_map.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/geometry/mesh/bounding_box.h"
 #include "tstn/geometry/mesh/normals.h"
@@ -40,15 +42,57 @@ void check_size(const RenderOptions& options) {
   }
 }
 
+// The pixels the colour bar keeps at the right edge, and the font's scale.
+int text_scale(const RenderOptions& options) { return std::max(1, std::min(options.width, options.height) / 300); }
+int bar_space(const RenderOptions& options) {
+  return options.colour_bar.max > 0 ? 16 * text_scale(options) + 6 * 9 * text_scale(options) : 0;
+}
+
+// Pixels a metre, and the screen column of the layout's middle: the bounds fill the image but
+// its margins and the colour bar's space.
+struct Frame {
+  double scale, screen_x;
+};
+Frame framing(const RenderOptions& options, const geometry::BoundingBox& bounds) {
+  const double usable = 1.0 - 2.0 * options.margin;
+  const double width = std::max(1.0, usable * options.width - bar_space(options));
+  return {std::min(width / std::max(bounds.extent().x(), 1e-9), usable * options.height / std::max(bounds.extent().y(), 1e-9)),
+          0.5 * (options.width - bar_space(options))};
+}
+
+std::string bar_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+// The colour bar at the right edge: 0 at the bottom to max at the top, each end labelled.
+void draw_colour_bar(Image& image, const RenderOptions& options) {
+  const int s = text_scale(options);
+  const int x0 = options.width - bar_space(options) + 4 * s, x1 = x0 + 8 * s;
+  const int y0 = options.height / 4, y1 = options.height - options.height / 4;
+  for (int y = y0; y <= y1; ++y) {
+    const Eigen::RowVector3d c = heat_colour(static_cast<double>(y1 - y) / std::max(1, y1 - y0));
+    for (int x = x0; x < x1; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) * 3;
+      for (int k = 0; k < 3; ++k) image.rgb[i + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(std::lround(255.0 * c(k)));
+    }
+  }
+  const Eigen::Vector3i ink(40, 40, 40);
+  const std::string unit = options.colour_bar.unit.empty() ? "" : " " + options.colour_bar.unit;
+  draw_text(image, x1 + 2 * s, y0 - 3 * s, bar_number(options.colour_bar.max) + unit, ink, s);
+  draw_text(image, x1 + 2 * s, y1 - 3 * s, "0" + unit, ink, s);
+}
+
 // A z-buffered rasteriser with Lambert and rim shading, one triangle at a time.
 class Rasteriser {
  public:
   Rasteriser(const RenderOptions& options, const geometry::BoundingBox& bounds)
       : options_(options), depth_(static_cast<std::size_t>(options.width) * options.height,
                                   -std::numeric_limits<double>::infinity()) {
-    const double usable = 1.0 - 2.0 * options.margin;
-    scale_ = std::min(usable * options.width / std::max(bounds.extent().x(), 1e-9),
-                      usable * options.height / std::max(bounds.extent().y(), 1e-9));
+    const Frame frame = framing(options, bounds);
+    scale_ = frame.scale;
+    screen_x_ = frame.screen_x;
     centre_ = {bounds.center().x(), bounds.center().y()};
     image_.width = options.width;
     image_.height = options.height;
@@ -70,7 +114,7 @@ class Rasteriser {
 
  private:
   Eigen::Vector3d to_screen(const Eigen::RowVector3d& p) const {
-    return Eigen::Vector3d(0.5 * options_.width + (p.x() - centre_.x()) * scale_,
+    return Eigen::Vector3d(screen_x_ + (p.x() - centre_.x()) * scale_,
                            0.5 * options_.height - (p.y() - centre_.y()) * scale_, p.z());
   }
 
@@ -117,6 +161,7 @@ class Rasteriser {
 
   const RenderOptions& options_;
   double scale_ = 1.0;
+  double screen_x_ = 0.0;
   Eigen::Vector2d centre_;
   Image image_;
   std::vector<double> depth_;
@@ -152,8 +197,13 @@ FrameRenderer::FrameRenderer(Items items, int count, const RenderOptions& option
       slots[i].extend(box.max);
     }
   }
+  if (!options_.labels.empty() && options_.labels.size() != slots.size()) {
+    throw InvalidInput("render: " + std::to_string(options_.labels.size()) + " labels for " + std::to_string(slots.size()) +
+                       " items; give one label an item");
+  }
   double cursor = 0.0;
   for (const auto& slot : slots) {
+    slot_centres_.push_back(cursor + 0.5 * slot.extent().x());
     shifts_.emplace_back(cursor - slot.min.x(), 0.0, -slot.center().z());
     bounds_.extend(slot.min + shifts_.back());
     bounds_.extend(slot.max + shifts_.back());
@@ -161,7 +211,7 @@ FrameRenderer::FrameRenderer(Items items, int count, const RenderOptions& option
   }
 }
 
-Image FrameRenderer::draw(int frame) const {
+Image FrameRenderer::draw(int frame, bool labels) const {
   if (frame < 0 || frame >= count_) throw std::out_of_range("FrameRenderer::draw: no frame " + std::to_string(frame));
   const std::vector<RenderItem> items = items_(frame);
   check_items(items, shifts_.size(), frame);
@@ -170,7 +220,18 @@ Image FrameRenderer::draw(int frame) const {
     const geometry::Vertices V = (items[i].mesh.V * view_.transpose()).rowwise() + shifts_[i];
     rasteriser.draw(V, items[i].mesh.F, items[i].colours);
   }
-  return std::move(rasteriser).image();
+  Image image = std::move(rasteriser).image();
+  if (labels && !options_.labels.empty()) {
+    const Frame f = framing(options_, bounds_);
+    const int s = text_scale(options_);
+    for (std::size_t i = 0; i < options_.labels.size(); ++i) {
+      const double x = f.screen_x + (slot_centres_[i] - bounds_.center().x()) * f.scale;
+      const int width = 6 * s * static_cast<int>(options_.labels[i].size()) - s;
+      draw_text(image, static_cast<int>(std::lround(x)) - width / 2, 2 * s, options_.labels[i], Eigen::Vector3i(40, 40, 40), s);
+    }
+  }
+  if (options_.colour_bar.max > 0) draw_colour_bar(image, options_);
+  return image;
 }
 
 std::vector<Image> render_frames(const std::vector<std::vector<RenderItem>>& frames, const RenderOptions& options) {
@@ -188,7 +249,10 @@ Image render_rows(const std::vector<std::vector<RenderItem>>& rows, const Render
   Image sheet;
   sheet.width = options.width;
   sheet.height = 0;
-  for (const Image& image : render_frames(rows, options)) {
+  const FrameRenderer renderer([&rows](int t) { return rows[static_cast<std::size_t>(t)]; }, static_cast<int>(rows.size()),
+                               options);
+  for (int t = 0; t < renderer.num_frames(); ++t) {
+    const Image image = renderer.draw(t, t == 0);  // the labels head the columns
     sheet.rgb.insert(sheet.rgb.end(), image.rgb.begin(), image.rgb.end());
     sheet.height += image.height;
   }

@@ -240,6 +240,45 @@ TEST(Render, AnimatedGifHoldsEveryFrame) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.gif"});
 }
 
+// Issue 31, item 3: column labels above each slot, and a colour bar with its unit for heat maps,
+// the meshes framed beside it.
+TEST(Render, LabelsHeadTheSlotsAndTheColourBarShowsTheScale) {
+  RenderOptions o;
+  o.width = 300;
+  o.height = 150;
+  const std::vector<RenderItem> two = {{geometry::make_cube(), {}}, {geometry::make_cube(), {}}};
+  const Image plain = render(two, o);
+  o.labels = {"dt", "tstn"};
+  const Image labelled = render(two, o);
+  // The labels change the top band only, above each cube, and nothing below it.
+  int changed_top = 0, changed_below = 0;
+  for (int y = 0; y < o.height; ++y) {
+    for (int x = 0; x < o.width; ++x) {
+      if (plain.pixel(x, y) == labelled.pixel(x, y)) continue;
+      (y < 12 ? changed_top : changed_below) += 1;
+    }
+  }
+  EXPECT_GT(changed_top, 10);
+  EXPECT_EQ(changed_below, 0);
+  o.labels = {"one"};
+  EXPECT_THROW(render(two, o), InvalidInput);
+  o.labels.clear();
+  // The bar: red at its top, blue at its bottom, at the right edge; the cubes keep clear of it.
+  o.colour_bar.max = 0.05;
+  o.colour_bar.unit = "m";
+  const Image bar = render(two, o);
+  int left = -1;  // the bar's first column
+  for (int x = o.width / 2; x < o.width && left < 0; ++x) {
+    const Eigen::Vector3i top = bar.pixel(x, o.height / 4 + 2), bottom = bar.pixel(x, o.height - o.height / 4 - 2);
+    if (top(0) > 120 && top(2) < 30 && bottom(2) > 100 && bottom(0) < 30) left = x;  // dark red, dark blue
+  }
+  ASSERT_GE(left, 0) << "no column runs from red at the top to blue at the bottom";
+  for (int y = 0; y < o.height; ++y) {
+    for (int x = left - 3; x < left; ++x) EXPECT_EQ(bar.pixel(x, y), Eigen::Vector3i(255, 255, 255)) << x << " " << y;
+  }
+  EXPECT_NE(bar.rgb, plain.rgb);
+}
+
 // The frame counter's font draws inside the image and skips what falls outside.
 TEST(Render, TextIsDrawnInTheImage) {
   Image img;

@@ -532,6 +532,13 @@ TEST(Cli, RenderAContactSheet) {
   EXPECT_TRUE(contains(out_of_range.err, "frame 9 is out of range")) << out_of_range.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
   EXPECT_EQ(tstn({"render", a, "--frames", "1,x", "--out", (dir / "y.png").string()}).code, kBadArguments);
+  // Column labels: one an input.
+  const Result labelled = tstn({"render", a, a, "--labels", "truth,dt", "--width", "64", "--height", "32", "--out", png});
+  EXPECT_EQ(labelled.code, kSuccess) << labelled.err;
+  const Result miscounted = tstn({"render", a, a, "--labels", "truth", "--out", (dir / "z.png").string()});
+  EXPECT_EQ(miscounted.code, kBadArguments);
+  EXPECT_TRUE(contains(miscounted.err, "1 labels for 2 inputs")) << miscounted.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "z.png"));
 }
 
 // Issue 31, item 5: render --animate writes every frame of the longest input as a looping GIF,

@@ -41,11 +41,20 @@ struct RenderOptions {
   double gap = 0.15;            // space between side-by-side meshes, in metres
   Eigen::Vector3d background = Eigen::Vector3d(1.0, 1.0, 1.0);
   Eigen::Vector3d skin = Eigen::Vector3d(0.86, 0.72, 0.62);
+  // Drawn centred above each item's slot (a contact sheet: above its top row); empty: none, else
+  // one per item.
+  std::vector<std::string> labels;
+  // A heat map's scale, drawn at the right edge from 0 (blue) to `max` (red), in `unit`; the items
+  // are framed in the rest of the image. max <= 0: none.
+  struct ColourBar {
+    double max = 0.0;
+    std::string unit;
+  } colour_bar;
 };
 
 // Renders the items left to right, each centred on its own slot, with an orthographic camera.
-// Throws tstn::InvalidInput for an empty item list, a colour array of the wrong size, or an image
-// size outside [16, 8192].
+// Throws tstn::InvalidInput for an empty item list, a colour array of the wrong size, labels that
+// are not one an item, or an image size outside [16, 8192].
 Image render(const std::vector<RenderItem>& items, const RenderOptions& options = {});
 
 // The same items at several frames through one camera: frames[t][i] is item i at frame t. Each
@@ -65,8 +74,9 @@ class FrameRenderer {
   // Throws what render_frames throws.
   FrameRenderer(Items items, int count, const RenderOptions& options = {});
   int num_frames() const { return count_; }
-  // Throws std::out_of_range for a frame outside [0, num_frames()).
-  Image draw(int frame) const;
+  // Throws std::out_of_range for a frame outside [0, num_frames()). `labels`: draw
+  // RenderOptions::labels (a contact sheet draws them on its top row only).
+  Image draw(int frame, bool labels = true) const;
 
  private:
   Items items_;
@@ -74,6 +84,7 @@ class FrameRenderer {
   RenderOptions options_;
   Eigen::Matrix3d view_;
   std::vector<Eigen::RowVector3d> shifts_;  // each item's slot
+  std::vector<double> slot_centres_;        // each slot's middle, in the layout's x
   geometry::BoundingBox bounds_;
 };
 
