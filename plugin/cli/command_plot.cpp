@@ -67,13 +67,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
       }
       s.x.push_back(j["epoch"].get<double>());
       const double v = j[metric].get<double>();
-      s.y.push_back(v < 0 && metric.rfind("val_", 0) == 0 ? std::nan("") : v);  // -1: no validation
+      // -1: no validation. The RMSD in centimetres, the unit of the results tables.
+      s.y.push_back(v < 0 && metric.rfind("val_", 0) == 0 ? std::nan("") : metric == "val_rmsd" ? 100.0 * v : v);
     }
     series.push_back(std::move(s));
   }
   eval::PlotOptions o;
   o.title = vm["title"].as<std::string>().empty() ? metric : vm["title"].as<std::string>();
-  o.y_label = metric == "val_rmsd" ? "val_rmsd (m)" : metric;
+  o.y_label = metric == "val_rmsd" ? "val_rmsd (cm)" : metric;
   o.log_y = vm.count("log-y") > 0;
   o.width = vm["width"].as<int>();
   o.height = vm["height"].as<int>();
