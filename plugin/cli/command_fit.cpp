@@ -11,11 +11,9 @@
 #include "cli.h"
 #include "command.h"
 #include "input.h"
-#include "progress.h"
 #include "tstn/evaluation/report/heat_map.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/atomic_file.h"
-#include "tstn/geometry/core/log.h"
 #include "tstn/geometry/fitting/fit_template.h"
 #include "tstn/geometry/io/mesh_io.h"
 
@@ -101,13 +99,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
   require_distinct_files(vm, {"scan"}, {"out", "rest", "heat-map", "report"});
   geometry::mesh_format_from_path(out);  // refuse a bad extension before the work
   const geometry::Scan scan = geometry::read_scan(vm["scan"].as<std::string>(), scan_read_options_from(vm));
-  geometry::FitTemplateOptions fit_options = fit_options_from(vm);
-  Progress progress(context.err, "fit", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
-  fit_options.progress = [&progress](int done, int total, const std::string& stage) {
-    progress.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total), stage);
-  };
-  const geometry::FitTemplateResult r = geometry::fit_template(*body, scan, fit_options);
-  progress.finish();
+  const geometry::FitTemplateResult r = fit_with_progress(*body, scan, vm, context.err);
   std::vector<std::string> outputs{out};
   geometry::write_mesh(out, r.fitted);
   if (vm.count("rest")) {

@@ -151,12 +151,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   std::vector<LoadedInput> inputs;
   for (const std::string& source : vm["inputs"].as<std::vector<std::string>>()) inputs.push_back(load_input(source, {}));
   Eigen::VectorXd values;
-  eval::HeatScale scale;
+  eval::Colours colours;  // the heat map's, made once for every input and frame
   std::string values_path;
   if (vm.count("values")) {
     values_path = vm["values"].as<std::string>();
     values = read_values(values_path);
+    eval::HeatScale scale;
     if (vm.count("max-value")) scale.max = vm["max-value"].as<double>();
+    colours = eval::heat_colours(values, scale);
     // The bar shows the value drawn red: the given one, else the field's largest (heat_colours).
     options.colour_bar.max = scale.max > 0 ? scale.max : (values.size() > 0 ? values.maxCoeff() : 0.0);
     options.colour_bar.unit = vm["unit"].as<std::string>();
@@ -182,7 +184,7 @@ int run(const po::variables_map& vm, CommandContext& context) {
           throw InvalidInput("holds " + std::to_string(values.size()) + " values but the mesh has " +
                              std::to_string(item.mesh.V.rows()) + " vertices", {values_path});
         }
-        item.colours = eval::heat_colours(values, scale);
+        item.colours = colours;
       }
       items.push_back(std::move(item));
     }

@@ -81,13 +81,7 @@ geometry::Mesh read_identity(const std::string& path) {
 geometry::FitTemplateResult fitted_identity(const std::string& path, const geometry::BodyModel& body,
                                             const po::variables_map& vm, std::ostream& err) {
   const geometry::Scan scan = geometry::read_scan(path, scan_read_options_from(vm));
-  geometry::FitTemplateOptions options = fit_options_from(vm);
-  Progress progress(err, "fit", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
-  options.progress = [&progress](int done, int total, const std::string& stage) {
-    progress.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total), stage);
-  };
-  geometry::FitTemplateResult fit = geometry::fit_template(body, scan, options);
-  progress.finish();
+  geometry::FitTemplateResult fit = fit_with_progress(body, scan, vm, err);
   if (fit.report.poor) {
     throw InvalidInput("the body's template does not fit the scan: " + fit.report.problem, {path},
                        "run tstn fit on it with --heat-map to see where, check its units (--scan-scale) and up (--up), or pass "

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "tstn/geometry/bodies/load_body_model.h"
+#include "progress.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/core/log.h"
 #include "tstn/geometry/motion/random_motion.h"
 
 namespace tstn::cli {
@@ -91,6 +93,16 @@ geometry::FitTemplateOptions fit_options_from(const boost::program_options::vari
   o.refine = !vm.count("no-refine");
   if (vm.count("partial-scan")) o.report.poor_template_mean = std::numeric_limits<double>::infinity();
   return o;
+}
+
+geometry::FitTemplateResult fit_with_progress(const geometry::BodyModel& body, const geometry::Scan& scan,
+                                              const boost::program_options::variables_map& vm, std::ostream& err) {
+  geometry::FitTemplateOptions options = fit_options_from(vm);
+  Progress progress(err, "fit", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
+  options.progress = [&progress](int done, int total, const std::string& stage) {
+    progress.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total), stage);
+  };
+  return geometry::fit_template(body, scan, options);  // the bar's line ends as `progress` goes
 }
 
 Eigen::VectorXd beta_from(const std::string& text) {

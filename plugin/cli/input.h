@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ double floor_shift(const boost::program_options::variables_map& vm, const geomet
 void add_fit_options(boost::program_options::options_description& options);
 geometry::ScanReadOptions scan_read_options_from(const boost::program_options::variables_map& vm);
 geometry::FitTemplateOptions fit_options_from(const boost::program_options::variables_map& vm);
+// fit_template with those options, its stages shown as progress on `err` (silent below info).
+geometry::FitTemplateResult fit_with_progress(const geometry::BodyModel& body, const geometry::Scan& scan,
+                                              const boost::program_options::variables_map& vm, std::ostream& err);
 // "auto" (zero), "x", "-z", ... or "X,Y,Z" to the scan's up direction. Throws po::error.
 Eigen::Vector3d up_from(const std::string& text);
 
