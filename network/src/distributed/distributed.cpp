@@ -1,7 +1,10 @@
 // The one translation unit with c10d's headers.
 #include "tstn/network/distributed/distributed.h"
 
+#include <signal.h>
+
 #include <chrono>
+#include <csignal>
 #include <string>
 
 #include <torch/csrc/distributed/c10d/FileStore.hpp>
@@ -58,6 +61,12 @@ GlooProcessGroup::GlooProcessGroup(const DistributedOptions& options) : state_(s
                        std::to_string(options.world_size), {}, "give 0 <= --rank < --world-size");
   }
   if (!(options.timeout_seconds > 0)) throw InvalidInput("the distributed timeout must be positive");
+  // Gloo writes to its peers' sockets without MSG_NOSIGNAL: a write to a rank that has died raises
+  // SIGPIPE, whose default action kills this rank too before Gloo can report the lost peer.
+  // Python, where PyTorch usually runs, ignores SIGPIPE from the start; do the same unless the host
+  // program has chosen a handler.
+  struct sigaction current {};
+  if (sigaction(SIGPIPE, nullptr, &current) == 0 && current.sa_handler == SIG_DFL) std::signal(SIGPIPE, SIG_IGN);
   const auto timeout = std::chrono::milliseconds(static_cast<std::int64_t>(1000.0 * options.timeout_seconds));
   try {
     if (options.rendezvous.rfind("file:", 0) == 0) {

@@ -28,8 +28,10 @@ struct DistributedOptions {
 // The c10d process group over Gloo, joined at construction.
 class GlooProcessGroup final : public ProcessGroup {
  public:
-  // Joins the group. Throws tstn::InvalidInput for bad options and tstn::IoError naming the
-  // rendezvous when the other ranks do not all join within the timeout.
+  // Joins the group, and ignores SIGPIPE from then on unless the program has a handler for it (a
+  // write to a rank that died would otherwise kill this one). Throws tstn::InvalidInput for bad
+  // options and tstn::IoError naming the rendezvous when the other ranks do not all join within
+  // the timeout.
   explicit GlooProcessGroup(const DistributedOptions& options);
   ~GlooProcessGroup() override;
 
