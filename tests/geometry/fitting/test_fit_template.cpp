@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "fitting_body.h"
 #include "tstn/geometry/bodies/procedural_body.h"
@@ -165,8 +166,29 @@ TEST(FitTemplate, ALineIsFlaggedPoorNotPassedOff) {
   line.col(1) = Eigen::VectorXd::LinSpaced(1000, 0.0, 1.7);
   const FitTemplateResult r = fit_template(body(), make_scan(line, Vertices(), "line"));
   EXPECT_TRUE(r.report.poor);
-  EXPECT_NE(r.report.problem.find("from the scan on average"), std::string::npos) << r.report.problem;
+  // The body off the line, or the needle's shape, which no person has.
+  EXPECT_TRUE(r.report.problem.find("from the scan on average") != std::string::npos ||
+              r.report.problem.find("outside the procedural body's range") != std::string::npos)
+      << r.report.problem;
   EXPECT_GT(r.report.template_to_scan.mean, FitReportOptions{}.poor_template_mean);
+}
+
+// A sparse cloud of a body is a good fit: its template-to-scan distances are mostly the gaps between
+// the samples (every third vertex of the body, 2 mm of noise, once flagged "lies 3.3 cm from the
+// scan on average (limit 2 cm)" with 3 mm from scan to template).
+TEST(FitTemplate, ASparseCloudOfABodyIsNotFlaggedPoor) {
+  const Mesh rest = body().rest_mesh(Eigen::VectorXd());
+  Vertices sparse((rest.V.rows() + 2) / 3, 3);
+  for (Eigen::Index i = 0; i < sparse.rows(); ++i) sparse.row(i) = rest.V.row(3 * i);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (Eigen::Index i = 0; i < sparse.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) sparse(i, k) += noise(rng);
+  }
+  const FitTemplateResult r = fit_template(body(), make_scan(sparse, Vertices(), "sparse cloud"));
+  EXPECT_FALSE(r.report.poor) << r.report.problem;
+  EXPECT_LT(r.report.scan_to_template.mean, 0.006);
+  EXPECT_GT(r.report.template_to_scan.mean, FitReportOptions{}.poor_template_mean);  // the gaps alone
 }
 
 TEST(FitReport, AShapeOutsideTheBodysRangeIsPoor) {

@@ -24,7 +24,9 @@ struct FitReportOptions {
   double poor_coverage = 0.9;        // a coverage below this is poor
   // metres: a template-to-scan mean above this is poor. The mean, not a percentile: a scan's holes
   // put a few template vertices far from it (10 % of the surface missing puts 5 % beyond 6 cm), a
-  // line or a scan of part of the body puts many. Loosen it for a scan of one side or a torso.
+  // line or a scan of part of the body puts many. Loosen it for a scan of one side or a torso. A point
+  // cloud's limit adds its spacing (the median distance of a point to its nearest neighbour), which
+  // a vertex between the samples lies from them on a perfect fit.
   double poor_template_mean = 0.02;
   // A shape parameter farther than this share of its range outside BodyModel::shape_parameter_ranges
   // is poor.
