@@ -97,14 +97,16 @@ target_link_libraries(tstn_cli
 # a pose-copy, dt or cpst transfer runs there, and one by a network is handed to tstn-full. Not
 # installed: consumers link tstn::methods.
 add_library(tstn_methods_light STATIC
-  src/methods/default_model.cpp src/methods/network_unavailable.cpp src/methods/registry.cpp
-  src/methods/transfer_method.cpp)
+  src/methods/default_model.cpp src/methods/evaluate_methods.cpp src/methods/network_unavailable.cpp
+  src/methods/registry.cpp src/methods/transfer_method.cpp)
 target_include_directories(tstn_methods_light
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/methods)
 target_compile_definitions(tstn_methods_light PRIVATE
   TSTN_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
   TSTN_INSTALL_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tstn/models")
-target_link_libraries(tstn_methods_light PUBLIC tstn_cxx tstn::geometry_baselines PRIVATE tstn_warnings)
+target_link_libraries(tstn_methods_light PUBLIC tstn_cxx tstn::geometry_baselines tstn::evaluation_protocol
+  PRIVATE tstn_warnings)
+set_target_properties(tstn_methods_light PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # tstn is a light front that runs the light commands itself, and transfers by every method but the
 # networks, and execs tstn-full, beside it, for the others: `tstn --version`, `tstn info`, `tstn
@@ -114,6 +116,11 @@ target_link_libraries(tstn PRIVATE tstn_cli_core tstn_methods_light nlohmann_jso
 add_executable(tstn-full cli/main.cpp)
 target_link_libraries(tstn-full PRIVATE tstn_cli tstn_warnings)
 add_dependencies(tstn tstn-full)
+
+# The Python module: tstn._core without libtorch, tstn._network with it (plugin/python).
+if(TSTN_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Installation: headers, libraries, the tstn and tstn-bench binaries, the shipped model and a CMake
 # package, so that a consumer writes find_package(tstn CONFIG REQUIRED) and links tstn::tstn,

@@ -15,13 +15,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::vector<fs::path>& added_folders() {
+  static std::vector<fs::path> folders;
+  return folders;
+}
+
+}  // namespace
+
 std::vector<fs::path> model_folders() {
   std::vector<fs::path> folders = {fs::path(TSTN_SOURCE_MODELS_DIR), fs::path(TSTN_INSTALL_MODELS_DIR)};
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) folders.push_back(exe.parent_path().parent_path() / "share" / "tstn" / "models");
+  folders.insert(folders.end(), added_folders().begin(), added_folders().end());
   return folders;
 }
+
+void add_model_folder(const fs::path& folder) { added_folders().push_back(folder); }
+
+namespace {
 
 // "procedural" -> ("procedural", "2000") (its default resolution), "procedural:3000" -> ("procedural",
 // "3000"); "makehuman:/a/b" -> ("makehuman", "").

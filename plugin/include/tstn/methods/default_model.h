@@ -12,6 +12,13 @@ namespace tstn {
 // The default model file, or an empty path when none is found.
 std::filesystem::path default_model_path();
 
+// The folders searched, in order: the source tree's, the configured installation's, the one beside
+// the running executable's prefix, then those added by add_model_folder.
+std::vector<std::filesystem::path> model_folders();
+// Adds a folder to search last: a host whose executable is not tstn's (the Python module, whose
+// executable is python3) names the share/tstn/models of its own installation.
+void add_model_folder(const std::filesystem::path& folder);
+
 // Every shipped model file (*.pt) in the first models folder above that exists, sorted by name;
 // empty when there is none. $TSTN_MODEL is not a folder and is not listed.
 std::vector<std::filesystem::path> shipped_model_paths();
