@@ -6,6 +6,7 @@ option(TSTN_NETWORK_ONLY
   "Build only the targets that need nothing but Eigen and libtorch: geometry core and mesh, and the network model, inference, training and (with Gloo) distributed targets (for a CUDA libtorch on a GPU machine)"
   OFF)
 option(TSTN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSTN_PYTHON "Build the Python module tstn (pybind11, numpy; plugin/python, docs/python.md)" ON)
 option(TSTN_SANITIZE
   "Build the targets without libtorch (geometry, evaluation, the methods without the network, the CGAL and PCL adapters), their tests, the network model library and the fuzz targets, under AddressSanitizer and UndefinedBehaviorSanitizer (needs clang; scripts/sanitize.sh)"
   OFF)

@@ -38,6 +38,24 @@ if(NOT TSTN_NETWORK_ONLY AND NOT TSTN_SANITIZE)
   message(STATUS "tstn: CGAL ${CGAL_VERSION}, PCL ${PCL_VERSION}, Boost ${Boost_VERSION}")
 endif()
 
+# The Python module (plugin/python): pybind11 finds the interpreter and its headers through CMake's
+# FindPython (Debian's python3-dev and pybind11-dev). The Debian interpreter comes first, since
+# Debian's python3-numpy and python3-pytest are installed for it, whatever else is on PATH (a pyenv);
+# -DPython_EXECUTABLE=... picks another.
+if(TSTN_PYTHON AND NOT TSTN_NETWORK_ONLY AND NOT TSTN_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "tstn: the Python module needs pybind11 (apt install pybind11-dev python3-dev); "
+                        "configure with -DTSTN_PYTHON=OFF to build without it")
+  endif()
+  message(STATUS "tstn: Python ${Python_VERSION}, pybind11 ${pybind11_VERSION}")
+endif()
+
 if(TSTN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -17,19 +17,21 @@ build="${TSTN_BUILD_DIR:-$root/build}"
 # Every dependency comes from Debian 12. libopenblas0-pthread matters: without it libtorch runs on
 # the reference netlib BLAS, about ten times slower (docs/design.md). libgloo-dev holds the headers of the
 # Gloo transport behind libtorch's c10d process groups (data-parallel training). GNU time measures
-# the peak memory of the commands the benchmarks run (tstn bench transfer, startup).
+# the peak memory of the commands the benchmarks run (tstn bench transfer, startup). pybind11,
+# Python's headers and numpy build the Python module (plugin/python, docs/python.md).
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libtorch-dev libopenblas0-pthread libgloo-dev
   libcgal-dev libpcl-dev libflann-dev libboost-program-options-dev
   nlohmann-json3-dev zlib1g-dev libpng-dev libgif-dev libtinygltf-dev
   libgtest-dev libgmock-dev time python3
+  pybind11-dev python3-dev python3-numpy
   clang libclang-rt-14-dev
 )
 # The test command also runs the PyTorch twin of `tstn bench network --twin`, which checks that the
 # C++ network has the twin's architecture (scripts/test_bench.sh). It is a yardstick, never a
-# dependency of tstn.
-[ "$mode" = test ] && packages+=(python3-torch python3-numpy)
+# dependency of tstn. pytest runs the Python module's tests (tests/plugin/python).
+[ "$mode" = test ] && packages+=(python3-torch python3-pytest)
 # The test command also checks the .glb that tstn writes with Khronos's glTF-Validator, from npm
 # (scripts/test_formats.sh); node and npm come from Debian where the machine has no node of its own.
 if [ "$mode" = test ] && ! command -v npm >/dev/null; then packages+=(nodejs npm); fi

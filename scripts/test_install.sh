@@ -53,4 +53,28 @@ awk -v w="$worst" 'BEGIN { exit !(w != "" && w < 5) }' || { echo "fit_scan: wors
 for out in out-fit out-cgal out-pcl; do
   test "$(ls "$work/$out" | wc -l)" -eq "$(ls "$work/motion" | wc -l)" || { echo "$out: not one frame per motion frame" >&2; exit 1; }
 done
+# The installed Python module, from the prefix alone: it imports without libtorch and transfers, and
+# agrees with the installed tstn.
+python=$(sed -n 's/^Python_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+pydir=$(sed -n 's/^TSTN_PYTHON_INSTALL_DIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+if [ -n "$python" ] && [ -n "$pydir" ]; then
+  "$tstn" transfer --method dt --identity "$work/identity.off" --source-rest "$work/source_rest.off" \
+    --motion "$work/motion" --out "$work/out-cli" -q
+  PYTHONPATH="$prefix/$pydir" "$python" - "$work" <<'PY'
+import sys
+import tstn
+work = sys.argv[1]
+assert tstn.__file__.startswith(work), tstn.__file__
+assert not any("libtorch" in line for line in open("/proc/self/maps")), "import tstn loaded libtorch"
+out = tstn.transfer(work + "/identity.off", work + "/motion", "dt", source_rest=work + "/source_rest.off")
+check = tstn.compare(out, work + "/out-cli", max_rmsd=1e-9)
+assert check["within"], check["summary"]
+# Relocated, it still finds the shipped models: beside its own installation, not python3's.
+import pathlib
+models = str((pathlib.Path(work) / "prefix" / "share" / "tstn" / "models").resolve())
+assert models in tstn._core.model_folders(), tstn._core.model_folders()
+assert (pathlib.Path(models) / "tstn-procedural.pt").is_file()
+print("installed Python module: ok,", tstn.__file__)
+PY
+fi
 echo "install and examples: ok"

@@ -116,6 +116,32 @@ set_tests_properties(cli.bad_option_exits_2 cli.missing_file_exits_1 cli.demo PR
 add_test(NAME cli.front
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_front.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/front-test)
 set_tests_properties(cli.front PROPERTIES LABELS integration TIMEOUT 300)
+# The Python module (plugin/python) with pytest: each test file one ctest test, against the built
+# tstn command. Bytecode and pytest's cache stay out of the source tree.
+if(TARGET tstn_python_core)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE tstn_pytest_missing
+    OUTPUT_QUIET ERROR_QUIET)
+  if(tstn_pytest_missing)
+    message(STATUS "tstn: no pytest or numpy for ${Python_EXECUTABLE}; the Python tests are left out "
+                   "(apt install python3-pytest python3-numpy)")
+    # CI (TSTN_CI=1, as .ci/run sets it) installs them: there their absence fails instead.
+    if("$ENV{TSTN_CI}" STREQUAL "1")
+      add_test(NAME python.pytest_missing COMMAND sh -c
+        "echo 'no pytest or numpy for ${Python_EXECUTABLE} under TSTN_CI=1, where setup.sh installs them' >&2; exit 1")
+    endif()
+  else()
+    file(GLOB tstn_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/python/test_*.py)
+    foreach(test_file ${tstn_python_tests})
+      get_filename_component(test_name ${test_file} NAME_WE)
+      add_test(NAME python.${test_name}
+        COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(python.${test_name} PROPERTIES LABELS "integration;python" TIMEOUT 600
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;TSTN_BIN=$<TARGET_FILE:tstn>;TSTN_SHARED_DATA_DEFAULT=${TSTN_SHARED_DATA_DEFAULT}")
+    endforeach()
+  endif()
+endif()
+
 # The .glb through Khronos's glTF-Validator and the .npz through numpy.
 add_test(NAME cli.formats
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_formats.sh $<TARGET_FILE:tstn> ${CMAKE_CURRENT_BINARY_DIR}/formats-test)
