@@ -8,3 +8,13 @@ install(TARGETS tstn-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The PyTorch twin (tstn bench network --twin), a yardstick script found beside tstn-bench.
 configure_file(pytorch_twin.py ${PROJECT_BINARY_DIR}/plugin/pytorch_twin.py COPYONLY)
 install(PROGRAMS pytorch_twin.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tstn)
+# The Python module's benchmark (tstn bench python), found the same way, run by the interpreter the
+# module was built for.
+configure_file(bench_python.py ${PROJECT_BINARY_DIR}/plugin/bench_python.py COPYONLY)
+install(PROGRAMS bench_python.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tstn)
+if(TSTN_PYTHON)
+  target_compile_definitions(tstn-bench PRIVATE TSTN_PYTHON_EXECUTABLE="${Python_EXECUTABLE}"
+    TSTN_PYTHON_INSTALL_DIR="${TSTN_PYTHON_INSTALL_DIR}")
+else()
+  target_compile_definitions(tstn-bench PRIVATE TSTN_PYTHON_EXECUTABLE="python3" TSTN_PYTHON_INSTALL_DIR="")
+endif()

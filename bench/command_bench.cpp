@@ -44,7 +44,7 @@ using Clock = BenchClock;
 void describe(po::options_description& options, po::positional_options_description& positional) {
   options.add_options()
       ("suite", po::value<std::string>()->default_value("bodies"),
-       "what to measure: bodies, network, evaluation, distributed, transfer, startup or fitting")
+       "what to measure: bodies, network, evaluation, distributed, transfer, startup, fitting or python")
       ("data", po::value<std::string>()->default_value("../shared/data"),
        "the shared data folder (MakeHuman and CMU mocap); figures that need it are skipped without it")
       ("repeats", po::value<int>()->default_value(200), "timed runs for the medians (network: at most 10, 3 at width 1024)")
@@ -54,10 +54,10 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("vertices", po::value<std::string>()->default_value("2000,6890"), "network: template sizes N, comma-separated")
       ("widths", po::value<std::string>()->default_value("128,1024"), "network: decoder widths, comma-separated")
       ("twin", po::bool_switch(), "network: run the PyTorch twin (bench/pytorch_twin.py) beside each configuration")
-      ("python", po::value<std::string>(), "network --twin: the Python with torch (default: python3, else /usr/bin/python3)")
+      ("python", po::value<std::string>(), "network --twin: the Python with torch (default: python3, else /usr/bin/python3); python: the interpreter of the module (default: the one it was built for)")
       ("micro", po::bool_switch(), "network: also time Conv1d against channels-last Linear, and AdaIN's fused form")
       ("breakdown", po::bool_switch(), "network: time a training step's phases at the last size and width")
-      ("frames", po::value<int>()->default_value(1000), "transfer: frames of the transferred sequence")
+      ("frames", po::value<int>()->default_value(1000), "transfer, python: frames of the transferred sequence")
       ("sizes", po::value<std::string>()->default_value("2000,6890"), "transfer: template sizes (cpu, paper); fitting: the procedural body's sizes without the shared data");
   positional.add("suite", 1);
 }
@@ -441,6 +441,46 @@ int network_suite(const po::variables_map& vm, CommandContext& context) {
   return kSuccess;
 }
 
+// The Python module's figures: bench/bench_python.py, found beside tstn-bench as the twin is, with
+// the module of this build (build/python) or of this installation on its path.
+int python_suite(const po::variables_map& vm, CommandContext& context) {
+  const fs::path exe = fs::path(tstn_executable()).parent_path();
+  fs::path script;
+  for (const fs::path& p : {exe / "bench_python.py", exe.parent_path() / "share" / "tstn" / "bench_python.py"}) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) script = p;
+  }
+  if (script.empty()) {
+    throw Error("the Python benchmark's script is not installed", {(exe / "bench_python.py").string()},
+                "rebuild or reinstall tstn (the build copies bench/bench_python.py beside tstn-bench)");
+  }
+  const fs::path module_path = exe.parent_path() / "python";
+  const fs::path installed = exe.parent_path() / TSTN_PYTHON_INSTALL_DIR;
+  const char* old = std::getenv("PYTHONPATH");
+  const std::string path = module_path.string() + ":" + installed.string() + (old ? std::string(":") + old : "");
+  const std::string python = vm.count("python") ? vm["python"].as<std::string>() : TSTN_PYTHON_EXECUTABLE;
+  const std::vector<std::string> argv = {"/usr/bin/env", "PYTHONPATH=" + path, python, script.string(), "--tstn",
+                                         (exe / "tstn").string(), "--frames", std::to_string(vm["frames"].as<int>()),
+                                         "--repeats", std::to_string(std::min(vm["repeats"].as<int>(), 21)),
+                                         "--threads", std::to_string(vm["threads"].as<int>()), "--data",
+                                         vm["data"].as<std::string>()};
+  const ChildCost run = run_measured(argv);
+  if (run.status != 0) throw Error("the Python benchmark failed:\n" + run.output, {script.string()});
+  std::string text = run.output;
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  // Its figures are the last line it printed, the report for people the lines before.
+  const std::size_t last = text.rfind('\n');
+  const nlohmann::json figures = nlohmann::json::parse(text.substr(last == std::string::npos ? 0 : last + 1), nullptr, false);
+  if (figures.is_discarded() || !figures.is_object()) {
+    throw Error("the Python benchmark's output is not its JSON figures:\n" + run.output, {script.string()});
+  }
+  Report report(context.out, "python", vm["json"].as<bool>(), vm["threads"].as<int>());
+  report.text() << text.substr(0, last == std::string::npos ? 0 : last) << "\n";
+  for (const auto& [key, value] : figures.items()) report.figure(key, value);
+  report.finish();
+  return kSuccess;
+}
+
 int run(const po::variables_map& vm, CommandContext& context) {
   const std::string suite = vm["suite"].as<std::string>();
   if (suite == "bodies") return bodies(vm, context);
@@ -450,13 +490,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   if (suite == "transfer") return transfer_suite(vm, context);
   if (suite == "startup") return startup_suite(vm, context);
   if (suite == "fitting") return fitting_suite(vm, context);
-  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer, startup, fitting)");
+  if (suite == "python") return python_suite(vm, context);
+  throw po::invalid_option_value("suite " + suite + " (known: bodies, network, evaluation, distributed, transfer, startup, fitting, python)");
 }
 
 }  // namespace
 
 Command bench_command() {
-  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer|startup|fitting] [--data DIR] [--json]"};
+  return {"bench", "print speed and memory figures (medians)", describe, run, "[bodies|network|evaluation|distributed|transfer|startup|fitting|python] [--data DIR] [--json]"};
 }
 
 }  // namespace tstn::cli

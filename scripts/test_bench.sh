@@ -6,7 +6,7 @@
 #   network's parameter count (the same architecture); without it, the bench says how to install it
 #   and goes on;
 # - `bench transfer --json` times every method's transfer and one evaluate column as children, and
-#   `bench startup --json` the light commands;
+#   `bench startup --json` the light commands; `bench python --json` the Python module's figures;
 # - `bench fitting --json`, without the shared data, fits the procedural body to its three known-answer
 #   scans within 8 mm and compares transfers from the fitted and the true identity (within 5 mm);
 # - bad options get an error that names them.
@@ -57,6 +57,18 @@ for scan in ("clean", "noise_holes", "cloud"):
         sys.exit(f"{scan}: {figures[scan]}")
 if not figures["transfer"]["dt"]["from_fit_mm"] < 5:
     sys.exit(f"transfer: {figures['transfer']}")
+PY
+
+# The Python module's figures, at a toy length: import without libtorch, a round trip, and dt from
+# Python against the C++ call, each figure a number (issue 32's targets are docs/python.md's).
+"$tstn" bench python --data "$work/no-data" --frames 60 --repeats 1 --json > "$work/python.json"
+/usr/bin/python3 - "$work/python.json" <<'PY' || fail "bench python's figures: $(head -c 3000 "$work/python.json")"
+import json, math, sys
+f = json.load(open(sys.argv[1]))["figures"]
+assert f["import_loads_libtorch"] is False, f
+for key in ("import_ms", "numpy_import_ms", "round_trip_ms", "dt_cpp_s", "dt_python_s", "dt_python_over_cpp"):
+    assert isinstance(f[key], (int, float)) and math.isfinite(f[key]) and f[key] > 0, (key, f)
+assert f["round_trip_vertices"] > 10000 and f["frames"] == 60, f
 PY
 
 set +e
