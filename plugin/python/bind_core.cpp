@@ -28,6 +28,7 @@
 #include "tstn/geometry/io/mesh_io.h"
 #include "tstn/geometry/io/sequence_io.h"
 #include "tstn/geometry/mesh/validate_mesh.h"
+#include "tstn/geometry/motion/joint_map.h"
 #include "tstn/geometry/motion/motion_source.h"
 
 namespace tstn::python {
@@ -517,7 +518,8 @@ void define_body(py::module_& m) {
       "load_motion",
       [](const std::filesystem::path& source_path, const py::object& body_arg, const py::object& beta, double fps,
          double seconds,
-         double speed, int max_frames, int first_frame, bool keep_reference_frame) {
+         double speed, int max_frames, int first_frame, bool keep_reference_frame,
+         const std::optional<std::string>& joint_map, double bvh_unit) {
         const std::string source = source_path.string();
         geometry::MotionSourceOptions options;
         options.fps = fps;
@@ -526,6 +528,8 @@ void define_body(py::module_& m) {
         options.max_frames = max_frames;
         options.first_frame = first_frame;
         options.keep_reference_frame = keep_reference_frame;
+        options.bvh_unit = bvh_unit;
+        if (joint_map) options.joint_map = geometry::read_joint_map(*joint_map);
         std::optional<Body> body;
         auto get_body = [&]() -> const geometry::BodyModel& {
           if (!body) body = body_from(body_arg);  // a mesh sequence needs none
@@ -539,6 +543,7 @@ void define_body(py::module_& m) {
       py::arg("source"), py::arg("body") = py::none(), py::arg("beta") = py::none(), py::kw_only(),
       py::arg("fps") = 30.0, py::arg("seconds") = 2.0, py::arg("speed") = 1.0, py::arg("max_frames") = 0,
       py::arg("first_frame") = 0, py::arg("keep_reference_frame") = false,
+      py::arg("joint_map") = std::optional<std::string>(), py::arg("bvh_unit") = 0.0,
       "A motion as a sequence: a clip (walk, run, ...), random:SEED, a .bvh or AMASS .npz posed on the body with "
       "shape beta, or a mesh sequence read as it is.");
 }

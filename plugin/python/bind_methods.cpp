@@ -14,6 +14,7 @@
 #include "convert.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/core/error.h"
+#include "tstn/geometry/motion/joint_map.h"
 #include "tstn/geometry/motion/motion_source.h"
 #include "tstn/methods/default_model.h"
 #include "tstn/methods/evaluate_methods.h"
@@ -54,6 +55,8 @@ struct MotionArgs {
   int frames = 0;
   double fps = 30.0;
   bool keep_reference_frame = false;
+  std::string joint_map;  // a 'BODY_JOINT SOURCE_JOINT' file over the guessed map (mocap), or empty
+  double bvh_unit = 0.0;  // metres per BVH unit; 0 guesses it
 };
 
 geometry::MeshSequence transfer(const py::object& identity_arg, const py::object& motion_arg, const std::string& name,
@@ -96,6 +99,8 @@ geometry::MeshSequence transfer(const py::object& identity_arg, const py::object
       posing.max_frames = motion_args.frames;
       posing.fps = motion_args.fps;
       posing.keep_reference_frame = motion_args.keep_reference_frame;
+      posing.bvh_unit = motion_args.bvh_unit;
+      if (!motion_args.joint_map.empty()) posing.joint_map = geometry::read_joint_map(motion_args.joint_map);
       motion = std::make_shared<const geometry::MeshSequence>(geometry::load_motion_sequence(
           source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); },
           source_beta, posing));
@@ -184,9 +189,10 @@ void define_methods(py::module_& m) {
            const py::object& source_rest, const py::object& source_beta, const std::string& model,
            const std::string& device, int stride, const std::optional<double>& smoothing, bool per_frame_rest,
            int threads, int decimate, double seconds, int frames, double fps, bool keep_reference_frame,
-           const py::object& progress) {
+           const std::optional<std::string>& joint_map, double bvh_unit, const py::object& progress) {
           return transfer(identity, motion, name, body, source_rest, source_beta, model, device, stride, smoothing,
-                          per_frame_rest, threads, decimate, MotionArgs{seconds, frames, fps, keep_reference_frame},
+                          per_frame_rest, threads, decimate,
+                          MotionArgs{seconds, frames, fps, keep_reference_frame, joint_map.value_or(""), bvh_unit},
                           progress);
         },
         py::arg("identity"), py::arg("motion"), py::arg("method") = "dt", py::kw_only(),
@@ -194,7 +200,8 @@ void define_methods(py::module_& m) {
         py::arg("model") = "", py::arg("device") = "cpu", py::arg("stride") = 0,
         py::arg("smoothing") = std::optional<double>(), py::arg("per_frame_rest") = false, py::arg("threads") = 0,
         py::arg("decimate") = 0, py::arg("seconds") = 3.0, py::arg("frames") = 0, py::arg("fps") = 30.0,
-        py::arg("keep_reference_frame") = false, py::arg("progress") = py::none());
+        py::arg("keep_reference_frame") = false, py::arg("joint_map") = std::optional<std::string>(),
+        py::arg("bvh_unit") = 0.0, py::arg("progress") = py::none());
   m.def(
       "add_model_folder", [](const std::string& folder) { add_model_folder(folder); }, py::arg("folder"),
       "Searches `folder` for the shipped models after the others (the installation's share/tstn/models).");

@@ -241,6 +241,7 @@ void raise(const py::handle& type, const Error& e) {
   instance.attr("line") = e.where().line < 0 ? py::object(py::none()) : py::object(py::int_(e.where().line));
   instance.attr("frame") = e.where().frame < 0 ? py::object(py::none()) : py::object(py::int_(e.where().frame));
   instance.attr("hint") = e.hint();
+  // OSError's `filename` stays unset: set, it replaces the message in str() with "[Errno None] ...".
   PyErr_SetObject(type.ptr(), instance.ptr());
 }
 

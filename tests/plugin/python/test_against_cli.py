@@ -129,3 +129,15 @@ def test_the_makehuman_body_agrees_with_tstn_body(tmp_path, shared_data, run_cli
     cli = tstn.read_mesh(tmp_path / "mh.ply")
     assert max_abs(cli.vertices, mh.rest([0.5, -0.5]).vertices) == 0.0
     np.testing.assert_array_equal(cli.faces, mh.faces)
+
+
+def test_mocap_agrees_with_tstn_animate(tmp_path, shared_data, body, run_cli):
+    bvh = shared_data / "mocap" / "cmu" / "01_01.bvh"
+    run_cli("animate", "--motion", bvh, "--frames", "20", "-o", tmp_path / "cli")
+    cli = tstn.read_sequence(tmp_path / "cli")
+    mine = tstn.load_motion(bvh, body, max_frames=20)
+    assert len(mine) == len(cli) == 20
+    assert max_abs(mine.vertices, cli.vertices) == 0.0
+    # The reference frame kept, as --keep-reference-frame keeps it: another first frame.
+    kept = tstn.load_motion(bvh, body, max_frames=20, keep_reference_frame=True)
+    assert max_abs(kept[0], mine[0]) > 0.05
