@@ -153,17 +153,12 @@ int run(const po::variables_map& vm, CommandContext& context) {
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }
-  if (info.needs_body_parts) {
-    const geometry::BodyModel& b = need_body(name + " needs the body's parts");
-    options.part_labels = b.part_labels();
-    options.part_parents = b.skeleton().parents;
-  }
-  const TransferMethod::Ptr method = create_method(name, options);
-  if (method->needs_source_rest()) {
-    method->set_source_rest(vm.count("source-rest") ? geometry::read_mesh(vm["source-rest"].as<std::string>())
-                                                    : need_body(name + " needs the source's rest mesh (--source-rest MESH)")
-                                                          .rest_mesh(source_beta));
-  }
+  const TransferMethod::Ptr method = create_method_on_body(
+      name, options, need_body,
+      info.needs_source_rest && vm.count("source-rest")
+          ? std::optional<geometry::Mesh>(geometry::read_mesh(vm["source-rest"].as<std::string>()))
+          : std::nullopt,
+      source_beta, "--source-rest MESH");
   Progress progress(context.err, "transfer", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
   method->set_progress([&progress](std::size_t done, std::size_t total) { progress.update(done, total); });
   const TransferResult result = method->transfer(identity, motion);

@@ -113,17 +113,12 @@ geometry::MeshSequence transfer(const py::object& identity_arg, const py::object
     throw InvalidInput("the identity and the motion are both bare arrays, so no faces are known",
                        {}, "give the identity as a tstn.Mesh or the motion as a tstn.Sequence");
   }
-  if (info.needs_body_parts) {
-    const geometry::BodyModel& b = need_body(name + " needs the body's parts");
-    options.part_labels = b.part_labels();
-    options.part_parents = b.skeleton().parents;
-  }
-  const TransferMethod::Ptr method = create_method(name, options);
-  if (method->needs_source_rest()) {
-    method->set_source_rest(source_rest_arg.is_none()
-                                ? need_body(name + " needs the source's rest mesh (source_rest=)").rest_mesh(source_beta)
-                                : mesh_from(source_rest_arg, "source_rest", motion->F));
-  }
+  const TransferMethod::Ptr method = create_method_on_body(
+      name, options, need_body,
+      !info.needs_source_rest || source_rest_arg.is_none()
+          ? std::nullopt
+          : std::optional<geometry::Mesh>(mesh_from(source_rest_arg, "source_rest", motion->F)),
+      source_beta, "source_rest=");
   return interruptible(progress, [&](const Report& report) {
     method->set_progress(report);
     return method->transfer(*identity, *motion).sequence;

@@ -212,6 +212,23 @@ TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& 
   return entry(name).make(options);
 }
 
+TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
+                                          const std::optional<geometry::Mesh>& source_rest,
+                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option) {
+  if (method_info(name).needs_body_parts) {
+    const geometry::BodyModel& b = body(name + " needs the body's parts");
+    options.part_labels = b.part_labels();
+    options.part_parents = b.skeleton().parents;
+  }
+  TransferMethod::Ptr method = create_method(name, options);
+  if (method->needs_source_rest()) {
+    method->set_source_rest(source_rest ? *source_rest
+                                        : body(name + " needs the source's rest mesh (" + source_rest_option + ")")
+                                              .rest_mesh(source_beta));
+  }
+  return method;
+}
+
 TransferMethod::Ptr create_method_from_spec(const std::string& spec, MethodOptions options) {
   const auto colon = spec.find(':');
   if (colon != std::string::npos) options.model = spec.substr(colon + 1);

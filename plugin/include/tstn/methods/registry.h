@@ -8,11 +8,13 @@
 // not beat pose-copy has learnt nothing.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tstn/geometry/baselines/contact_preserving_transfer.h"
+#include "tstn/geometry/bodies/body_model.h"
 #include "tstn/methods/transfer_method.h"
 
 namespace tstn {
@@ -61,6 +63,17 @@ int configure_network_runtime(int threads);
 
 // Creates a method. Throws tstn::InvalidInput for an unknown name, listing the known ones.
 TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& options = {});
+
+// `name` set up for a transfer on a body's template, as `tstn transfer` and the Python module set one
+// up: the body's parts when the method needs them (MethodInfo::needs_body_parts), then the source's
+// rest mesh when it needs one (`source_rest` when given, else the body's rest with `source_beta`).
+// `body(why)` gives the body and is called only when one is needed; `why` ("dt needs the source's
+// rest mesh (--source-rest MESH)") is for its error. `source_rest_option` names how a caller gives
+// the rest mesh, for that message. Throws what create_method and `body` throw.
+using BodyFor = std::function<const geometry::BodyModel&(const std::string& why)>;
+TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
+                                          const std::optional<geometry::Mesh>& source_rest,
+                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option);
 
 // "name" or "name:model-file" (as `tstn evaluate` takes methods): the name, and the model in
 // options.model when given.
