@@ -386,7 +386,7 @@ void define_mesh(py::module_& m) {
           "vertices",
           [](const MeshSequence& s) {
             py::array out = stacked_frames(s);
-            py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+            make_read_only(out);
             return out;
           },
           "[T, V, 3] float64: a new array, read-only, since writing it would not reach the sequence (the frames "

@@ -201,18 +201,28 @@ Body body_from(const py::handle& body, int decimate) {
                      type_name(body));
 }
 
-py::array view(const double* data, Eigen::Index rows, const py::handle& owner, bool writable) {
-  py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(rows), py::ssize_t{3}},
-              {static_cast<py::ssize_t>(3 * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))}, data, owner);
-  if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+void make_read_only(py::array& array) {
+  py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+}
+
+namespace {
+
+template <typename T>
+py::array rows_view(const T* data, Eigen::Index rows, const py::handle& owner, bool writable) {
+  py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(rows), py::ssize_t{3}},
+              {static_cast<py::ssize_t>(3 * sizeof(T)), static_cast<py::ssize_t>(sizeof(T))}, data, owner);
+  if (!writable) make_read_only(a);
   return a;
 }
 
+}  // namespace
+
+py::array view(const double* data, Eigen::Index rows, const py::handle& owner, bool writable) {
+  return rows_view(data, rows, owner, writable);
+}
+
 py::array view(const int* data, Eigen::Index rows, const py::handle& owner, bool writable) {
-  py::array a(py::dtype::of<int>(), {static_cast<py::ssize_t>(rows), py::ssize_t{3}},
-              {static_cast<py::ssize_t>(3 * sizeof(int)), static_cast<py::ssize_t>(sizeof(int))}, data, owner);
-  if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
+  return rows_view(data, rows, owner, writable);
 }
 
 py::array stacked_frames(const geometry::MeshSequence& sequence) {

@@ -66,6 +66,8 @@ bool is_sequence(const py::handle& object);
 // A read-only or writable [rows, 3] view of a row-major buffer that `owner` keeps alive.
 py::array view(const double* data, Eigen::Index rows, const py::handle& owner, bool writable);
 py::array view(const int* data, Eigen::Index rows, const py::handle& owner, bool writable);
+// Clears the array's writable flag.
+void make_read_only(py::array& array);
 // A new [T, V, 3] array holding every frame.
 py::array stacked_frames(const geometry::MeshSequence& sequence);
 

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "tstn/geometry/core/parallel_for.h"
-#include "tstn/geometry/mesh/kd_tree.h"
 
 namespace tstn::geometry {
 namespace {
@@ -29,23 +28,6 @@ std::string centimetres(double m) {
   out.precision(3);
   out << 100.0 * m << " cm";
   return out.str();
-}
-
-// The median distance from a cloud's point to its nearest other point: how far the surface between
-// the samples lies from the nearest one, at most (0 for fewer than two points).
-double cloud_spacing(const Vertices& points) {
-  if (points.rows() < 2) return 0.0;
-  const KdTree tree(points);
-  std::vector<double> nearest(static_cast<std::size_t>(points.rows()));
-  parallel_for(points.rows(), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-    std::vector<KdTree::Neighbour> two;
-    for (std::ptrdiff_t j = begin; j < end; ++j) {
-      tree.k_nearest(points.row(j).transpose(), 2, two);
-      nearest[static_cast<std::size_t>(j)] = std::sqrt(two.back().squared_distance);
-    }
-  }, 512);
-  std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
-  return nearest[nearest.size() / 2];
 }
 
 }  // namespace
@@ -84,7 +66,7 @@ FitReport fit_report(const Mesh& fitted, const Scan& scan, const SurfaceSearch& 
   } else {
     // A cloud's samples lie apart: a template vertex between them is up to about their spacing from
     // the nearest one even on a perfect fit, so a sparse cloud's limit grows by its spacing.
-    const double spacing = scan.is_point_cloud() ? cloud_spacing(scan.points) : 0.0;
+    const double spacing = search.cloud_spacing();
     const double limit = o.poor_template_mean + spacing;
     if (r.template_to_scan.mean > limit) {
       r.poor = true;

@@ -1,8 +1,11 @@
 #include "tstn/geometry/fitting/surface_search.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "tstn/geometry/bodies/internal/cgal_mesh_ops.h"
+#include "tstn/geometry/core/parallel_for.h"
 #include "tstn/geometry/mesh/closest_point_on_triangle.h"
 #include "tstn/geometry/mesh/edges.h"
 #include "tstn/geometry/mesh/kd_tree.h"
@@ -56,6 +59,20 @@ SurfaceSearch::SurfaceSearch(const Scan& scan) : points_(scan.points), normals_(
 }
 
 SurfaceSearch::~SurfaceSearch() = default;
+
+double SurfaceSearch::cloud_spacing() const {
+  if (!cloud_ || points_.rows() < 2) return 0.0;
+  std::vector<double> nearest(static_cast<std::size_t>(points_.rows()));
+  parallel_for(points_.rows(), [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    std::vector<KdTree::Neighbour> two;
+    for (std::ptrdiff_t j = begin; j < end; ++j) {
+      cloud_->k_nearest(points_.row(j).transpose(), 2, two);
+      nearest[static_cast<std::size_t>(j)] = std::sqrt(two.back().squared_distance);
+    }
+  }, 512);
+  std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(nearest.size() / 2), nearest.end());
+  return nearest[nearest.size() / 2];
+}
 
 SurfaceHit SurfaceSearch::closest(const Eigen::Vector3d& q) const {
   SurfaceHit hit;

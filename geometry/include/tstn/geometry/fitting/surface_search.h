@@ -35,6 +35,9 @@ class SurfaceSearch {
 
   SurfaceHit closest(const Eigen::Vector3d& q) const;
   bool is_point_cloud() const { return faces_.rows() == 0; }
+  // A cloud's spacing: the median distance from a point to its nearest other point (0 for a mesh,
+  // and for fewer than two points).
+  double cloud_spacing() const;
 
  private:
   Vertices points_, normals_;
