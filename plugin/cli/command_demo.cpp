@@ -96,7 +96,9 @@ void transfer_step(const geometry::DatasetReader& reader, const geometry::Datase
   tstn_options.model = model_path.string();
   geometry::MeshSequence result;
   try {
-    result = create_method("tstn", tstn_options)->transfer(reader.rest_mesh(val), motion).sequence;
+    const auto method = create_method("tstn", tstn_options);
+    method->set_source_rest(reader.rest_mesh(0));  // the dataset knows the source's rest: no fit needed
+    result = method->transfer(reader.rest_mesh(val), motion).sequence;
   } catch (const InvalidInput& e) {
     // A procedural template rebuilt on another machine could differ from the one the model knows.
     o << "  transfer:  skipped: " << e.what() << "\n";

@@ -37,8 +37,11 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("stride", po::value<int>()->default_value(0), "networks: frames between windows (0: half a window)")
       ("smooth", po::value<double>()->default_value(0.0, "0"),
        "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off)")
-      ("per-frame-rest", "carry-source networks: estimate the source's rest from each frame alone, as in training "
-       "(default: once, from frames spread over the whole motion)")
+      ("per-frame-rest", "carry-source networks trained on the estimate: estimate the source's rest from each frame "
+       "alone, as in training (default: once for the motion; a model trained with --given-rest takes the dataset's "
+       "source rest, which dt and cpst are given too)")
+      ("estimate-rest", "carry-source networks: estimate the source's rest once, from frames spread over the whole "
+       "motion, instead of taking the dataset's (what a motion without its rest gets)")
       ("title", po::value<std::string>()->default_value("Table 1: shape and motion transfer"), "the table's title")
       ("json", "print the table as JSON instead of Markdown");
   positional.add("methods", -1);
@@ -86,6 +89,10 @@ int run(const po::variables_map& vm, CommandContext& context) {
   method_options.stride = vm["stride"].as<int>();
   method_options.smoothing = vm["smooth"].as<double>();
   method_options.per_frame_rest = vm.count("per-frame-rest") > 0;
+  method_options.estimate_source_rest = vm.count("estimate-rest") > 0;
+  if (method_options.per_frame_rest && method_options.estimate_source_rest) {
+    throw po::error("--per-frame-rest and --estimate-rest are two ways to estimate the rest: give one");
+  }
   eval::EvaluationOptions options;
   options.splits = parse_splits(vm["splits"].as<std::string>());
   options.pairs = vm["pairs"].as<int>();

@@ -42,6 +42,9 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("residual-bound", po::value<double>()->default_value(0.03, "0.03"), "skinned: the largest residual per coordinate, metres")
       ("no-pose-estimate", "skinned: start from the identity rotation instead of the per-part Kabsch estimate")
       ("carry-source", "skinned: carry the source's own motion (its soft tissue, its timing); the rotations pose only the difference between the identity and the source's estimated rest")
+      ("given-rest", "carry-source: train on the dataset's source rest instead of its estimate; the model then takes "
+       "the source's rest wherever it is known (a dataset's, --source-rest, a motion posed on --body), and elsewhere "
+       "refines its estimate by fitting the body's skinning to the motion")
       ("global-hidden", po::value<int>()->default_value(1024), "E_t global: first layer size")
       ("lstm-hidden", po::value<int>()->default_value(256), "E_t global: LSTM size")
       ("lstm-layers", po::value<int>()->default_value(3), "E_t global: LSTM layers")
@@ -112,6 +115,11 @@ network::NetworkOptions network_options(const po::variables_map& vm, int num_ver
     net.residual_bound = vm["residual-bound"].as<double>();
     net.pose_estimate = vm.count("no-pose-estimate") == 0;
     net.carry_source = vm.count("carry-source") > 0;
+    net.given_source_rest = vm.count("given-rest") > 0;
+  }
+  if (vm.count("given-rest") && !vm.count("carry-source")) {
+    throw po::error("--given-rest trains a carry-source model on the source's true rest: add --carry-source "
+                    "(and --output skinned)");
   }
   return net;
 }

@@ -40,7 +40,9 @@ void describe(po::options_description& options, po::positional_options_descripti
       ("joint-map", po::value<std::string>(), "mocap: 'BODY_JOINT SOURCE_JOINT' lines over the guessed joint map")
       ("keep-reference-frame", "BVH: keep frame 0 when it is a reference pose held before the take (CMU's T-pose; "
        "dropped by default, with a note)")
-      ("source-rest", po::value<std::string>(), "dt, cpst: the moving body's rest mesh (default: the body's, from --source-beta)")
+      ("source-rest", po::value<std::string>(), "the moving body's rest mesh: dt and cpst need it, and networks trained "
+       "with --given-rest (the shipped procedural model) take it instead of fitting it (default: the body's at "
+       "--source-beta, for a motion posed on it; dt and cpst take that for a mesh sequence too)")
       ("source-beta", po::value<std::string>()->default_value(""), "shape of the body that performs a clip or mocap")
       ("body", po::value<std::string>(), "the body for clips, mocap and cpst's body parts (default: the model's)")
       ("decimate", po::value<int>(), "its decimation (default: the model's)")
@@ -54,8 +56,11 @@ void describe(po::options_description& options, po::positional_options_descripti
        "networks: the correction to the pose low-passed over time, Gaussian sigma in frames (0: off; default: 0 "
        "for carry-source models such as the shipped ones, 2 for others and with --per-frame-rest, 0 for an "
        "identity with another vertex count than the motion's)")
-      ("per-frame-rest", "carry-source networks: estimate the source's rest from each frame alone, as in training "
-       "(default: once, from frames spread over the whole motion)")
+      ("per-frame-rest", "carry-source networks trained on the estimate: estimate the source's rest from each frame "
+       "alone, as in training (default: once, from frames spread over the whole motion; a model trained with "
+       "--given-rest takes --source-rest or the body's for a motion posed on it, and fits it otherwise)")
+      ("estimate-rest", "carry-source networks: estimate the source's rest once from the motion even where it is "
+       "known (--source-rest, a motion posed on --body)")
       ("threads", po::value<int>()->default_value(0), "intra-op threads (0: all cores)")
       ("device", po::value<std::string>()->default_value("cpu"), "networks: cpu, cuda, cuda:N or auto");
   add_fit_options(options);
@@ -107,6 +112,10 @@ int run(const po::variables_map& vm, CommandContext& context) {
   options.stride = vm["stride"].as<int>();
   if (vm.count("smooth")) options.smoothing = vm["smooth"].as<double>();
   options.per_frame_rest = vm.count("per-frame-rest") > 0;
+  options.estimate_source_rest = vm.count("estimate-rest") > 0;
+  if (options.per_frame_rest && options.estimate_source_rest) {
+    throw po::error("--per-frame-rest and --estimate-rest are two ways to estimate the rest: give one");
+  }
   std::string body_spec;
   int decimate = vm.count("decimate") ? vm["decimate"].as<int>() : 0;
   if (info.is_network) {
@@ -136,8 +145,14 @@ int run(const po::variables_map& vm, CommandContext& context) {
   motion_options.seconds = vm["seconds"].as<double>();
   motion_options.keep_reference_frame = vm.count("keep-reference-frame") > 0;
   if (vm.count("joint-map")) motion_options.joint_map = geometry::read_joint_map(vm["joint-map"].as<std::string>());
+  bool posed_on_body = false;  // a clip or mocap, posed by tstn on the body at source_beta: its rest is known
   const geometry::MeshSequence motion = geometry::load_motion_sequence(
-      source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); }, source_beta,
+      source,
+      [&]() -> const geometry::BodyModel& {
+        posed_on_body = true;
+        return need_body("posing the motion " + source);
+      },
+      source_beta,
       motion_options);
 
   geometry::Mesh identity;
@@ -153,12 +168,30 @@ int run(const po::variables_map& vm, CommandContext& context) {
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }
-  const TransferMethod::Ptr method = create_method_on_body(
-      name, options, need_body,
-      info.needs_source_rest && vm.count("source-rest")
-          ? std::optional<geometry::Mesh>(geometry::read_mesh(vm["source-rest"].as<std::string>()))
-          : std::nullopt,
-      source_beta, "--source-rest MESH");
+  std::optional<geometry::Mesh> source_rest;
+  if (vm.count("source-rest") && (info.needs_source_rest || info.is_network)) {
+    const std::string file = vm["source-rest"].as<std::string>();
+    source_rest = geometry::read_mesh(file);
+    if (source_rest->num_vertices() != motion.num_vertices() || source_rest->F.rows() != motion.F.rows() ||
+        source_rest->F != motion.F) {
+      throw InvalidInput(source_rest->num_vertices() != motion.num_vertices()
+                             ? "the source rest has " + std::to_string(source_rest->num_vertices()) +
+                                   " vertices and the motion " + std::to_string(motion.num_vertices())
+                             : "the source rest's faces differ from the motion's",
+                         {file}, "give the moving body's rest in the motion's topology (the same template)");
+    }
+  }
+  const TransferMethod::Ptr method = create_method_on_body(name, options, need_body, source_rest, source_beta,
+                                                           "--source-rest MESH", posed_on_body);
+  if (source_rest && info.is_network) {
+    method->prepare();
+    if (!method->uses_source_rest()) {
+      log::warn("--source-rest is not used: ", vm.count("estimate-rest") ? "--estimate-rest fits the rest instead"
+                                                                          : "the model was not trained on the source's "
+                                                                            "true rest (tstn train --given-rest) and "
+                                                                            "estimates it");
+    }
+  }
   Progress progress(context.err, "transfer", Progress::stderr_is_terminal(), log::level() > log::Level::kInfo);
   method->set_progress([&progress](std::size_t done, std::size_t total) { progress.update(done, total); });
   const TransferResult result = method->transfer(identity, motion);

@@ -39,13 +39,14 @@ py::dict info_dict(const MethodInfo& info) {
 }
 
 MethodOptions method_options(const std::string& model, const std::string& device, int stride,
-                             const std::optional<double>& smoothing, bool per_frame_rest) {
+                             const std::optional<double>& smoothing, bool per_frame_rest, bool estimate_rest) {
   MethodOptions options;
   options.model = model;
   options.device = device;
   options.stride = stride;
   options.smoothing = smoothing;
   options.per_frame_rest = per_frame_rest;
+  options.estimate_source_rest = estimate_rest;
   return options;
 }
 
@@ -62,10 +63,11 @@ struct MotionArgs {
 geometry::MeshSequence transfer(const py::object& identity_arg, const py::object& motion_arg, const std::string& name,
                                 const py::object& body_arg, const py::object& source_rest_arg,
                                 const py::object& source_beta_arg, const std::string& model, const std::string& device,
-                                int stride, const std::optional<double>& smoothing, bool per_frame_rest, int threads,
-                                int decimate, const MotionArgs& motion_args, const py::object& progress) {
+                                int stride, const std::optional<double>& smoothing, bool per_frame_rest,
+                                bool estimate_rest, int threads, int decimate, const MotionArgs& motion_args,
+                                const py::object& progress) {
   const MethodInfo& info = method_info(name);
-  MethodOptions options = method_options(model, device, stride, smoothing, per_frame_rest);
+  MethodOptions options = method_options(model, device, stride, smoothing, per_frame_rest, estimate_rest);
   configure_network_runtime(threads);
   std::optional<Body> body;
   if (!body_arg.is_none()) body = body_from(body_arg, decimate);
@@ -86,6 +88,7 @@ geometry::MeshSequence transfer(const py::object& identity_arg, const py::object
   // tstn.Sequence is used in place, not copied.
   std::shared_ptr<const geometry::Mesh> identity;
   std::shared_ptr<const geometry::MeshSequence> motion;
+  bool posed_on_body = false;  // a clip or mocap posed here on the body at source_beta: its rest is known
   if (!(motion_args.fps > 0) || !std::isfinite(motion_args.fps)) throw InvalidInput("fps must be a positive number");
   if (motion_args.frames < 0) throw InvalidInput("frames must be 0 (all) or more");
   if (py::isinstance<py::array>(motion_arg)) {
@@ -102,7 +105,11 @@ geometry::MeshSequence transfer(const py::object& identity_arg, const py::object
       posing.bvh_unit = motion_args.bvh_unit;
       if (!motion_args.joint_map.empty()) posing.joint_map = geometry::read_joint_map(motion_args.joint_map);
       motion = std::make_shared<const geometry::MeshSequence>(geometry::load_motion_sequence(
-          source, [&]() -> const geometry::BodyModel& { return need_body("posing the motion " + source); },
+          source,
+          [&]() -> const geometry::BodyModel& {
+            posed_on_body = true;
+            return need_body("posing the motion " + source);
+          },
           source_beta, posing));
     } else {
       motion = borrow_sequence(motion_arg, "motion", {}, motion_args.fps);
@@ -113,12 +120,14 @@ geometry::MeshSequence transfer(const py::object& identity_arg, const py::object
     throw InvalidInput("the identity and the motion are both bare arrays, so no faces are known",
                        {}, "give the identity as a tstn.Mesh or the motion as a tstn.Sequence");
   }
-  const TransferMethod::Ptr method = create_method_on_body(
-      name, options, need_body,
-      !info.needs_source_rest || source_rest_arg.is_none()
+  // As tstn transfer: the rest given, else (for a network trained on the true rest) the body's for a
+  // motion posed on it; dt and cpst take the body's rest at source_beta for any motion.
+  const std::optional<geometry::Mesh> source_rest =
+      source_rest_arg.is_none() || !(info.needs_source_rest || info.is_network)
           ? std::nullopt
-          : std::optional<geometry::Mesh>(mesh_from(source_rest_arg, "source_rest", motion->F)),
-      source_beta, "source_rest=");
+          : std::optional<geometry::Mesh>(mesh_from(source_rest_arg, "source_rest", motion->F));
+  const TransferMethod::Ptr method =
+      create_method_on_body(name, options, need_body, source_rest, source_beta, "source_rest=", posed_on_body);
   return interruptible(progress, [&](const Report& report) {
     method->set_progress(report);
     return method->transfer(*identity, *motion).sequence;
@@ -144,7 +153,7 @@ py::tuple evaluate(const std::string& dataset, const std::vector<std::string>& m
                      const std::vector<std::string>& splits, int pairs, int frames, std::uint64_t seed, bool contacts,
                      const std::string& heat_maps, int heat_map_triples, double heat_max, const std::string& title,
                      const std::string& device, int stride, const std::optional<double>& smoothing, bool per_frame_rest,
-                     int threads, const py::object& progress) {
+                     bool estimate_rest, int threads, const py::object& progress) {
   configure_network_runtime(threads);
   eval::EvaluationOptions options;
   options.splits = splits_from(splits);
@@ -159,7 +168,7 @@ py::tuple evaluate(const std::string& dataset, const std::vector<std::string>& m
   std::vector<MethodSpec> specs;
   for (const auto& m : methods) specs.push_back(parse_method_spec(m));
   if (specs.empty()) specs = default_method_specs();
-  const MethodOptions method = method_options("", device, stride, smoothing, per_frame_rest);
+  const MethodOptions method = method_options("", device, stride, smoothing, per_frame_rest, estimate_rest);
   const eval::EvaluationResult result = interruptible(progress, [&](const Report& report) {
     options.progress = [&report](std::size_t done, std::size_t total, const std::string&) { report(done, total); };
     const eval::EvaluationProtocol protocol(dataset, options);
@@ -183,17 +192,19 @@ void define_methods(py::module_& m) {
         [](const py::object& identity, const py::object& motion, const std::string& name, const py::object& body,
            const py::object& source_rest, const py::object& source_beta, const std::string& model,
            const std::string& device, int stride, const std::optional<double>& smoothing, bool per_frame_rest,
-           int threads, int decimate, double seconds, int frames, double fps, bool keep_reference_frame,
-           const std::optional<std::string>& joint_map, double bvh_unit, const py::object& progress) {
+           bool estimate_rest, int threads, int decimate, double seconds, int frames, double fps,
+           bool keep_reference_frame, const std::optional<std::string>& joint_map, double bvh_unit,
+           const py::object& progress) {
           return transfer(identity, motion, name, body, source_rest, source_beta, model, device, stride, smoothing,
-                          per_frame_rest, threads, decimate,
+                          per_frame_rest, estimate_rest, threads, decimate,
                           MotionArgs{seconds, frames, fps, keep_reference_frame, joint_map.value_or(""), bvh_unit},
                           progress);
         },
         py::arg("identity"), py::arg("motion"), py::arg("method") = "dt", py::kw_only(),
         py::arg("body") = py::none(), py::arg("source_rest") = py::none(), py::arg("source_beta") = py::none(),
         py::arg("model") = "", py::arg("device") = "cpu", py::arg("stride") = 0,
-        py::arg("smoothing") = std::optional<double>(), py::arg("per_frame_rest") = false, py::arg("threads") = 0,
+        py::arg("smoothing") = std::optional<double>(), py::arg("per_frame_rest") = false,
+        py::arg("estimate_rest") = false, py::arg("threads") = 0,
         py::arg("decimate") = 0, py::arg("seconds") = 3.0, py::arg("frames") = 0, py::arg("fps") = 30.0,
         py::arg("keep_reference_frame") = false, py::arg("joint_map") = std::optional<std::string>(),
         py::arg("bvh_unit") = 0.0, py::arg("progress") = py::none());
@@ -224,7 +235,7 @@ void define_methods(py::module_& m) {
   m.def("evaluate_json", &evaluate, py::arg("dataset"), py::arg("methods"), py::arg("splits"), py::arg("pairs"),
         py::arg("frames"), py::arg("seed"), py::arg("contacts"), py::arg("heat_maps"), py::arg("heat_map_triples"),
         py::arg("heat_max"), py::arg("title"), py::arg("device"), py::arg("stride"), py::arg("smoothing"), py::arg("per_frame_rest"),
-        py::arg("threads"), py::arg("progress"));
+        py::arg("estimate_rest"), py::arg("threads"), py::arg("progress"));
 }
 
 }  // namespace tstn::python

@@ -86,6 +86,7 @@ Example DatasetExamples::get(geometry::Split split, std::size_t index) const {
   const float* id = w.identity_motion < 0 ? reader_->rest(w.target)
                                           : reader_->frames(w.target, w.identity_motion, w.identity_frame, 1);
   e.identity = centre_frames(view(id, 1, N)[0]);
+  e.source_rest = centre_frames(view(reader_->rest(w.source), 1, N)[0]);
   return e;
 }
 

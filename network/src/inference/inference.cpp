@@ -76,6 +76,14 @@ int checked_stride(const NetworkOptions& o, const geometry::Vertices& identity, 
                        "the motion must have the template's connectivity");
   }
   check_smoothing(options.smoothing);
+  if (o.carry_source && options.given_source_rest.size() > 0) {
+    if (options.given_source_rest.rows() != motion.num_vertices() || options.given_source_rest.cols() != 3) {
+      throw InvalidInput("the source rest has " + std::to_string(options.given_source_rest.rows()) +
+                             " vertices and the motion " + std::to_string(motion.num_vertices()), {},
+                         "give the source's rest in the motion's topology, or none to estimate it");
+    }
+    if (!options.given_source_rest.allFinite()) throw InvalidInput("the source rest has NaN or infinite coordinates");
+  }
   if (options.smoothing != 0.0 && identity.rows() != motion.num_vertices()) {
     throw InvalidInput("smoothing needs the identity to have the motion's vertices (it has " +
                            std::to_string(identity.rows()) + ", the motion " + std::to_string(motion.num_vertices()) + ")",
@@ -110,7 +118,9 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   frames = frames - centroids;
   if (F < T) frames = torch::cat({frames, frames.slice(0, F - 1, F).expand({T - F, frames.size(1), 3})});
   const int64_t padded = frames.size(0);
-  const torch::Tensor id = centre_frames(to_tensor(identity, torch::kFloat32)).unsqueeze(0).to(device);
+  const torch::Tensor id_uncentred = to_tensor(identity, torch::kFloat32);
+  const torch::Tensor id_centroid = id_uncentred.mean(0, true);  // [1, 3]
+  const torch::Tensor id = (id_uncentred - id_centroid).unsqueeze(0).to(device);
 
   std::vector<int64_t> starts;
   for (int64_t s = 0; s + T <= padded; s += stride) starts.push_back(s);
@@ -126,7 +136,9 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
   torch::Tensor total = torch::zeros({padded, 1, 1});
   const int per_batch = windows_per_batch(o, Nid, options);
   torch::Tensor source_rest;  // [N, 3], or undefined: each frame's own
-  if (o.carry_source && options.source_rest == SourceRestEstimate::kSequence) {
+  if (o.carry_source && options.given_source_rest.size() > 0) {
+    source_rest = to_tensor(options.given_source_rest, torch::kFloat32);
+  } else if (o.carry_source && options.source_rest == SourceRestEstimate::kSequence) {
     // On the CPU: the estimate moves only the frames it picks to the model's device.
     source_rest = generator->estimate_source_rest(frames.slice(0, 0, F));
   }
@@ -145,7 +157,14 @@ geometry::MeshSequence transfer_sequence(Generator generator, const geometry::Ve
     if (options.progress) options.progress(end, starts.size());
   }
   const torch::Tensor blended = (sum / total).slice(0, 0, F);
-  const torch::Tensor out = smooth_correction(blended, frames.slice(0, 0, F), options.smoothing) + centroids;
+  torch::Tensor out = smooth_correction(blended, frames.slice(0, 0, F), options.smoothing) + centroids;
+  if (source_rest.defined()) {
+    // Placed as deformation transfer places its result: the source's centroid moved by what the
+    // identity's rest centroid lies from the source's rest's, so that a taller identity stands on
+    // the floor the source stands on instead of sinking into it. An estimated rest lies in the
+    // template's frame, as the body's rest that deformation transfer takes by default does.
+    out = out + (id_centroid - source_rest.to(torch::kCPU, torch::kFloat32).mean(0, true)).unsqueeze(0);
+  }
   geometry::MeshSequence result;
   result.fps = motion.fps;
   result.F = o.pose_pool == PosePool::kNone ? motion.F : geometry::Faces();

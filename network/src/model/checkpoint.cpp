@@ -116,7 +116,7 @@ geometry::Faces faces_from_tensor(const torch::Tensor& faces, int num_vertices, 
 
 void write_checkpoint_header(torch::serialize::OutputArchive& archive, CheckpointInfo info, const geometry::Faces& faces,
                              const Generator& generator) {
-  info.schema = kCheckpointSchema;
+  info.schema = info.network.given_source_rest ? kGivenRestSchema : kPlainCheckpointSchema;
   info.checksum.clear();
   const torch::Tensor faces_tensor = to_tensor(faces);
   // The checksum line goes last, so the text without it is what encode writes without it.

@@ -31,6 +31,7 @@ std::string encode_checkpoint_info(const CheckpointInfo& info) {
     s << "num_joints=" << o.num_joints << "\nresidual_bound=" << o.residual_bound
       << "\npose_estimate=" << (o.pose_estimate ? 1 : 0) << "\n";
     if (o.carry_source) s << "carry_source=1\nshape_components=" << o.shape_components << "\n";
+    if (o.given_source_rest) s << "given_source_rest=1\n";
   }
   if (!info.training_checksum.empty()) s << "training_checksum=" << info.training_checksum << "\n";
   // Last, so that the text the checksum covers is this text without its final line.
@@ -77,6 +78,11 @@ CheckpointInfo decode_checkpoint_info(const std::string& text, const std::string
       o.pose_estimate = get("pose_estimate") == "1";
       o.carry_source = kv.count("carry_source") && kv["carry_source"] == "1";
       if (o.carry_source) o.shape_components = std::stoi(get("shape_components"));
+      o.given_source_rest = kv.count("given_source_rest") && kv["given_source_rest"] == "1";
+      if (o.given_source_rest && info.schema < kGivenRestSchema) {
+        throw ModelError("the checkpoint says given_source_rest under schema " + std::to_string(info.schema) +
+                             ", which has no such field", {file}, "the file is damaged: restore it or train again");
+      }
     }
     info.step = std::stoll(get("step"));
     info.epoch = std::stoi(get("epoch"));

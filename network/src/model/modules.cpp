@@ -225,6 +225,20 @@ torch::Tensor GeneratorImpl::forward(const torch::Tensor& pose_in, const torch::
   return forward_parts(pose_in, identity_in, source_rest).vertices;
 }
 
+namespace {
+
+// M of F frames spread evenly: the first and the last, and M - 2 between (frame 0 alone for M = 1).
+torch::Tensor spread_frames(int64_t F, int64_t M, const torch::Device& device) {
+  return torch::round(torch::linspace(0, static_cast<double>(F - 1), M, torch::kFloat64)).to(torch::kInt64).to(device);
+}
+
+}  // namespace
+
+std::vector<std::int64_t> GeneratorImpl::rig_parents() const {
+  const auto parents = rig_parents_.to(torch::kCPU).contiguous();
+  return {parents.data_ptr<std::int64_t>(), parents.data_ptr<std::int64_t>() + parents.numel()};
+}
+
 torch::Tensor GeneratorImpl::estimate_source_rest(const torch::Tensor& frames) const {
   if (!options_.carry_source) throw InvalidInput("only a carry_source generator estimates the source's rest");
   require_rig();
@@ -232,11 +246,16 @@ torch::Tensor GeneratorImpl::estimate_source_rest(const torch::Tensor& frames) c
     throw InvalidInput("the source rest estimate takes frames [F, " + std::to_string(options_.num_vertices) +
                        ", 3], got " + internal::shape_string(frames));
   }
-  const int64_t F = frames.size(0), M = std::min(F, kSourceRestFrames);
-  // Frames 0, ..., F - 1 spread evenly: the first and the last, and M - 2 between (frame 0 alone for M = 1).
-  const auto picked = torch::round(torch::linspace(0, static_cast<double>(F - 1), M, torch::kFloat64)).to(torch::kInt64);
-  const auto Y = frames.index_select(0, picked.to(frames.device())).to(rig_rest_.device(), rig_rest_.scalar_type());
-  return fit_shared_rest_shape(Y, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+  const int64_t F = frames.size(0);
+  const auto Y = frames.index_select(0, spread_frames(F, std::min(F, kSourceRestFrames), frames.device()))
+                     .to(rig_rest_.device(), rig_rest_.scalar_type());
+  const auto by_pairs = fit_shared_rest_shape(Y, rig_rest_, rig_shape_basis_, {rig_pair_index_, rig_pair_weight_});
+  // A model trained on the true rest wants an estimate as near it as can be had: the pair fit,
+  // refined through the skinning. One trained on the pair fit keeps the estimate it learned on.
+  if (!options_.given_source_rest) return by_pairs;
+  const auto some = spread_frames(Y.size(0), std::min(Y.size(0), kSkinningFitFrames), Y.device());
+  return refine_rest_by_skinning(Y.index_select(0, some), by_pairs, rig_rest_, rig_shape_basis_,
+                                 {rig_weights_, rig_regressor_, rig_parents()});
 }
 
 void GeneratorImpl::require_rig() const {
@@ -336,9 +355,7 @@ GeneratorOutput GeneratorImpl::skin(const torch::Tensor& pose_in, const torch::T
                                     const torch::Tensor& given_source_rest) {
   // The identity's rest posed by the head's rotations, plus the bounded residual.
   const int64_t B = pose_in.size(0), T = pose_in.size(1), N = pose_in.size(2), J = options_.num_joints;
-  const auto parents_tensor = rig_parents_.to(torch::kCPU).contiguous();
-  const std::vector<std::int64_t> parents(parents_tensor.data_ptr<std::int64_t>(),
-                                          parents_tensor.data_ptr<std::int64_t>() + parents_tensor.numel());
+  const std::vector<std::int64_t> parents = rig_parents();
   require_rig();
   const auto pose_frames = pose_in.reshape({B * T, N, 3});
   torch::Tensor source_rest;

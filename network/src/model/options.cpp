@@ -48,8 +48,9 @@ void NetworkOptions::validate() const {
                          std::to_string(shape_components));
     }
     if (!carry_source && shape_components != 0) throw InvalidInput("shape_components is for carry_source only");
-  } else if (num_joints != 0 || carry_source || shape_components != 0) {
-    throw InvalidInput("num_joints, carry_source and shape_components are for output=skinned only");
+    if (!carry_source && given_source_rest) throw InvalidInput("given_source_rest is for carry_source only");
+  } else if (num_joints != 0 || carry_source || shape_components != 0 || given_source_rest) {
+    throw InvalidInput("num_joints, carry_source, shape_components and given_source_rest are for output=skinned only");
   }
   if (global_hidden < 1 || lstm_hidden < 1 || lstm_layers < 1 || pointwise_hidden < 1) {
     throw InvalidInput("hidden sizes and layer counts must be positive");

@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include "tstn/geometry/core/error.h"
+#include "tstn/network/model/skinning.h"
 #include "shape_string.h"
 
 namespace tstn::network {
@@ -135,6 +136,48 @@ torch::Tensor fit_shared_rest_shape(const torch::Tensor& frames, const torch::Te
     beta = beta + gauss_newton_step(JtJ, Jtr);
   }
   return template_rest + torch::matmul(beta, basis.t()).reshape({Y.size(1), 3});
+}
+
+torch::Tensor refine_rest_by_skinning(const torch::Tensor& frames, const torch::Tensor& start,
+                                      const torch::Tensor& template_rest, const torch::Tensor& basis,
+                                      const SkinningModel& skinning, int steps) {
+  torch::NoGradGuard no_grad;
+  const auto Y = frames.detach();
+  if (Y.dim() != 3 || Y.size(0) == 0 || Y.size(2) != 3 || template_rest.dim() != 2 ||
+      template_rest.size(0) != Y.size(1) || !start.sizes().equals(template_rest.sizes()) || basis.dim() != 2 ||
+      basis.size(0) != 3 * Y.size(1)) {
+    throw InvalidInput("the skinning rest fit takes frames [M, N, 3], a start and a template [N, 3] and a basis [3 N, K], "
+                       "got " + internal::shape_string(Y) + ", " + internal::shape_string(start) + ", " +
+                       internal::shape_string(template_rest) + " and " + internal::shape_string(basis));
+  }
+  const int64_t M = Y.size(0), N = Y.size(1), K = basis.size(1);
+  const int64_t J = static_cast<int64_t>(skinning.parents.size());
+  if (skinning.weights.dim() != 2 || skinning.weights.size(0) != N || skinning.weights.size(1) != J ||
+      skinning.regressor.dim() != 2 || skinning.regressor.size(0) != J || skinning.regressor.size(1) != N) {
+    throw InvalidInput("the skinning rest fit needs weights [" + std::to_string(N) + ", J] and a regressor [J, " +
+                       std::to_string(N) + "] for J = " + std::to_string(J) + " parents, got " +
+                       internal::shape_string(skinning.weights) + " and " + internal::shape_string(skinning.regressor));
+  }
+  const auto centred = [](const torch::Tensor& x) { return x - x.mean(-2, true); };
+  const auto target = centred(Y);
+  const auto beta0 = torch::matmul(basis.t(), (start - template_rest).reshape({3 * N, 1})).reshape({K});  // orthonormal
+  const auto start_rotations = local_rotations(part_rotations(start, Y, skinning.weights, skinning.parents), skinning.parents);
+  torch::AutoGradMode grad(true);
+  auto beta = beta0.clone().requires_grad_(true);
+  auto r6 = rotation_to_6d(start_rotations).clone().requires_grad_(true);
+  torch::optim::Adam optimizer({beta, r6}, torch::optim::AdamOptions(kSkinningFitRate));
+  for (int it = 0; it < steps; ++it) {
+    optimizer.zero_grad();
+    const auto rest = template_rest + torch::matmul(basis, beta.unsqueeze(1)).reshape({N, 3});
+    const auto joints = torch::matmul(skinning.regressor, rest);
+    const auto posed = skin_vertices(rest.unsqueeze(0).expand({M, N, 3}), joints.unsqueeze(0).expand({M, J, 3}),
+                                     rotation_from_6d(r6), skinning.weights, skinning.parents);
+    const auto loss = (centred(posed) - target).pow(2).sum(-1).mean();
+    loss.backward();
+    optimizer.step();
+  }
+  torch::NoGradGuard none;
+  return template_rest + torch::matmul(basis, beta.detach().unsqueeze(1)).reshape({N, 3});
 }
 
 }  // namespace tstn::network

@@ -47,6 +47,9 @@ void require_same(const NetworkOptions& a, const NetworkOptions& b, const std::s
     differ("another residual bound or pose estimate", "", "different ones");
   }
   if (a.carry_source != b.carry_source) differ("carry_source", a.carry_source ? "on" : "off", b.carry_source ? "on" : "off");
+  if (a.given_source_rest != b.given_source_rest) {
+    differ("given_source_rest", a.given_source_rest ? "on" : "off", b.given_source_rest ? "on" : "off");
+  }
   if (a.shape_components != b.shape_components) {
     differ("a shape basis of column count", std::to_string(a.shape_components), std::to_string(b.shape_components));
   }
@@ -139,19 +142,37 @@ void Trainer::require_finite(const char* what, double value) const {
   }
 }
 
-std::array<torch::Tensor, 3> Trainer::next_batch() const {
+namespace {
+
+// A given_source_rest model's example must carry its source's rest, [N, 3].
+const torch::Tensor& checked_rest(const Example& e, int64_t N) {
+  if (!e.source_rest.defined() || e.source_rest.dim() != 2 || e.source_rest.size(0) != N || e.source_rest.size(1) != 3) {
+    std::ostringstream got;
+    if (e.source_rest.defined()) got << e.source_rest.sizes(); else got << "none";
+    throw InvalidInput("a given_source_rest model trains on each example's source rest [" + std::to_string(N) +
+                           ", 3], and this example source gave " + got.str(),
+                       {}, "fill Example::source_rest in ExampleSource::get, or train without --given-rest");
+  }
+  return e.source_rest;
+}
+
+}  // namespace
+
+std::array<torch::Tensor, 4> Trainer::next_batch() const {
   const std::size_t n = source_->size(geometry::Split::kTrain);
-  std::vector<torch::Tensor> poses, identities, targets;
+  std::vector<torch::Tensor> poses, identities, targets, rests;
   const std::uint64_t first = group_ ? static_cast<std::uint64_t>(group_->rank()) * static_cast<std::uint64_t>(options_.batch) : 0;
   for (int b = 0; b < options_.batch; ++b) {
     const Example e = source_->get(geometry::Split::kTrain, key(options_.seed, step_, first + static_cast<std::uint64_t>(b)) % n);
     poses.push_back(e.pose);
     identities.push_back(e.identity);
     targets.push_back(e.target);
+    if (network_.given_source_rest) rests.push_back(checked_rest(e, network_.num_vertices));
   }
-  std::array<torch::Tensor, 3> batch{stack(poses, device_), stack(identities, device_), stack(targets, device_)};
+  std::array<torch::Tensor, 4> batch{stack(poses, device_), stack(identities, device_), stack(targets, device_),
+                                     rests.empty() ? torch::Tensor() : stack(rests, device_)};
   for (const auto& t : batch) {
-    if (!torch::isfinite(t).all().item<bool>()) {
+    if (t.defined() && !torch::isfinite(t).all().item<bool>()) {
       throw InvalidInput("the windows of training step " + std::to_string(step_ + 1) + " hold NaN or infinite coordinates",
                          {}, "the data is damaged: check it (DatasetReader::verify) or regenerate it");
     }
@@ -207,7 +228,7 @@ torch::Tensor Trainer::generator_loss(const torch::Tensor& pred, const torch::Te
 }
 
 StepLosses Trainer::step() {
-  const auto [pose, identity, target] = next_batch();
+  const auto [pose, identity, target, source_rest] = next_batch();
   StepLosses out;
   out.learning_rate = learning_rate_at(options_, step_);
   set_rate(*g_optimizer_, out.learning_rate);
@@ -218,7 +239,7 @@ StepLosses Trainer::step() {
   // graph. G's parameters do not change between the two, so this is the paper's D step (which runs
   // G a second time without gradients) at one forward less: a quarter of a width-1024 step.
   g_optimizer_->zero_grad();
-  const auto pred = generator_->forward(pose, identity);
+  const auto pred = generator_->forward(pose, identity, source_rest);
   if (options_.weights.adversarial > 0) discriminator_step(target, pred, out);
   const auto total = generator_loss(pred, target, identity, out);
   out.generator_total = total.item<double>();
@@ -245,7 +266,10 @@ std::pair<double, double> Trainer::validate(int count) {
   double rmsd = 0, rec = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const Example e = source_->get(geometry::Split::kValidation, i * n / k);
-    const auto pred = generator_->forward(e.pose.unsqueeze(0).to(device_), e.identity.unsqueeze(0).to(device_));
+    const auto pred = generator_->forward(e.pose.unsqueeze(0).to(device_), e.identity.unsqueeze(0).to(device_),
+                                          network_.given_source_rest
+                                              ? checked_rest(e, network_.num_vertices).unsqueeze(0).to(device_)
+                                              : torch::Tensor());
     const auto target = e.target.unsqueeze(0).to(device_);
     rec += reconstruction_loss(pred, target).item<double>();
     rmsd += (pred - target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>();
@@ -364,8 +388,8 @@ void Trainer::resume(const std::filesystem::path& path) {
   internal::verify_model(header, faces, generator_, file);
   if (info.schema >= 2 && training_checksum() != info.training_checksum) {
     throw ModelError(info.training_checksum.empty()
-                         ? "the checkpoint has optimiser state but no training checksum, which every schema-2 training "
-                           "checkpoint carries"
+                         ? "the checkpoint has optimiser state but no training checksum, which every training "
+                           "checkpoint of schema 2 or later carries"
                          : "the checkpoint's discriminator or optimiser state do not match its training checksum",
                      {file}, "the file is damaged; restore it or train again");
   }

@@ -32,6 +32,7 @@ Example MemoryExamples::get(geometry::Split split, std::size_t index) const {
   e.pose = centre_frames(sequences_[it.source].slice(0, f, f + window_)).to(torch::kFloat32);
   e.target = centre_frames(sequences_[it.target].slice(0, f, f + window_)).to(torch::kFloat32);
   e.identity = centre_frames(sequences_[it.target][0]).to(torch::kFloat32);
+  e.source_rest = centre_frames(sequences_[it.source][0]).to(torch::kFloat32);
   return e;
 }
 

@@ -62,17 +62,18 @@ def transfer(identity, motion, method="dt", **options):
     A motion given by name is made as `tstn transfer` makes it: seconds=3.0 for a clip, frames=0
     (all), fps=30, keep_reference_frame=False; fps is also the rate of an array motion.
     Options (keywords): body (a tstn.Body or a description), source_rest, source_beta, model,
-    device, stride, smoothing, per_frame_rest, threads, decimate, and progress (called with the
-    frames or windows done and in all). The GIL is released while it runs; Ctrl-C stops it with
-    KeyboardInterrupt.
+    device, stride, smoothing, per_frame_rest, estimate_rest, threads, decimate, and progress
+    (called with the frames or windows done and in all). A network trained on the source's true
+    rest takes source_rest, or the body's for a motion posed here, and fits it otherwise or with
+    estimate_rest=True. The GIL is released while it runs; Ctrl-C stops it with KeyboardInterrupt.
     """
     return _backend(method).transfer(identity, motion, method, **options)
 
 
 def evaluate(dataset, methods=None, *, splits=("train", "val"), pairs=6, frames=0, seed=1, contacts=True,
              heat_maps=None, heat_map_triples=1, heat_max=0.05, title="Table 1: shape and motion transfer",
-             device="cpu", stride=0, smoothing=0.0, per_frame_rest=False, threads=0, progress=None,
-             dataframe=False):
+             device="cpu", stride=0, smoothing=0.0, per_frame_rest=False, estimate_rest=False, threads=0,
+             progress=None, dataframe=False):
     """Table 1 of the evaluation protocol on a dataset folder (what `tstn evaluate` prints).
 
     methods: columns "[LABEL=]NAME[:MODEL]", one string or a list (None: the default table); the
@@ -88,7 +89,8 @@ def evaluate(dataset, methods=None, *, splits=("train", "val"), pairs=6, frames=
     backend = _load_network() if _core.uses_network(specs) else _core
     text, failed = backend.evaluate_json(str(dataset), specs, list(splits), pairs, frames, seed, contacts,
                                          "" if heat_maps is None else str(heat_maps), heat_map_triples, heat_max,
-                                         title, device, stride, smoothing, per_frame_rest, threads, progress)
+                                         title, device, stride, smoothing, per_frame_rest, estimate_rest, threads,
+                                         progress)
     table = _json.loads(text)
     if failed:
         error = Error("a column of the evaluation failed: " + "; ".join(table["notes"]))

@@ -144,7 +144,7 @@ def methods() -> List[MethodInfo]: ...
 def transfer(identity: MeshLike, motion: SequenceLike, method: str = "dt", *, body: Union[Body, str, None] = None,
              source_rest: Optional[MeshLike] = None, source_beta: Optional[Array] = None, model: str = "",
              device: str = "cpu", stride: int = 0, smoothing: Optional[float] = None, per_frame_rest: bool = False,
-             threads: int = 0, decimate: int = 0, seconds: float = 3.0, frames: int = 0, fps: float = 30.0,
+             estimate_rest: bool = False, threads: int = 0, decimate: int = 0, seconds: float = 3.0, frames: int = 0, fps: float = 30.0,
              keep_reference_frame: bool = False, joint_map: Optional[str] = None, bvh_unit: float = 0.0,
              progress: Progress = None) -> Sequence: ...
 def fit(scan: Union[Path, Mesh, np.ndarray], body: BodyLike = None, *, normals: Optional[Array] = None,
@@ -164,6 +164,7 @@ def evaluate(dataset: Path, methods: Union[str, Seq[str], None] = None, *,
              splits: Union[str, Seq[str]] = ("train", "val"), pairs: int = 6, frames: int = 0, seed: int = 1,
              contacts: bool = True, heat_maps: Optional[Path] = None, heat_map_triples: int = 1,
              heat_max: float = 0.05, title: str = "Table 1: shape and motion transfer", device: str = "cpu",
-             stride: int = 0, smoothing: Optional[float] = 0.0, per_frame_rest: bool = False, threads: int = 0,
+             stride: int = 0, smoothing: Optional[float] = 0.0, per_frame_rest: bool = False,
+             estimate_rest: bool = False, threads: int = 0,
              progress: Progress = None, dataframe: bool = False) -> Any:
     """The table as a dict; raises Error (with .table) when a column failed."""

@@ -54,7 +54,7 @@ eval::ProtocolMethod protocol_method(const MethodSpec& spec, const eval::Evaluat
   };
   column.transfer = [method](const eval::TransferCase& c) {
     TransferMethod& m = **method;
-    if (m.needs_source_rest()) m.set_source_rest(c.source_rest);
+    if (m.uses_source_rest()) m.set_source_rest(c.source_rest);
     TransferResult result = m.transfer(c.identity, c.motion);
     return eval::TransferPrediction{std::move(result.sequence), std::move(result.timings.frame_seconds)};
   };

@@ -42,6 +42,14 @@ class NetworkMethod final : public TransferMethod {
     return prepared() && model_.info.network.output == network::OutputKind::kSkinned;
   }
 
+  // A carry-source model trained on the source's true rest (given_source_rest) takes it where it is
+  // known instead of estimating it; the others ignore it. Before prepare() loads the model: whether
+  // one could.
+  bool uses_source_rest() const override {
+    if (options_.estimate_source_rest || options_.per_frame_rest) return false;
+    return !prepared() || (model_.info.network.carry_source && model_.info.network.given_source_rest);
+  }
+
   bool accepts_other_topology() const override {
     return prepared() && model_.info.network.pose_pool == network::PosePool::kMax;
   }
@@ -53,8 +61,17 @@ class NetworkMethod final : public TransferMethod {
     inference.stride = options_.stride;
     inference.device = options_.device;
     if (options_.per_frame_rest) inference.source_rest = network::SourceRestEstimate::kFrame;
-    inference.progress = [this](std::size_t done, std::size_t total) { report_progress(done, total); };
     const auto& o = model_.info.network;
+    if (options_.per_frame_rest && o.given_source_rest) {
+      throw InvalidInput("the model " + path_.string() + " was trained on the source's true rest, so each frame's "
+                             "pair-distance estimate (--per-frame-rest) is not what it knows",
+                         {}, "leave out --per-frame-rest: it takes the source's rest, or fits it from the motion");
+    }
+    // Only a model trained on the true rest takes it (else it estimates it through the skinning):
+    // one trained on the pair-distance estimate makes up for that estimate's bias, and was 2.8
+    // times further from the truth when handed the true rest (docs/results.md, "The source's rest").
+    if (o.given_source_rest && uses_source_rest() && source_rest()) inference.given_source_rest = source_rest()->V;
+    inference.progress = [this](std::size_t done, std::size_t total) { report_progress(done, total); };
     // Smoothing is per vertex: an identity of another topology (a pooled model's) gets none unless asked.
     inference.smoothing = options_.smoothing.value_or(
         identity.V.rows() == motion.num_vertices() ? network::default_smoothing(o, inference.source_rest) : 0.0);

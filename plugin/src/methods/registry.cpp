@@ -214,7 +214,8 @@ TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& 
 
 TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
                                           const std::optional<geometry::Mesh>& source_rest,
-                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option) {
+                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option,
+                                          bool motion_posed_on_body) {
   if (method_info(name).needs_body_parts) {
     const geometry::BodyModel& b = body(name + " needs the body's parts");
     options.part_labels = b.part_labels();
@@ -225,6 +226,12 @@ TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions
     method->set_source_rest(source_rest ? *source_rest
                                         : body(name + " needs the source's rest mesh (" + source_rest_option + ")")
                                               .rest_mesh(source_beta));
+  } else if (method->uses_source_rest()) {
+    if (source_rest) {
+      method->set_source_rest(*source_rest);
+    } else if (motion_posed_on_body) {
+      method->set_source_rest(body("the source's rest").rest_mesh(source_beta));  // known exactly
+    }
   }
   return method;
 }

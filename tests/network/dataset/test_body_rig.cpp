@@ -11,9 +11,12 @@
 #include "tstn/geometry/bodies/joint_regressor.h"
 #include "tstn/geometry/bodies/load_body_model.h"
 #include "tstn/geometry/bodies/shape_basis.h"
+#include "tstn/geometry/motion/motion_source.h"
 #include "tstn/network/dataset/body_rig.h"
 #include "tstn/network/model/checkpoint.h"
+#include "tstn/network/model/checkpoint_info.h"
 #include "tstn/network/model/skinning.h"
+#include "tstn/network/model/source_rest.h"
 #include "tstn/network/model/tensor_convert.h"
 
 namespace tstn::network {
@@ -126,7 +129,16 @@ TEST(BodyRig, ASkinnedModelOfARealRigSavesAndLoads) {
   save_model(carry, dir / "c.pt");
   LoadedModel loaded = load_model(dir / "c.pt");
   EXPECT_TRUE(loaded.info.network.carry_source);
+  EXPECT_FALSE(loaded.info.network.given_source_rest);
   EXPECT_EQ(loaded.info.network.shape_components, o.shape_components);
+  // A model trained on the true rest says so.
+  carry.info.network.given_source_rest = true;
+  save_model(carry, dir / "g.pt");
+  const LoadedModel given = load_model(dir / "g.pt");
+  EXPECT_TRUE(given.info.network.given_source_rest);
+  // Under schema 3, which a tstn without the flag refuses; every other model stays schema 2.
+  EXPECT_EQ(given.info.schema, kGivenRestSchema);
+  EXPECT_EQ(loaded.info.schema, kPlainCheckpointSchema);
   EXPECT_LT((loaded.generator->rig().shape_basis - rig.shape_basis).cwiseAbs().maxCoeff(), 1e-6);
   const auto rest = to_tensor(body->rest_vertices(Eigen::VectorXd::Zero(body->num_shape_parameters())), torch::kFloat32);
   const auto frame = centre_frames(to_tensor(body->posed_vertices(Eigen::VectorXd::Zero(body->num_shape_parameters()),
@@ -163,12 +175,15 @@ TEST(BodyRig, TheShapeBasisHoldsShapesItNeverSaw) {
 
 // carry_source, untrained: the rest it estimates from a posed frame is the body's own rest; a body's
 // shape carried onto itself gives the frame back; onto another body it lands near the truth, where
-// copying the frame is far off.
+// copying the frame is far off. On the procedural body, whose estimate is biased most, it lands
+// nearer still when given the source's true rest (what a given_source_rest model is trained with);
+// on MakeHuman an untrained head's rotations, not the 2 mm estimate, dominate its error.
 struct CarryBounds {
   double spread;     // radians, the random pose's spread per joint
   double rest_mean;  // metres, the estimated rest's mean vertex error
   double rest_max;   // metres, its largest
   double self;       // metres, the RMSD of the body carried onto itself from its frame
+  bool given_is_nearer = false;  // the source's true rest lands nearer the truth than the estimate
 };
 
 void check_carry_source(const geometry::BodyModel& body, const Eigen::VectorXd& beta, const Eigen::VectorXd& other,
@@ -200,8 +215,13 @@ void check_carry_source(const geometry::BodyModel& body, const Eigen::VectorXd& 
     EXPECT_LT(rmsd(parts.vertices, frame), bound.self) << body.name() << ", pose " << seed;
     const auto posed_target = centred(to_tensor(body.posed_vertices(other, pose), torch::kFloat32));
     const double copy = rmsd(frame[0][0], posed_target);
-    EXPECT_LT(rmsd(g->forward(frame, target.unsqueeze(0))[0][0], posed_target), copy / 4)
-        << body.name() << ", pose " << seed << ": copying the frame is " << copy << " m off";
+    const double estimated = rmsd(g->forward(frame, target.unsqueeze(0))[0][0], posed_target);
+    EXPECT_LT(estimated, copy / 4) << body.name() << ", pose " << seed << ": copying the frame is " << copy << " m off";
+    // Uncentred: where the given rest lies does not matter.
+    const auto given_rest = (truth + torch::tensor({0.4f, -0.2f, 1.0f})).unsqueeze(0);
+    const double given = rmsd(g->forward(frame, target.unsqueeze(0), given_rest)[0][0], posed_target);
+    if (bound.given_is_nearer) EXPECT_LT(given, estimated) << body.name() << ", pose " << seed;
+    EXPECT_LT(given, copy / 4) << body.name() << ", pose " << seed;
   }
 }
 
@@ -215,7 +235,43 @@ TEST(BodyRig, ACarrySourceGeneratorEstimatesAPosedBodysRest) {
   other(5) = 0.9;
   // The procedural body's weights blend widely, so fewer of its pairs are rigid, and a pose moves
   // them more: 3.5 to 4.9 mm mean (28 mm from the template) and 6.6 to 9.2 mm back onto itself here.
-  check_carry_source(*body, beta, other, {0.2, 0.007, 0.035, 0.014});
+  check_carry_source(*body, beta, other, {0.2, 0.007, 0.035, 0.014, /*given_is_nearer=*/true});
+}
+
+// A given_source_rest model's estimate of a whole motion's rest (estimate_source_rest) adds the fit
+// through the skinning to the pair fit: on the procedural body's own motions it lands within a
+// fraction of a millimetre of the truth, where the pair fit alone is millimetres off. A model
+// trained on the pair fit keeps the pair fit.
+TEST(BodyRig, TheSkinningFitRecoversAMotionsRestWhereThePairFitIsOff) {
+  const auto body = geometry::load_body_model("procedural:1000");
+  const SkinningRig rig = body_rig(*body);
+  NetworkOptions o = skinned_options(*body, rig, /*carry_source=*/true);
+  Generator pairs(o);
+  pairs->set_rig(rig);
+  o.given_source_rest = true;
+  Generator skinning(o);
+  skinning->set_rig(rig);
+  const auto centred = [](const torch::Tensor& x) { return x - x.mean(-2, true); };
+  for (int s = 0; s < 2; ++s) {
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(body->num_shape_parameters());
+    beta(s) = 1.0;
+    beta(s + 3) = -0.8;
+    const auto motion = geometry::load_motion_sequence("random:" + std::to_string(1001 + s),
+                                                       [&]() -> const geometry::BodyModel& { return *body; }, beta, {});
+    const auto frames = centre_frames(to_tensor(motion, torch::kFloat32));
+    const auto truth = centred(to_tensor(body->rest_vertices(beta), torch::kFloat32));
+    const auto error = [&](const torch::Tensor& rest) { return (centred(rest) - truth).norm(2, 1); };
+    const auto by_pairs = error(pairs->estimate_source_rest(frames)), by_skinning = error(skinning->estimate_source_rest(frames));
+    EXPECT_GT(by_pairs.mean().item<double>(), 0.003) << "motion " << s;
+    EXPECT_LT(by_skinning.mean().item<double>(), 0.0005) << "motion " << s;
+    EXPECT_LT(by_skinning.max().item<double>(), 0.002) << "motion " << s;
+  }
+  // The skinning fit refuses a rig that does not fit the frames.
+  SkinningModel wrong{torch::ones({10, 3}), torch::ones({3, 10}), {-1, 0, 1}};
+  const auto rest = to_tensor(rig.template_rest, torch::kFloat32);
+  test::expect_error<InvalidInput>(
+      [&] { refine_rest_by_skinning(rest.unsqueeze(0), rest, rest, matrix_to_tensor(rig.shape_basis), wrong); },
+      {"weights [" + std::to_string(rest.size(0)) + ", J]"});
 }
 
 TEST(BodyRig, ACarrySourceGeneratorEstimatesAPosedMakeHumansRest) {

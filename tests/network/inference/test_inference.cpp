@@ -283,7 +283,8 @@ TEST(Inference, SmoothingInTransferSequence) {
 
 // A carry_source model (the shipped ones): by default every window is given one estimate of the
 // source's rest, from the whole motion centred; SourceRestEstimate::kFrame gives each frame its own,
-// as in training. On one window each is the generator's forward with that rest.
+// as in training. On one window each is the generator's forward with that rest, placed on the
+// source's centroid, plus (for the one estimate) the identity's rest centroid minus the estimate's.
 TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
   Generator g = test::carry_source_generator(3);
   const SkinningRig rig = test::ring_rig(24);
@@ -310,9 +311,12 @@ TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
   const auto id = to_tensor(geometry::Vertices(identity.rowwise() - identity.colwise().mean())).unsqueeze(0);
   const auto window = torch::stack(centred).unsqueeze(0);
   torch::Tensor with_estimate, per_frame;
+  Eigen::RowVector3d estimate_offset;
   {
     torch::NoGradGuard no_grad;
-    with_estimate = g->forward(window, id, g->estimate_source_rest(window[0]).unsqueeze(0))[0];
+    const auto estimate = g->estimate_source_rest(window[0]);
+    estimate_offset = identity.colwise().mean() - to_vertices(estimate).colwise().mean();
+    with_estimate = g->forward(window, id, estimate.unsqueeze(0))[0];
     per_frame = g->forward(window, id)[0];
   }
   InferenceOptions frame_options;
@@ -323,11 +327,45 @@ TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
   for (int t = 0; t < 3; ++t) {
     const auto k = static_cast<std::size_t>(t);
     const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean();
-    EXPECT_LT((by_sequence.frames[k].rowwise() - centroid - to_vertices(with_estimate[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
+    EXPECT_LT((by_sequence.frames[k].rowwise() - (centroid + estimate_offset) - to_vertices(with_estimate[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
     EXPECT_LT((by_frame.frames[k].rowwise() - centroid - to_vertices(per_frame[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
     apart = std::max(apart, (by_sequence.frames[k] - by_frame.frames[k]).cwiseAbs().maxCoeff());
   }
   EXPECT_GT(apart, 1e-4);  // the frames' shapes differ, so the two estimates do
+
+  // A given rest (InferenceOptions::given_source_rest) replaces both estimates; where it lies moves
+  // the result by the identity's rest centroid minus the rest's, as deformation transfer places its
+  // result, and changes nothing else. One of the wrong vertex count is refused, naming both counts.
+  geometry::Vertices given = rig.template_rest;
+  given(0, 0) += 0.05;
+  torch::Tensor with_given;
+  {
+    torch::NoGradGuard no_grad;
+    with_given = g->forward(window, id, to_tensor(geometry::Vertices(given.rowwise() - given.colwise().mean())).unsqueeze(0))[0];
+  }
+  InferenceOptions given_options;
+  given_options.given_source_rest = given.rowwise() + Eigen::RowVector3d(3.0, -1.0, 2.0);
+  given_options.source_rest = SourceRestEstimate::kFrame;  // ignored: the rest is given
+  const auto by_given = transfer_sequence(g, identity, motion, given_options);
+  double from_estimate = 0;
+  for (int t = 0; t < 3; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean() + identity.colwise().mean() -
+                                        given_options.given_source_rest.colwise().mean();
+    EXPECT_LT((by_given.frames[k].rowwise() - centroid - to_vertices(with_given[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
+    // The shapes differ, not only their placement.
+    const geometry::Vertices a = by_given.frames[k].rowwise() - by_given.frames[k].colwise().mean();
+    const geometry::Vertices c = by_sequence.frames[k].rowwise() - by_sequence.frames[k].colwise().mean();
+    from_estimate = std::max(from_estimate, (a - c).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(from_estimate, 1e-4);
+  given_options.given_source_rest = given.topRows(given.rows() - 1);
+  expect_error<InvalidInput>([&] { transfer_sequence(g, identity, motion, given_options); },
+                             {"source rest has " + std::to_string(given.rows() - 1) + " vertices",
+                              "motion " + std::to_string(given.rows())});
+  given_options.given_source_rest = given;
+  given_options.given_source_rest(2, 1) = std::nan("");
+  expect_error<InvalidInput>([&] { transfer_sequence(g, identity, motion, given_options); }, {"NaN"});
   // A motion shorter than the window is padded with its last frame; the estimate is of its own
   // frames, not of the padding.
   geometry::MeshSequence two;
@@ -336,16 +374,19 @@ TEST(Inference, CarrySourceModelsTakeOneRestEstimateFromTheWholeMotion) {
   two.push_back(motion.frames[1]);
   const auto padded = torch::stack({centred[0], centred[1], centred[1]}).unsqueeze(0);
   torch::Tensor own, with_padding;
+  Eigen::RowVector3d own_offset;
   {
     torch::NoGradGuard no_grad;
-    own = g->forward(padded, id, g->estimate_source_rest(torch::stack({centred[0], centred[1]})).unsqueeze(0))[0];
+    const auto estimate = g->estimate_source_rest(torch::stack({centred[0], centred[1]}));
+    own_offset = identity.colwise().mean() - to_vertices(estimate).colwise().mean();
+    own = g->forward(padded, id, estimate.unsqueeze(0))[0];
     with_padding = g->forward(padded, id, g->estimate_source_rest(padded[0]).unsqueeze(0))[0];
   }
   const auto short_out = transfer_sequence(g, identity, two);
   ASSERT_EQ(short_out.num_frames(), 2);
   for (int t = 0; t < 2; ++t) {
     const auto k = static_cast<std::size_t>(t);
-    const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean();
+    const Eigen::RowVector3d centroid = motion.frames[k].colwise().mean() + own_offset;
     EXPECT_LT((short_out.frames[k].rowwise() - centroid - to_vertices(own[t])).cwiseAbs().maxCoeff(), 1e-5) << t;
   }
   EXPECT_GT((own - with_padding).abs().max().item<float>(), 1e-4f);

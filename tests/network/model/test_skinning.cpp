@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include "network_fixtures.h"
+#include "test_support.h"
 #include "tstn/geometry/core/error.h"
 #include "tstn/network/model/modules.h"
 #include "tstn/network/model/skinning.h"
@@ -18,6 +19,7 @@ namespace tstn::network {
 namespace {
 
 using test::carry_source_generator;
+using test::expect_error;
 using test::ring_rig;
 using test::skinned_options;
 
@@ -229,6 +231,14 @@ TEST(SkinnedGenerator, CarrySourceNeedsItsShapeBasisAndThePoseEstimate) {
   NetworkOptions plain;
   plain.carry_source = true;
   EXPECT_THROW(plain.validate(), InvalidInput);  // not skinned
+  // Trained on the true rest: only with carry_source.
+  o.shape_components = 0;
+  o.given_source_rest = true;
+  expect_error<InvalidInput>([&] { o.validate(); }, {"given_source_rest is for carry_source"});
+  o.carry_source = true;
+  o.shape_components = 4;
+  EXPECT_NO_THROW(o.validate());
+  o.given_source_rest = false;
   // A rig without a basis, or with another column count, is refused.
   o.carry_source = true;
   Generator g(o);

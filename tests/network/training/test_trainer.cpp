@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "network_fixtures.h"
@@ -430,6 +431,64 @@ TEST(Checkpoints, ASkinnedGeneratorKeepsItsRigThroughTrainingCheckpointsAndExpor
   Trainer r(o, quick(2, 3), data);
   r.resume(dir / "train.pt");
   EXPECT_TRUE(torch::allclose(r.generator()->forward(e.pose.unsqueeze(0), e.identity.unsqueeze(0)), expected, 1e-6, 1e-7));
+}
+
+// --given-rest: a carry_source model trained on each example's true source rest (Example::
+// source_rest, the source's frame 0 in MemoryExamples) rather than its estimate. Its validation
+// RMSD is that of the forward given the rest, not the estimate's, and a step trains it.
+TEST(Trainer, AGivenRestModelIsTrainedAndValidatedOnTheSourcesTrueRest) {
+  SkinningRig rig = test::ring_rig(24);
+  rig.shape_basis = Eigen::MatrixXd::Identity(216, 4);
+  std::vector<torch::Tensor> sequences;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<torch::Tensor> frames;
+    for (int t = 0; t < 4; ++t) {
+      geometry::Vertices V = rig.template_rest * (1.0 + 0.15 * i);
+      V(0, 0) += 0.04 * i;  // a rest off the basis's span for identity 1: the estimate cannot hold it
+      for (int p = 0; t > 0 && p < 3; ++p) {
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(0.15 * t + 0.2 * p, Eigen::Vector3d(0.2, 1.0, 0.3 * p).normalized())
+                                      .toRotationMatrix();
+        V.middleRows(24 * p, 24) = (V.middleRows(24 * p, 24) * R.transpose()).eval();
+      }
+      frames.push_back(to_tensor(V));
+    }
+    sequences.push_back(torch::stack(frames));
+  }
+  const std::vector<MemoryExamples::Item> items = {{1, 0, 2}, {0, 1, 3}};
+  geometry::Faces F(1, 3);
+  F.row(0) << 0, 1, 2;
+  const auto data = std::make_shared<MemoryExamples>(F, sequences, 1, items, items);
+  NetworkOptions o = test::skinned_options(72, 3, Temporal::kNone, 1);
+  o.carry_source = true;
+  o.shape_components = 4;
+  o.given_source_rest = true;
+  torch::manual_seed(2);
+  Trainer t(o, quick(1, 2), data);
+  t.generator()->set_rig(rig);
+  double given = 0, estimated = 0;
+  {
+    torch::NoGradGuard no_grad;
+    t.generator()->eval();
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const Example e = data->get(geometry::Split::kValidation, k);
+      const auto pose = e.pose.unsqueeze(0), id = e.identity.unsqueeze(0), target = e.target.unsqueeze(0);
+      const auto rmsd = [&](const torch::Tensor& p) { return (p - target).pow(2).sum(-1).mean(-1).sqrt().mean().item<double>(); };
+      EXPECT_TRUE(torch::allclose(e.source_rest, centre_frames(sequences[items[k].source][0])));
+      given += rmsd(t.generator()->forward(pose, id, e.source_rest.unsqueeze(0))) / 2;
+      estimated += rmsd(t.generator()->forward(pose, id)) / 2;
+    }
+  }
+  EXPECT_NEAR(t.validate(2).first, given, 1e-7);
+  EXPECT_GT(std::abs(given - estimated), 1e-5);
+  const StepLosses first = t.step();
+  EXPECT_TRUE(std::isfinite(first.reconstruction));
+  EXPECT_GT(first.reconstruction, 0.0);
+  // The flag is part of the architecture: a checkpoint of the other kind is refused on resume.
+  TempDir dir;
+  t.save(dir / "given.pt");
+  o.given_source_rest = false;
+  Trainer other(o, quick(1, 2), data);
+  expect_error<ModelError>([&] { other.resume(dir / "given.pt"); }, {"given_source_rest"});
 }
 
 TEST(Trainer, NonFiniteDataStopsTrainingBeforeTheModelChanges) {

@@ -101,7 +101,12 @@ TEST(Cli, SemanticallyBadOptionsExitWith2BeforeAnyWork) {
         "--threads", "-3", "--out", out}, "--threads -3"},
       {{"transfer", "--identity-beta", "0", "--motion", "wave", "--smooth", "-2", "--out", out}, "--smooth -2: takes 0 or more"},
       {{"evaluate", "--data", (dir / "no-data").string(), "--smooth", "inf"}, "--smooth inf"},
+      {{"transfer", "--identity-beta", "0", "--motion", "wave", "--per-frame-rest", "--estimate-rest", "--out", out},
+       "--per-frame-rest and --estimate-rest"},
+      {{"evaluate", "--data", (dir / "no-data").string(), "--per-frame-rest", "--estimate-rest"},
+       "--per-frame-rest and --estimate-rest"},
       {{"train", "--data", (dir / "no-data").string(), "--width", "5", "--out", (dir / "m.pt").string()}, "width must be at least 8"},
+      {{"train", "--data", (dir / "no-data").string(), "--given-rest", "--out", (dir / "m.pt").string()}, "add --carry-source"},
       {{"render", (dir / "none.obj").string(), "--width", "0", "--out", (dir / "x.png").string()}, "--width 0"},
       // Issue 29, defects 11 and 21: a thread count that hung, and NaN angles and scales that drew
       // blank or all-red images with exit 0.
@@ -756,6 +761,57 @@ TEST(Cli, TheDefaultBodyIsTheDefaultModelsAndTheirMeshesTransfer) {
                          "--out", (dir / "out").string() + "/"});
   ASSERT_EQ(r.code, kSuccess) << r.err;
   EXPECT_EQ(geometry::read_sequence((dir / "out").string()).num_frames(), 4);
+}
+
+// The shipped procedural model was trained on the source's true rest (--given-rest): it takes the
+// body's rest for a clip posed on it, and fits the rest through the skinning for a mesh sequence.
+// Either way its frames stand where the truth stands (a taller identity does not sink into the
+// floor, as it did by 6 cm when the source's centroid was kept), nearer the truth than
+// deformation transfer's, which is given the true rest.
+TEST(Cli, TheProceduralModelTakesAClipsRestOrFitsItAndStandsWhereTheTruthStands) {
+  ASSERT_TRUE(network::load_model(default_model_path()).info.network.given_source_rest);
+  TempDir dir;
+  const std::string shape = "1,0,0,0,0,1.2";
+  ASSERT_EQ(tstn({"animate", "--beta", shape, "--motion", "walk", "--seconds", "0.5", "-o", (dir / "truth").string()}).code, kSuccess);
+  ASSERT_EQ(tstn({"animate", "--motion", "walk", "--seconds", "0.5", "-o", (dir / "source").string()}).code, kSuccess);
+  const auto error = [&](const std::vector<std::string>& transfer, const std::string& out) {
+    std::vector<std::string> args = {"transfer", "--identity-beta", shape, "--out", (dir / out).string()};
+    args.insert(args.end(), transfer.begin(), transfer.end());
+    const Result r = tstn(args);
+    EXPECT_EQ(r.code, kSuccess) << r.err;
+    const Result c = tstn({"compare", (dir / out).string(), (dir / "truth").string(), "--report", "--json"});
+    EXPECT_EQ(c.code, kSuccess) << c.err;
+    return nlohmann::json::parse(c.out).at("rmsd_mean").get<double>();
+  };
+  const double dt = error({"--method", "dt", "--body", "procedural:1000", "--motion", "walk", "--seconds", "0.5"}, "dt");
+  const double clip = error({"--motion", "walk", "--seconds", "0.5"}, "clip");
+  const double sequence = error({"--motion", (dir / "source").string()}, "sequence");
+  EXPECT_LT(dt, 0.01);
+  EXPECT_LT(clip, dt);
+  EXPECT_LT(sequence, dt);
+  // A tall source given as meshes, without its rest: both methods place the result as if it stood
+  // where the template stands (dt takes the body's rest by default; the fitted rest lies in the
+  // template's frame), so their centroids agree frame by frame.
+  ASSERT_EQ(tstn({"animate", "--beta", "1.5", "--motion", "walk", "--seconds", "0.5", "-o", (dir / "tall").string()}).code,
+            kSuccess);
+  for (const std::string& method : {"tstn", "dt"}) {
+    const Result r = tstn({"transfer", "--method", method, "--body", "procedural:1000", "--identity-beta", shape,
+                           "--motion", (dir / "tall").string(), "--out", (dir / ("tall-" + method)).string()});
+    ASSERT_EQ(r.code, kSuccess) << r.err;
+  }
+  const auto net = geometry::read_sequence((dir / "tall-tstn").string()), by_dt = geometry::read_sequence((dir / "tall-dt").string());
+  ASSERT_EQ(net.num_frames(), by_dt.num_frames());
+  for (std::size_t t = 0; t < net.frames.size(); ++t) {
+    EXPECT_LT((net.frames[t].colwise().mean() - by_dt.frames[t].colwise().mean()).norm(), 0.002) << "frame " << t;
+  }
+  // A --source-rest of another vertex count is refused, naming the file.
+  ASSERT_EQ(tstn({"body", "--body", "procedural:600", "-o", (dir / "small.ply").string()}).code, kSuccess);
+  const Result wrong = tstn({"transfer", "--identity-beta", shape, "--motion", (dir / "source").string(), "--source-rest",
+                             (dir / "small.ply").string(), "--out", (dir / "wrong").string()});
+  EXPECT_EQ(wrong.code, kFailure);
+  EXPECT_TRUE(contains(wrong.err, "small.ply")) << wrong.err;
+  EXPECT_TRUE(contains(wrong.err, "the source rest has")) << wrong.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "wrong"));
 }
 
 TEST(Cli, TransferRunsEveryMethodOfTheRegistry) {

@@ -11,6 +11,7 @@
 #include "tstn/geometry/mesh/centroid.h"
 #include "tstn/methods/default_model.h"
 #include "tstn/methods/registry.h"
+#include "tstn/network/inference/inference.h"
 #include "tstn/network/model/checkpoint.h"
 #include "tstn/network/training/trainer.h"
 #include "planted_hand.h"
@@ -220,6 +221,43 @@ TEST(Methods, NetworksLoadTheirModels) {
   const double copied = aligned_rmsd(truth, m), transferred = aligned_rmsd(truth, r.sequence);
   EXPECT_GT(copied, 0.01);
   EXPECT_LT(transferred, 0.3 * copied) << transferred << " m against pose-copy's " << copied;
+
+  // The source's rest, where known, is taken by a model trained on the true rest (given_source_rest)
+  // in place of its estimate, and ignored by one trained on the estimate; estimate_source_rest
+  // estimates it regardless.
+  const auto max_apart = [](const geometry::MeshSequence& a, const geometry::MeshSequence& c) {
+    double worst = 0;
+    for (std::size_t t = 0; t < a.frames.size(); ++t) worst = std::max(worst, (a.frames[t] - c.frames[t]).cwiseAbs().maxCoeff());
+    return worst;
+  };
+  auto told = create_method("tstn");
+  told->prepare();
+  EXPECT_EQ(told->uses_source_rest(), model.info.network.given_source_rest);
+  told->set_source_rest(b->rest_mesh(Eigen::VectorXd()));
+  const TransferResult with_rest = told->transfer(b->rest_mesh(beta(1.5)), m);
+  MethodOptions estimating;
+  estimating.estimate_source_rest = true;
+  auto estimator = create_method("tstn", estimating);
+  EXPECT_FALSE(estimator->uses_source_rest());
+  estimator->set_source_rest(b->rest_mesh(Eigen::VectorXd()));
+  EXPECT_LT(max_apart(estimator->transfer(b->rest_mesh(beta(1.5)), m).sequence, r.sequence), 1e-6);
+  if (model.info.network.given_source_rest) {
+    // The rest is what inference is given (the fitted one, r without it, was as near the truth when
+    // this was written: 0.160 against 0.160 mm).
+    network::InferenceOptions given;
+    given.given_source_rest = b->rest_vertices(Eigen::VectorXd());
+    const auto expected = network::transfer_sequence(model.generator, b->rest_vertices(beta(1.5)), m, given, &model.faces);
+    EXPECT_LT(max_apart(with_rest.sequence, expected), 1e-6);
+    EXPECT_GT(max_apart(expected, r.sequence), 1e-7);
+    EXPECT_LT(aligned_rmsd(truth, with_rest.sequence), 0.3 * copied);
+    // Each frame's pair estimate is not what such a model was trained on: refused.
+    MethodOptions per_frame;
+    per_frame.per_frame_rest = true;
+    expect_error<InvalidInput>([&] { create_method("tstn", per_frame)->transfer(b->rest_mesh(beta(1.5)), m); },
+                               {"true rest", "--per-frame-rest"});
+  } else {
+    EXPECT_LT(max_apart(with_rest.sequence, r.sequence), 1e-6);
+  }
 }
 
 }  // namespace

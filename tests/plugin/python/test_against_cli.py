@@ -70,9 +70,17 @@ def test_the_shipped_network_agrees_with_tstn_transfer(tmp_path, body, run_cli):
     run_cli("transfer", "--identity-beta", BETA_TEXT, "--motion", "wave", "--seconds", "1",
             "--threads", "1", "--out", tmp_path / "cli")
     cli = tstn.read_sequence(tmp_path / "cli")
-    mine = tstn.transfer(body.rest(BETA), tstn.load_motion("wave", body, seconds=1.0), "tstn", threads=1)
+    # A clip posed by the call: its rest is the body's, as the command takes it.
+    mine = tstn.transfer(body.rest(BETA), "wave", "tstn", seconds=1.0, threads=1)
     assert len(mine) == len(cli)
     assert max_abs(mine.vertices, cli.vertices) < 1e-6  # float32 network, the same threads
+    # The same motion as a sequence, with its rest given, is the same transfer; without it the
+    # shipped procedural model fits the rest, and lands within a millimetre of it.
+    motion = tstn.load_motion("wave", body, seconds=1.0)
+    given = tstn.transfer(body.rest(BETA), motion, "tstn", source_rest=body.rest(), threads=1)
+    assert max_abs(given.vertices, cli.vertices) < 1e-6
+    fitted = tstn.transfer(body.rest(BETA), motion, "tstn", threads=1)
+    assert 0 < max_abs(fitted.vertices, cli.vertices) < 1e-3
 
 
 def test_compare_agrees_with_tstn_compare(tmp_path, body, run_cli):

@@ -27,6 +27,8 @@ struct MethodOptions {
   // (network::default_smoothing), none for an identity of another vertex count than the motion's.
   std::optional<double> smoothing;
   bool per_frame_rest = false;  // carry_source networks: the source's rest from each frame, not the motion
+  // carry_source networks: estimate the source's rest even where one is given (set_source_rest).
+  bool estimate_source_rest = false;
   // needs_body_parts: the template's body parts (BodyModel::part_labels and the skeleton's parents).
   std::vector<int> part_labels;
   std::vector<int> part_parents;
@@ -66,14 +68,17 @@ TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& 
 
 // `name` set up for a transfer on a body's template, as `tstn transfer` and the Python module set one
 // up: the body's parts when the method needs them (MethodInfo::needs_body_parts), then the source's
-// rest mesh when it needs one (`source_rest` when given, else the body's rest with `source_beta`).
+// rest mesh when it needs one (`source_rest` when given, else the body's rest with `source_beta`); a
+// method that only uses one (TransferMethod::uses_source_rest) gets `source_rest` when given, else
+// the body's rest with `source_beta` when the motion was posed on that body.
 // `body(why)` gives the body and is called only when one is needed; `why` ("dt needs the source's
 // rest mesh (--source-rest MESH)") is for its error. `source_rest_option` names how a caller gives
 // the rest mesh, for that message. Throws what create_method and `body` throw.
 using BodyFor = std::function<const geometry::BodyModel&(const std::string& why)>;
 TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
                                           const std::optional<geometry::Mesh>& source_rest,
-                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option);
+                                          const Eigen::VectorXd& source_beta, const std::string& source_rest_option,
+                                          bool motion_posed_on_body = false);
 
 // "name" or "name:model-file" (as `tstn evaluate` takes methods): the name, and the model in
 // options.model when given.

@@ -46,9 +46,12 @@ class TransferMethod {
   void set_progress(Progress progress) { progress_ = std::move(progress); }
 
   // The source body at rest, in the motion's vertex order. The optimisation methods need it (their
-  // deformation gradients are the source's rest-to-pose maps); the networks ignore it.
+  // deformation gradients are the source's rest-to-pose maps); a carry-source network uses it in
+  // place of its own estimate, and the other networks ignore it.
   void set_source_rest(const geometry::Mesh& rest);
   virtual bool needs_source_rest() const { return false; }
+  // Whether a source rest, where one is known, is used: always where it is needed.
+  virtual bool uses_source_rest() const { return needs_source_rest(); }
   // Whether the identity must be given in the source's rest pose (dt, cpst), or may be in any
   // pose (the networks).
   virtual bool needs_rest_identity() const { return false; }

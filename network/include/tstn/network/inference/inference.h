@@ -1,7 +1,8 @@
 // Inference over sequences of any length (docs/design.md, Inference): T-frame windows with overlap,
 // blended with weights that fall smoothly to the window's ends so that there is no seam between
 // windows; the root translation (each frame's vertex centroid) is removed before the network and
-// the source's restored after; the identity may be in any pose.
+// the source's restored after (for a carry_source model with one rest for the motion, moved as
+// deformation transfer moves it: InferenceOptions::given_source_rest); the identity may be in any pose.
 #pragma once
 
 #include <cstddef>
@@ -35,6 +36,14 @@ struct InferenceOptions {
   // identity to have the motion's vertex count (the correction is per vertex).
   double smoothing = 0.0;
   SourceRestEstimate source_rest = SourceRestEstimate::kSequence;  // ignored unless carry_source
+  // carry_source: the source's own rest, #V by 3 in the motion's vertex order, in the identity's
+  // frame, used instead of any estimate; empty: estimated as source_rest says. What deformation
+  // transfer is given, where it is known (a dataset's source rest, a motion posed by tstn itself).
+  // This rest, or the one estimate for the motion (kSequence, in the template's frame), also places
+  // the result as deformation transfer does: each frame's centroid is the source's plus the
+  // identity's rest centroid minus the source rest's. Each frame's own estimate (kFrame) leaves
+  // the source's centroid.
+  geometry::Vertices given_source_rest;
   // Called after each batch of windows with the windows done and their number (may be empty).
   std::function<void(std::size_t done, std::size_t total)> progress;
 };

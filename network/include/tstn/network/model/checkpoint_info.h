@@ -12,7 +12,12 @@ namespace tstn::network {
 
 // Schema 2's checksum covers the metadata, the faces and, in a training checkpoint, the
 // discriminator and optimiser state; schema 1's covered the generator alone, and is still read.
-inline constexpr int kCheckpointSchema = 2;
+// Schema 3 is schema 2 with given_source_rest, written only for such a model, so that a tstn that
+// cannot honour the flag refuses the model by its schema instead of running it on the estimate
+// it was not trained for (2.8 times further from the truth); every other checkpoint stays schema 2.
+inline constexpr int kCheckpointSchema = 3;
+inline constexpr int kGivenRestSchema = 3;
+inline constexpr int kPlainCheckpointSchema = 2;
 inline constexpr int kOldestCheckpointSchema = 1;
 
 // Metadata stored with a checkpoint.

@@ -162,10 +162,14 @@ class GeneratorImpl : public torch::nn::Module {
   GeneratorOutput forward_parts(const torch::Tensor& pose, const torch::Tensor& identity,
                                 const torch::Tensor& source_rest = {});
   // carry_source: the rest of the body that performs `frames` [F, N, 3] (metres), one shape for all
-  // of them (fit_shared_rest_shape on at most kSourceRestFrames frames spread evenly), [N, 3].
+  // of them (fit_shared_rest_shape on at most kSourceRestFrames frames spread evenly), [N, 3]; for a
+  // given_source_rest model, refined through the skinning (refine_rest_by_skinning).
   // Throws tstn::InvalidInput for other generators and shapes.
   torch::Tensor estimate_source_rest(const torch::Tensor& frames) const;
   static constexpr std::int64_t kSourceRestFrames = 64;
+  // given_source_rest: the refinement through the skinning takes this many of those frames, spread
+  // evenly (on the procedural body 8, 16 and 32 frames gave the same rest to 0.01 mm).
+  static constexpr std::int64_t kSkinningFitFrames = 16;
   const NetworkOptions& options() const { return options_; }
 
   // output=skinned: the body's rig, stored in the generator's buffers (and so in checkpoints).
@@ -180,6 +184,7 @@ class GeneratorImpl : public torch::nn::Module {
   // posed from them.
   void check_inputs(const torch::Tensor& pose, const torch::Tensor& identity) const;
   void require_rig() const;  // throws tstn::InvalidInput for a skinned generator whose rig was never set
+  std::vector<std::int64_t> rig_parents() const;  // the rig's parents, from their buffer
   torch::Tensor decode(const torch::Tensor& pose, const torch::Tensor& identity, torch::Tensor& features);
   GeneratorOutput skin(const torch::Tensor& pose, const torch::Tensor& identity, const torch::Tensor& features,
                        const torch::Tensor& decoded, const torch::Tensor& given_source_rest);

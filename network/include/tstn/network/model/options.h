@@ -50,6 +50,12 @@ struct NetworkOptions {
   // they are.
   bool carry_source = false;
   int shape_components = 0;      // carry_source: the rig's shape basis columns
+  // carry_source: trained on the source's true rest (Example::source_rest) instead of its pair-
+  // distance estimate, and given it at inference wherever it is known (InferenceOptions::
+  // given_source_rest); elsewhere its estimate is refined through the skinning
+  // (refine_rest_by_skinning). A model trained on the pair-distance estimate learns to make up
+  // for that estimate's bias, and does worse when handed the true rest.
+  bool given_source_rest = false;
 
   // Throws tstn::InvalidInput saying which option is out of range or which combination cannot work.
   void validate() const;

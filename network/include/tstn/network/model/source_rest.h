@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <torch/types.h>
 
@@ -37,5 +38,26 @@ torch::Tensor fit_rest_shape(const torch::Tensor& frames, const torch::Tensor& t
 constexpr std::int64_t kSharedFitChunk = 16;
 torch::Tensor fit_shared_rest_shape(const torch::Tensor& frames, const torch::Tensor& template_rest,
                                     const torch::Tensor& basis, const RigidPairs& pairs, int rounds = 4);
+
+// What the skinning needs of a rig: its weights [N, J], joint regressor [J, N] and parents.
+struct SkinningModel {
+  torch::Tensor weights;
+  torch::Tensor regressor;
+  std::vector<std::int64_t> parents;
+};
+
+// frames [M, N, 3] of one body and a first estimate of its rest `start` [N, 3] (fit_shared_rest_shape's)
+// -> its rest [N, 3]: the shape of the basis, and a local rotation per joint and frame, whose
+// skinning, centred, is nearest the centred frames in the mean squared vertex distance, by `steps`
+// Adam steps at kSkinningFitRate from `start` and each frame's per-part Kabsch rotations against it.
+// Pair distances cannot see where a wide blend of weights stretches a pair, and the Kabsch
+// rotations of a widely blended part are off; the skinning fit sees both. On the procedural body
+// it takes the estimate from 3.7 to 4.8 mm off the truth to 0.01 to 0.03 mm (tests/network/dataset).
+// No gradient flows out. Throws tstn::InvalidInput for frames, start, template or basis of other
+// shapes, and for weights or a regressor that do not fit them and the parents.
+constexpr double kSkinningFitRate = 0.01;
+torch::Tensor refine_rest_by_skinning(const torch::Tensor& frames, const torch::Tensor& start,
+                                      const torch::Tensor& template_rest, const torch::Tensor& basis,
+                                      const SkinningModel& skinning, int steps = 300);
 
 }  // namespace tstn::network

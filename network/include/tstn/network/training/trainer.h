@@ -118,7 +118,8 @@ class Trainer {
   // step() in three parts: this rank's batch of windows (pose, identity, target), checked finite;
   // D's update on the truth against G's prediction, detached; G's weighted losses (each recorded
   // in `out`) summed.
-  std::array<torch::Tensor, 3> next_batch() const;
+  // Poses, identities, targets, and the source rests for a given_source_rest model (else undefined).
+  std::array<torch::Tensor, 4> next_batch() const;
   void discriminator_step(const torch::Tensor& target, const torch::Tensor& pred, StepLosses& out);
   torch::Tensor generator_loss(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& identity,
                                StepLosses& out);

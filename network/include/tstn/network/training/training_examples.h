@@ -20,6 +20,9 @@ struct Example {
   torch::Tensor pose;      // [T, N, 3] float32, centred per frame
   torch::Tensor identity;  // [N, 3] float32, centred
   torch::Tensor target;    // [T, N, 3] float32, centred per frame
+  // [N, 3] float32, centred: the source identity at rest. A given_source_rest model trains on it
+  // (NetworkOptions), and refuses an example without it.
+  torch::Tensor source_rest;
 };
 
 class ExampleSource {
