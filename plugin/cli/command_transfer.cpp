@@ -168,21 +168,13 @@ int run(const po::variables_map& vm, CommandContext& context) {
   } else {
     throw po::error("give --identity MESH or --identity-beta B0,B1,...");
   }
+  const std::string source_rest_file = vm.count("source-rest") ? vm["source-rest"].as<std::string>() : "";
   std::optional<geometry::Mesh> source_rest;
-  if (vm.count("source-rest") && (info.needs_source_rest || info.is_network)) {
-    const std::string file = vm["source-rest"].as<std::string>();
-    source_rest = geometry::read_mesh(file);
-    if (source_rest->num_vertices() != motion.num_vertices() || source_rest->F.rows() != motion.F.rows() ||
-        source_rest->F != motion.F) {
-      throw InvalidInput(source_rest->num_vertices() != motion.num_vertices()
-                             ? "the source rest has " + std::to_string(source_rest->num_vertices()) +
-                                   " vertices and the motion " + std::to_string(motion.num_vertices())
-                             : "the source rest's faces differ from the motion's",
-                         {file}, "give the moving body's rest in the motion's topology (the same template)");
-    }
+  if (!source_rest_file.empty() && (info.needs_source_rest || info.is_network)) {
+    source_rest = geometry::read_mesh(source_rest_file);
   }
   const TransferMethod::Ptr method = create_method_on_body(name, options, need_body, source_rest, source_beta,
-                                                           "--source-rest MESH", posed_on_body);
+                                                           "--source-rest MESH", posed_on_body, source_rest_file);
   if (source_rest && info.is_network) {
     method->prepare();
     if (!method->uses_source_rest()) {

@@ -70,7 +70,7 @@ class NetworkMethod final : public TransferMethod {
     // Only a model trained on the true rest takes it (else it estimates it through the skinning):
     // one trained on the pair-distance estimate makes up for that estimate's bias, and was 2.8
     // times further from the truth when handed the true rest (docs/results.md, "The source's rest").
-    if (o.given_source_rest && uses_source_rest() && source_rest()) inference.given_source_rest = source_rest()->V;
+    if (uses_source_rest() && source_rest()) inference.given_source_rest = source_rest()->V;
     inference.progress = [this](std::size_t done, std::size_t total) { report_progress(done, total); };
     // Smoothing is per vertex: an identity of another topology (a pooled model's) gets none unless asked.
     inference.smoothing = options_.smoothing.value_or(

@@ -40,15 +40,7 @@ class OptimisationMethod : public TransferMethod {
                          "call set_source_rest() (tstn transfer: --source-rest MESH)");
     }
     check_ready();
-    const geometry::Mesh& rest = *source_rest();
-    if (rest.num_vertices() != motion.num_vertices()) {
-      throw InvalidInput("the source rest mesh has " + std::to_string(rest.num_vertices()) + " vertices and the motion " +
-                         std::to_string(motion.num_vertices()), {}, "give the rest mesh of the body that moves");
-    }
-    if (motion.F.rows() > 0 && rest.F != motion.F) {
-      throw InvalidInput("the source rest mesh's faces differ from the motion's", {},
-                         "give the rest mesh of the body that moves");
-    }
+    const geometry::Mesh& rest = *source_rest();  // of the motion's topology: TransferMethod::transfer checked
     if (!solver_ || cached_identity_.rows() != identity.V.rows() || cached_identity_ != identity.V) {
       const auto start = std::chrono::steady_clock::now();
       solver_ = make_solver(rest, identity.V);
@@ -215,7 +207,7 @@ TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& 
 TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
                                           const std::optional<geometry::Mesh>& source_rest,
                                           const Eigen::VectorXd& source_beta, const std::string& source_rest_option,
-                                          bool motion_posed_on_body) {
+                                          bool motion_posed_on_body, const std::string& source_rest_file) {
   if (method_info(name).needs_body_parts) {
     const geometry::BodyModel& b = body(name + " needs the body's parts");
     options.part_labels = b.part_labels();
@@ -223,12 +215,14 @@ TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions
   }
   TransferMethod::Ptr method = create_method(name, options);
   if (method->needs_source_rest()) {
-    method->set_source_rest(source_rest ? *source_rest
-                                        : body(name + " needs the source's rest mesh (" + source_rest_option + ")")
-                                              .rest_mesh(source_beta));
+    if (source_rest) {
+      method->set_source_rest(*source_rest, source_rest_file);
+    } else {
+      method->set_source_rest(body(name + " needs the source's rest mesh (" + source_rest_option + ")").rest_mesh(source_beta));
+    }
   } else if (method->uses_source_rest()) {
     if (source_rest) {
-      method->set_source_rest(*source_rest);
+      method->set_source_rest(*source_rest, source_rest_file);
     } else if (motion_posed_on_body) {
       method->set_source_rest(body("the source's rest").rest_mesh(source_beta));  // known exactly
     }

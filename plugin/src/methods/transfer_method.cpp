@@ -19,12 +19,13 @@ using geometry::seconds_since;
 TransferMethod::TransferMethod(std::string name) : name_(std::move(name)) {}
 TransferMethod::~TransferMethod() = default;
 
-void TransferMethod::set_source_rest(const geometry::Mesh& rest) {
+void TransferMethod::set_source_rest(const geometry::Mesh& rest, std::string file) {
   if (rest.num_vertices() == 0 || rest.num_faces() == 0) {
     throw InvalidInput("the source rest mesh given to " + name_ + " is empty");
   }
   if (!rest.V.allFinite()) throw InvalidInput("the source rest mesh given to " + name_ + " has NaN or infinite coordinates");
   source_rest_ = rest;
+  source_rest_file_ = std::move(file);
   source_rest_changed();
 }
 
@@ -68,6 +69,20 @@ TransferResult TransferMethod::transfer(const geometry::Mesh& identity, const ge
     const auto p = std::chrono::steady_clock::now();
     prepare();
     result.timings.prepare_seconds += seconds_since(p);
+  }
+  // After prepare(): a network knows whether it uses the rest once its model is loaded.
+  if (source_rest_ && uses_source_rest()) {
+    ErrorLocation where;
+    where.file = source_rest_file_;
+    if (source_rest_->num_vertices() != n) {
+      throw InvalidInput("the source rest mesh has " + std::to_string(source_rest_->num_vertices()) +
+                             " vertices and the motion " + std::to_string(n),
+                         where, "give the rest mesh of the body that moves, in the motion's topology");
+    }
+    if (motion.F.rows() > 0 && (source_rest_->F.rows() != motion.F.rows() || source_rest_->F != motion.F)) {
+      throw InvalidInput("the source rest mesh's faces differ from the motion's", where,
+                         "give the rest mesh of the body that moves, in the motion's topology");
+    }
   }
   result.sequence = do_transfer(identity, motion, result.timings);
   result.timings.total_seconds = seconds_since(start);

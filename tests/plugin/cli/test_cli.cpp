@@ -810,7 +810,7 @@ TEST(Cli, TheProceduralModelTakesAClipsRestOrFitsItAndStandsWhereTheTruthStands)
                              (dir / "small.ply").string(), "--out", (dir / "wrong").string()});
   EXPECT_EQ(wrong.code, kFailure);
   EXPECT_TRUE(contains(wrong.err, "small.ply")) << wrong.err;
-  EXPECT_TRUE(contains(wrong.err, "the source rest has")) << wrong.err;
+  EXPECT_TRUE(contains(wrong.err, "the source rest mesh has")) << wrong.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "wrong"));
 }
 

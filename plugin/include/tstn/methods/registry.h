@@ -70,7 +70,8 @@ TransferMethod::Ptr create_method(const std::string& name, const MethodOptions& 
 // up: the body's parts when the method needs them (MethodInfo::needs_body_parts), then the source's
 // rest mesh when it needs one (`source_rest` when given, else the body's rest with `source_beta`); a
 // method that only uses one (TransferMethod::uses_source_rest) gets `source_rest` when given, else
-// the body's rest with `source_beta` when the motion was posed on that body.
+// the body's rest with `source_beta` when the motion was posed on that body. `source_rest_file`,
+// where `source_rest` came from, is named by the transfer's error when it does not fit the motion.
 // `body(why)` gives the body and is called only when one is needed; `why` ("dt needs the source's
 // rest mesh (--source-rest MESH)") is for its error. `source_rest_option` names how a caller gives
 // the rest mesh, for that message. Throws what create_method and `body` throw.
@@ -78,7 +79,7 @@ using BodyFor = std::function<const geometry::BodyModel&(const std::string& why)
 TransferMethod::Ptr create_method_on_body(const std::string& name, MethodOptions options, const BodyFor& body,
                                           const std::optional<geometry::Mesh>& source_rest,
                                           const Eigen::VectorXd& source_beta, const std::string& source_rest_option,
-                                          bool motion_posed_on_body = false);
+                                          bool motion_posed_on_body = false, const std::string& source_rest_file = {});
 
 // "name" or "name:model-file" (as `tstn evaluate` takes methods): the name, and the model in
 // options.model when given.

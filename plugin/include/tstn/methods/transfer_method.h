@@ -47,8 +47,9 @@ class TransferMethod {
 
   // The source body at rest, in the motion's vertex order. The optimisation methods need it (their
   // deformation gradients are the source's rest-to-pose maps); a carry-source network uses it in
-  // place of its own estimate, and the other networks ignore it.
-  void set_source_rest(const geometry::Mesh& rest);
+  // place of its own estimate, and the other networks ignore it. `file`, where it came from, is
+  // named by transfer()'s error when its vertices or faces are not the motion's.
+  void set_source_rest(const geometry::Mesh& rest, std::string file = {});
   virtual bool needs_source_rest() const { return false; }
   // Whether a source rest, where one is known, is used: always where it is needed.
   virtual bool uses_source_rest() const { return needs_source_rest(); }
@@ -63,8 +64,9 @@ class TransferMethod {
 
   // The identity's shape performing the motion. Checks that the motion has frames, that every
   // frame has the first one's vertex count, that all coordinates are finite, and (unless the method
-  // accepts another topology) that the identity has the motion's vertex count and faces; throws
-  // tstn::InvalidInput naming the frame or the two counts otherwise. Methods then check their own
+  // accepts another topology) that the identity has the motion's vertex count and faces, and that
+  // a source rest the method uses has the motion's vertices and faces; throws tstn::InvalidInput
+  // naming the frame, the source rest's file or the two counts otherwise. Methods then check their own
   // requirements (a model's template size) with the same kind of message.
   TransferResult transfer(const geometry::Mesh& identity, const geometry::MeshSequence& motion);
 
@@ -88,6 +90,7 @@ class TransferMethod {
  private:
   std::string name_;
   std::optional<geometry::Mesh> source_rest_;
+  std::string source_rest_file_;
   Progress progress_;
   bool prepared_ = false;
 };
